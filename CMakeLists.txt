@@ -1,0 +1,98 @@
+cmake_minimum_required(VERSION 3.22)
+project(seaforce VERSION 0.1.0 DESCRIPTION "Robust force control of series elastic actuators"
+        LANGUAGES CXX)
+
+option(SEAFORCE_BUILD_APPS "Build the seaforce command-line tool" ON)
+option(SEAFORCE_BUILD_RT "Build the real-time runner and hardware backends" ON)
+option(SEAFORCE_BUILD_PYTHON "Build the Python bindings" ON)
+option(SEAFORCE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SEAFORCE_BUILD_EXAMPLES "Build the C++ examples" ON)
+option(SEAFORCE_WITH_MUJOCO "Build the MuJoCo plant backend (libmujoco-dev)" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CTest)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# Warnings live on a private interface target so that users of the installed package do not
+# inherit them.
+add_library(seaforce_warnings INTERFACE)
+target_compile_options(seaforce_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                   -Wno-sign-conversion)
+
+# The core library: model, control, sim, analysis. Depends on Eigen alone, so that the
+# controllers can be dropped into firmware-like code.
+file(GLOB_RECURSE SEAFORCE_CORE_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/model/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/control/*.cpp ${PROJECT_SOURCE_DIR}/src/sim/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/analysis/*.cpp)
+add_library(seaforce ${SEAFORCE_CORE_SOURCES})
+add_library(seaforce::seaforce ALIAS seaforce)
+target_include_directories(seaforce PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(seaforce PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:seaforce_warnings>)
+target_compile_features(seaforce PUBLIC cxx_std_20)
+
+# Configuration files (YAML) for scenarios: used by the CLI and the Python bindings.
+find_package(yaml-cpp REQUIRED)
+file(GLOB_RECURSE SEAFORCE_CONFIG_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/config/*.cpp)
+if(SEAFORCE_CONFIG_SOURCES)
+  add_library(seaforce_config ${SEAFORCE_CONFIG_SOURCES})
+  add_library(seaforce::config ALIAS seaforce_config)
+  target_link_libraries(seaforce_config PUBLIC seaforce PRIVATE yaml-cpp seaforce_warnings)
+endif()
+
+if(SEAFORCE_WITH_MUJOCO)
+  find_library(MUJOCO_LIBRARY NAMES mujoco)
+  find_path(MUJOCO_INCLUDE_DIR NAMES mujoco/mujoco.h)
+  if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
+    add_subdirectory(src/mujoco)
+  else()
+    message(WARNING "MuJoCo not found (apt-get install libmujoco-dev): MuJoCo backend disabled")
+    set(SEAFORCE_WITH_MUJOCO OFF)
+  endif()
+endif()
+
+if(SEAFORCE_BUILD_RT)
+  add_subdirectory(src/rt)
+endif()
+if(SEAFORCE_BUILD_APPS)
+  add_subdirectory(apps/seaforce)
+endif()
+if(SEAFORCE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(SEAFORCE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(SEAFORCE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# Installation and package export: find_package(seaforce) gives seaforce::seaforce.
+include(CMakePackageConfigHelpers)
+install(TARGETS seaforce EXPORT seaforceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/seaforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT seaforceTargets NAMESPACE seaforce:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
+configure_package_config_file(cmake/seaforceConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/seaforceConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/seaforceConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/seaforceConfig.cmake
+              ${PROJECT_BINARY_DIR}/seaforceConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)

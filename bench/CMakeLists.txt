@@ -1,0 +1,15 @@
+find_package(benchmark REQUIRED)
+# Each bench/<topic>_bench.cpp is one benchmark program.
+file(GLOB SEAFORCE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${SEAFORCE_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE seaforce::seaforce benchmark::benchmark
+                                        benchmark::benchmark_main)
+  if(TARGET seaforce_rt AND name MATCHES "^rt_")
+    target_link_libraries(${name} PRIVATE seaforce_rt)
+  endif()
+  if(TARGET seaforce_mujoco AND name MATCHES "mujoco")
+    target_link_libraries(${name} PRIVATE seaforce_mujoco)
+  endif()
+endforeach()
