@@ -9,10 +9,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest python3-yaml
   libmujoco-dev
+  # The real-time part: clang with libFuzzer for the fuzz tests (fuzz/run.sh, CTest rt.fuzz) and
+  # cyclictest for the latency benchmark beside the runner (bench/rt_latency.sh).
+  clang libclang-rt-14-dev rt-tests
 )
-if [[ "${SEAFORCE_WITH_RT_TOOLS:-0}" == 1 ]]; then
-  packages+=(rt-tests clang libclang-rt-14-dev)
-fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,1 +1,20 @@
-# Filled in by the part of the project that owns this folder.
+# seaforce_rt: the real-time runner, the hardware interface and its backends (sim, udp), the
+# drive protocol and the safety supervisor. Linux only (clock_nanosleep, SCHED_FIFO, sockets).
+file(GLOB SEAFORCE_RT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(seaforce_rt ${SEAFORCE_RT_SOURCES})
+add_library(seaforce::rt ALIAS seaforce_rt)
+target_link_libraries(seaforce_rt PUBLIC seaforce::seaforce Threads::Threads
+                                  PRIVATE seaforce_warnings)
+
+if(BUILD_TESTING)
+  # libFuzzer targets and their CTest test (fuzz/CMakeLists.txt).
+  include(${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  # `seaforce run` and `seaforce drive-sim` end to end (the GoogleTest suite of tests/rt is
+  # registered by tests/CMakeLists.txt). The CLI target is defined later, in apps/; the generator
+  # expression resolves at generate time.
+  if(SEAFORCE_BUILD_APPS)
+    add_test(NAME rt.cli_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/tests/rt/cli_smoke.sh
+                                       $<TARGET_FILE:seaforce_cli>)
+    set_tests_properties(rt.cli_smoke PROPERTIES LABELS rt TIMEOUT 120)
+  endif()
+endif()

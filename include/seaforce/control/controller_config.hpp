@@ -42,8 +42,9 @@ struct ResonatorConfig {
 };
 
 struct SuperTwistingConfig {
-  /// alpha of u = -alpha |w|^(1/2) sign(w) + z [Nm/(Nm/s)^(1/2)]
-  double proportional_gain = 0.02;
+  /// alpha of u = -alpha |w|^(1/2) sign(w) + z [Nm/(Nm/s)^(1/2)]; the default is Levant's
+  /// 1.5 sqrt(beta Jm/k) for beta = 20 (docs/controllers.md)
+  double proportional_gain = 0.13;
   /// beta of z' = -beta sign(w) [Nm/s]
   double integral_gain = 20.0;
   /// |z| <= this: "the amplitude of the term with the discontinuous derivative", 0.2 Nm (Table 2)
@@ -61,10 +62,11 @@ struct PassivePidConfig {
 
 struct AdaptiveConfig {
   double reference_bandwidth = 8.0;  ///< critically damped reference model (26) [Hz]
-  double tracking_bandwidth = 8.0;   ///< lambda of s = e' + lambda e, in Eq. (27) [Hz]
+  double tracking_bandwidth = 16.0;  ///< lambda of s = e' + lambda e, in Eq. (27) [Hz]; not
+                                     ///< in the paper, tuned in docs/controllers.md
   double adaptation_rate_b = 0.5;    ///< rho for b-hat (regressor tau_s') (ERRATA 10)
   double adaptation_rate_c = 50.0;   ///< rho for c-hat (regressor tau_s)
-  double forgetting = 0.01;          ///< sigma, the forgetting factor of Eq. (28) [-]
+  double forgetting = 1.0e-4;        ///< sigma, the forgetting factor of Eq. (28) [-] (SI)
   double robust_gain = 1.0e-4;       ///< epsilon of delta = epsilon s theta_e'
   double initial_b = 0.0;            ///< b-hat(0) [s]
   double initial_c = 1.0;            ///< c-hat(0) [-]: the spring alone

@@ -1,0 +1,22 @@
+/// seaforce config-doc: the configuration reference (Markdown), generated from the field table.
+///   seaforce config-doc > docs/configuration.md
+
+#include "seaforce/config/config_doc.hpp"
+
+#include <iostream>
+
+#include "command_registry.hpp"
+
+namespace seaforce::cli {
+namespace {
+
+void add_config_doc(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("config-doc",
+                                     "Print the reference of every configuration field (Markdown)");
+  cmd->callback([] { std::cout << configuration_markdown(); });
+}
+
+const CommandRegistration kConfigDoc("config-doc", &add_config_doc);
+
+}  // namespace
+}  // namespace seaforce::cli

@@ -1,0 +1,159 @@
+// `seaforce reproduce [--out DIR] [--quick]`: runs every experiment of the paper's Section 5 in
+// simulation with the shipped configs, then renders the figures with python/seaforce/plot.py in
+// one Python process and writes report.md, summary.json, table4.csv/.md and manifest.json.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "command_registry.hpp"
+#include "data_paths.hpp"
+#include "reproduce/evaluate.hpp"
+#include "reproduce/plan.hpp"
+#include "reproduce/report.hpp"
+#include "reproduce/runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using seaforce::reproduce::ExperimentResult;
+
+struct Options {
+  std::string out = "out/reproduce";
+  bool quick = false;
+  bool no_plots = false;
+  unsigned jobs = 0;  // 0 = min(2, hardware threads)
+  std::string configs;
+};
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string python_interpreter() {
+  const char* env = std::getenv("SEAFORCE_PYTHON");
+  return env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
+}
+
+// The plot script, after checking that the interpreter can draw: throws with a clear message
+// when Python, matplotlib or numpy is missing. Called before any simulation, so that it fails
+// fast.
+fs::path plot_script() {
+  const std::string python = python_interpreter();
+  const fs::path script = seaforce::cli::python_dir() / "seaforce" / "plot.py";
+  if (!fs::exists(script)) throw std::runtime_error("plot script not found: " + script.string());
+  const std::string check = quoted(python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1";
+  if (std::system(check.c_str()) != 0) {
+    throw std::runtime_error(
+        "cannot render the figures: " + python +
+        " cannot import matplotlib and numpy (install python3-matplotlib python3-numpy, set "
+        "SEAFORCE_PYTHON to an interpreter that has them, or pass --no-plots)");
+  }
+  return script;
+}
+
+// Renders every figure of the manifest in one Python process; returns its wall time [s].
+double render_figures(const fs::path& script, const fs::path& out) {
+  const std::string python = python_interpreter();
+  const auto start = std::chrono::steady_clock::now();
+  std::cout << "rendering figures with " << python << " " << script.string() << std::endl;
+  const std::string command =
+      quoted(python) + " " + quoted(script.string()) + " reproduce " + quoted(out.string());
+  if (std::system(command.c_str()) != 0) {
+    throw std::runtime_error("plot.py failed on " + (out / "manifest.json").string());
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void run(const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path script = options.no_plots ? fs::path() : plot_script();
+  const fs::path out = options.out;
+  fs::create_directories(out / "traces");
+
+  seaforce::reproduce::PlanSettings plan_settings;
+  plan_settings.quick = options.quick;
+  const auto plan = seaforce::reproduce::make_plan(plan_settings);
+
+  seaforce::reproduce::RunnerSettings runner;
+  runner.configs_dir =
+      options.configs.empty() ? seaforce::cli::configs_dir() : fs::path(options.configs);
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  runner.threads = options.jobs != 0 ? options.jobs : std::min(2u, hardware);
+
+  seaforce::reproduce::Report report;
+  report.threads = runner.threads;
+  seaforce::reproduce::Evaluator evaluator({plan_settings, runner.configs_dir, out}, report);
+
+  std::size_t runs = 0;
+  for (const auto& e : plan) runs += e.runs.size();
+  std::cout << "seaforce reproduce" << (options.quick ? " --quick" : "") << ": " << plan.size()
+            << " experiments, " << runs << " simulations on " << runner.threads
+            << " thread(s), configs from " << runner.configs_dir.string() << std::endl;
+
+  std::size_t index = 0;
+  auto on_done = [&](ExperimentResult& e) {
+    const auto eval_start = std::chrono::steady_clock::now();
+    double simulated = 0.0;
+    for (const auto& r : e.runs) simulated += r.simulated_seconds;
+    evaluator.evaluate(e);
+    const double eval =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - eval_start).count();
+    report.simulation_wall_seconds += e.wall_seconds;
+    report.simulated_seconds += simulated;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "[%2zu/%zu] %-10s %-62s %6.2f s  (%zu run%s, %.0f s simulated)", ++index,
+                  plan.size(), e.spec->id.c_str(), e.spec->title.c_str(), e.wall_seconds + eval,
+                  e.runs.size(), e.runs.size() == 1 ? "" : "s", simulated);
+    report.progress.emplace_back(line);
+    std::cout << line << std::endl;
+  };
+  (void)seaforce::reproduce::run_plan(plan, runner, on_done);
+  evaluator.finish();
+
+  seaforce::reproduce::write_manifest(out, report);
+  seaforce::reproduce::write_table4(out, report.table4);
+  double plot_seconds = -1.0;
+  if (!options.no_plots) {
+    // report.md is written after the figures so that it states their rendering time.
+    plot_seconds = render_figures(script, out);
+  }
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  seaforce::reproduce::write_report(out, report, total, plot_seconds);
+
+  std::size_t yes = 0;
+  for (const auto& c : report.claims) yes += c.verdict == seaforce::reproduce::Verdict::kYes;
+  std::cout << "claims reproduced: " << yes << " of " << report.claims.size() << "; wrote "
+            << (out / "report.md").string() << " in " << total << " s" << std::endl;
+}
+
+void add_reproduce(CLI::App& app) {
+  auto options = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "reproduce",
+      "Run every experiment of the paper's Section 5 in simulation and write figures, Table 4 "
+      "and a report");
+  cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
+  cmd->add_flag("--quick", options->quick, "Shorter runs and a coarser sweep (CI)");
+  cmd->add_option("--jobs", options->jobs, "Simulation threads (default: min(2, cores))");
+  cmd->add_option("--configs", options->configs,
+                  "Directory of the scenario files (default: the shipped configs/)");
+  cmd->add_flag("--no-plots", options->no_plots,
+                "Skip rendering the PNGs (manifest, CSVs and report only)");
+  cmd->callback([options] { run(*options); });
+}
+
+const seaforce::cli::CommandRegistration kReproduce("reproduce", &add_reproduce);
+
+}  // namespace

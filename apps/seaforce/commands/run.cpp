@@ -1,0 +1,399 @@
+/// seaforce run --config FILE.yaml --hardware sim|udp [--duration S] [--out trace.csv]
+///              [--json report.json] [options]
+/// Runs the scenario's controller in real time against a hardware backend, under the safety
+/// supervisor, and reports wake-up latency, period jitter, overruns and update() time
+/// (docs/realtime.md). Parameters can be changed while it runs: --watch reloads the config file
+/// when it changes, --commands reads `set controller.KEY=VALUE`, `enable`, `disable`, `clear`,
+/// `status` and `stop` lines from standard input.
+
+#ifdef SEAFORCE_RT_AVAILABLE
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "command_registry.hpp"
+#include "scenario_options.hpp"
+#include "seaforce/config/scenario_yaml.hpp"
+#include "seaforce/control/any_controller.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/rt/runner.hpp"
+#include "seaforce/rt/sample_fault_injector.hpp"
+#include "seaforce/rt/sim_actuator.hpp"
+#include "seaforce/rt/supervisor_fields.hpp"
+#include "seaforce/rt/udp_actuator.hpp"
+
+namespace seaforce::cli {
+namespace {
+
+using namespace seaforce::rt;
+
+struct RunOptions {
+  ScenarioOptions scenario;
+  std::string hardware;
+  double duration = -1.0;  // < 0: the scenario's sim.duration
+  std::string out;
+  std::string json;
+  // udp
+  std::string drive = "127.0.0.1:" + std::to_string(kDefaultDrivePort);
+  std::string bind = "127.0.0.1:0";
+  bool allow_network = false;
+  // encoders and protocol
+  int counter_bits = 32;
+  std::uint32_t counter_offset = 0;
+  int sequence_bits = 32;
+  std::string mode = "torque";
+  // sim backend faults
+  std::vector<std::string> inject;
+  // supervisor
+  std::vector<std::string> supervisor;
+  std::string reaction;
+  // real time
+  int priority = 80;
+  int cpu = -1;
+  bool no_mlock = false;
+  int trace_every = 1;
+  bool no_enable = false;
+  // live changes
+  bool watch = false;
+  bool commands = false;
+  bool fail_on_fault = false;
+};
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted.store(true); }
+
+CommandMode parse_mode(const std::string& mode) {
+  if (mode == "torque") return CommandMode::kTorque;
+  if (mode == "current") return CommandMode::kCurrent;
+  throw ConfigError("--mode = '" + mode + "' is not a command mode (allowed: torque, current)");
+}
+
+nlohmann::json to_json(const LatencySummary& s) {
+  return {{"count", s.count},   {"mean_us", s.mean_us},  {"p50_us", s.p50_us},
+          {"p99_us", s.p99_us}, {"p99_9_us", s.p999_us}, {"max_us", s.max_us},
+          {"min_us", s.min_us}};
+}
+
+nlohmann::json to_json(const LinkCounters& c) {
+  nlohmann::json dropped;
+  for (std::size_t i = 1; i < kParseStatusCount; ++i) {
+    dropped[std::string(to_string(static_cast<ParseStatus>(i)))] = c.dropped[i];
+  }
+  return {{"sent", c.sent},
+          {"send_errors", c.send_errors},
+          {"received", c.datagrams},
+          {"accepted", c.accepted},
+          {"dropped", dropped},
+          {"dropped_total", c.dropped_total()},
+          {"foreign", c.foreign},
+          {"lost", c.lost},
+          {"duplicates", c.duplicates},
+          {"old", c.old},
+          {"restarts", c.restarts}};
+}
+
+nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
+  nlohmann::json conditions;
+  for (const SafetyFault f : kAllSafetyFaults) {
+    conditions[std::string(to_string(f))] =
+        r.supervisor.condition_cycles[static_cast<std::size_t>(f)];
+  }
+  nlohmann::json limits;
+  for (const auto& [key, value] : supervisor_fields(supervisor)) limits[key] = value;
+  nlohmann::json latched = nlohmann::json::array();
+  for (const SafetyFault f : kAllSafetyFaults) {
+    if (r.latched.has(f)) latched.push_back(std::string(to_string(f)));
+  }
+  return {
+      {"hardware", r.hardware},
+      {"controller", r.controller},
+      {"control_rate_hz", r.control_rate},
+      {"requested_duration_s", r.requested_duration},
+      {"elapsed_s", r.elapsed},
+      {"cycles", r.cycles},
+      {"expected_cycles", r.expected_cycles},
+      {"overruns", r.overruns},
+      {"skipped_periods", r.skipped_periods},
+      {"wakeup_latency", to_json(r.wakeup_latency)},
+      {"period_jitter", to_json(r.period_jitter)},
+      {"update_time", to_json(r.update_time)},
+      {"cycle_time", to_json(r.cycle_time)},
+      {"realtime",
+       {{"sched_fifo", r.realtime.fifo},
+        {"priority", r.realtime.priority},
+        {"affinity", r.realtime.affinity},
+        {"cpu", r.realtime.cpu},
+        {"memory_locked", r.realtime.memory_locked},
+        {"warnings", r.warnings}}},
+      {"supervisor",
+       {{"final_state", std::string(to_string(r.final_state))},
+        {"latched", latched},
+        {"first_fault",
+         r.first_fault ? nlohmann::json(std::string(to_string(*r.first_fault))) : nlohmann::json()},
+        {"accepted", r.supervisor.accepted},
+        {"missing", r.supervisor.missing},
+        {"repeated", r.supervisor.repeated},
+        {"stale", r.supervisor.stale},
+        {"lost", r.supervisor.lost},
+        {"spikes_rejected", r.supervisor.spikes_rejected},
+        {"torque_clamped", r.supervisor.torque_clamped},
+        {"slew_limited", r.supervisor.slew_limited},
+        {"fault_trips", r.supervisor.fault_trips},
+        {"clears_rejected", r.supervisor.clears_rejected},
+        {"condition_cycles", conditions},
+        {"config", limits}}},
+      {"link", to_json(r.link)},
+      {"tracking",
+       {{"active_cycles", r.active_cycles},
+        {"rms_error_nm", r.rms_error},
+        {"max_abs_error_nm", r.max_abs_error}}},
+      {"trace", {{"records", r.trace_records}, {"dropped", r.trace_dropped}}},
+      {"parameter_updates", r.parameter_updates},
+      {"requests_rejected", r.requests_rejected},
+  };
+}
+
+std::unique_ptr<ActuatorInterface> make_hardware(const RunOptions& o, const Scenario& scenario) {
+  if (o.hardware == "sim") {
+    SimulatedDriveOptions d;
+    d.counter_bits = o.counter_bits;
+    d.counter_offset = o.counter_offset;
+    d.sequence_bits = o.sequence_bits;
+    for (const std::string& spec : o.inject) {
+      if (!d.faults.add(parse_sample_fault(spec, "--inject"))) {
+        throw ConfigError("--inject: at most " + std::to_string(SampleFaultInjector::kMaxEvents) +
+                          " faults");
+      }
+    }
+    return std::make_unique<SimActuator>(scenario, d);
+  }
+  if (o.hardware == "udp") {
+    if (!o.inject.empty()) {
+      throw UsageError("--inject acts on the sim backend; give it to `seaforce drive-sim` for udp");
+    }
+    UdpActuatorOptions u;
+    u.local = parse_endpoint(o.bind, "--bind");
+    u.drive = parse_endpoint(o.drive, "--drive");
+    u.allow_non_loopback = o.allow_network;
+    u.encoders = encoder_spec_for(scenario, o.counter_bits, o.counter_offset);
+    u.mode = parse_mode(o.mode);
+    u.sequence_bits = o.sequence_bits;
+    return std::make_unique<UdpActuator>(u);
+  }
+  throw ConfigError("--hardware = '" + o.hardware + "' is not a backend (allowed: sim, udp)");
+}
+
+/// Handles one --commands line; false for `stop`.
+bool handle_command(const std::string& line, Runner<AnyController>& runner, Scenario& live) {
+  std::string text = line;
+  while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.pop_back();
+  if (text.empty()) return true;
+  if (text == "stop") return false;
+  if (text == "enable") {
+    runner.request_enable();
+  } else if (text == "disable") {
+    runner.request_disable();
+  } else if (text == "clear") {
+    runner.request_clear();
+  } else if (text == "status") {
+    std::cout << "seaforce run: cycle " << runner.cycles() << ", " << to_string(runner.state())
+              << ", latched " << to_string(runner.latched()) << ", parameters version "
+              << runner.parameter_version() << std::endl;
+  } else if (text.rfind("set ", 0) == 0) {
+    const std::string assignment = text.substr(4);
+    if (assignment.rfind("controller.", 0) != 0) {
+      std::cerr << "seaforce run: only controller.* can change while running: " << assignment
+                << std::endl;
+      return true;
+    }
+    try {
+      Scenario next = live;
+      apply_override(next, assignment);
+      next.validate_or_throw();
+      runner.set_controller_config(next.controller);
+      live = next;
+      std::cout << "seaforce run: " << assignment << " applied" << std::endl;
+    } catch (const ConfigError& e) {
+      std::cerr << "seaforce run: rejected: " << e.what() << std::endl;
+    }
+  } else {
+    std::cerr << "seaforce run: unknown command '" << text
+              << "' (enable, disable, clear, status, set controller.KEY=VALUE, stop)" << std::endl;
+  }
+  return true;
+}
+
+void run(const RunOptions& o) {
+  Scenario scenario = load_scenario_options(o.scenario);  // ConfigError: exit 2
+  if (o.trace_every < 1)
+    throw ConfigError("--trace-every = " + std::to_string(o.trace_every) +
+                      " is out of range: allowed [1, 1000000]");
+  std::unique_ptr<ActuatorInterface> hardware = make_hardware(o, scenario);
+
+  SupervisorConfig supervisor = supervisor_config_for(scenario, hardware->encoders());
+  supervisor.sequence_bits = o.sequence_bits;
+  if (!o.reaction.empty()) set_supervisor_field(supervisor, "reaction=" + o.reaction);
+  for (const std::string& s : o.supervisor) set_supervisor_field(supervisor, s);
+
+  RunnerOptions options;
+  options.duration = o.duration < 0.0 ? scenario.sim.duration : o.duration;
+  options.realtime.priority = o.priority;
+  options.realtime.cpu = o.cpu;
+  options.realtime.lock_memory = !o.no_mlock;
+  options.trace_csv = o.out;
+  options.trace_decimation = o.trace_every;
+  options.auto_enable = !o.no_enable;
+  options.mode = parse_mode(o.mode);
+  const double dt = scenario.sim.control_period();
+  Runner<AnyController> runner(
+      *hardware, scenario, supervisor,
+      [dt](const ControllerConfig& c) { return make_controller(c, dt); }, options);
+
+  std::cout << "seaforce run: " << scenario.name << " on " << hardware->name() << ", "
+            << to_string(scenario.controller.kind) << " at " << scenario.sim.control_rate
+            << " Hz for ";
+  if (options.duration > 0) {
+    std::cout << options.duration << " s" << std::endl;
+  } else {
+    std::cout << "until stopped" << std::endl;
+  }
+
+  g_interrupted = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::atomic<bool> finished{false};
+  RunReport report;
+  std::exception_ptr failure;
+  std::thread loop([&] {
+    try {
+      report = runner.run();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    finished = true;
+  });
+
+  // The main thread watches for signals, file changes and command lines; the loop never waits
+  // for it.
+  Scenario live = scenario;
+  std::filesystem::file_time_type stamp{};
+  const bool watching = o.watch && !o.scenario.config.empty();
+  if (watching) stamp = std::filesystem::last_write_time(o.scenario.config);
+  bool stdin_open = o.commands;
+  std::string pending;
+  auto next_watch = std::chrono::steady_clock::now();
+  while (!finished) {
+    if (g_interrupted) runner.request_stop();
+    if (stdin_open) {
+      pollfd p{STDIN_FILENO, POLLIN, 0};
+      if (::poll(&p, 1, 50) > 0) {
+        char buffer[512];
+        const ssize_t n = ::read(STDIN_FILENO, buffer, sizeof(buffer));
+        if (n <= 0) {
+          stdin_open = false;
+        } else {
+          pending.append(buffer, static_cast<std::size_t>(n));
+          for (auto nl = pending.find('\n'); nl != std::string::npos; nl = pending.find('\n')) {
+            const std::string line = pending.substr(0, nl);
+            pending.erase(0, nl + 1);
+            if (!handle_command(line, runner, live)) runner.request_stop();
+          }
+        }
+      }
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (watching && std::chrono::steady_clock::now() >= next_watch) {
+      next_watch = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+      std::error_code error;
+      const auto now_stamp = std::filesystem::last_write_time(o.scenario.config, error);
+      if (!error && now_stamp != stamp) {
+        stamp = now_stamp;
+        try {
+          const Scenario next = load_scenario_options(o.scenario);
+          runner.set_controller_config(next.controller);
+          live = next;
+          std::cout << "seaforce run: reloaded the controller from " << o.scenario.config
+                    << std::endl;
+        } catch (const ConfigError& e) {
+          std::cerr << "seaforce run: reload rejected: " << e.what() << std::endl;
+        }
+      }
+    }
+  }
+  loop.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (failure) std::rethrow_exception(failure);
+
+  print_report(std::cout, report);
+  if (!o.json.empty()) {
+    std::ofstream file(o.json);
+    file << to_json(report, supervisor).dump(2) << "\n";
+    file.flush();
+    if (!file) throw std::runtime_error(o.json + ": cannot write the report");
+  }
+  if (o.fail_on_fault && report.final_state == SupervisorState::kFault) {
+    throw std::runtime_error("the run ended in fault: " + to_string(report.latched));
+  }
+}
+
+void add_run(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run the controller in real time against hardware (sim, udp), supervised");
+  add_scenario_options(*cmd, o->scenario);
+  cmd->add_option("--hardware", o->hardware,
+                  "Backend: sim (in-process plant) or udp (drive protocol)")
+      ->required();
+  cmd->add_option("--duration", o->duration,
+                  "Run time [s]; 0 = until stopped (default: sim.duration)");
+  cmd->add_option("-o,--out", o->out, "Write the trace as CSV to this file");
+  cmd->add_option("--json", o->json, "Write the report as JSON to this file");
+  cmd->add_option("--drive", o->drive,
+                  "udp: the drive's address HOST:PORT (numeric, loopback unless --allow-network)");
+  cmd->add_option("--bind", o->bind, "udp: the local address HOST:PORT (port 0 = any)");
+  cmd->add_flag("--allow-network", o->allow_network, "udp: permit addresses outside 127.0.0.0/8");
+  cmd->add_option("--counter-bits", o->counter_bits,
+                  "Encoder counter width [bits] (must match the drive)");
+  cmd->add_option("--counter-offset", o->counter_offset,
+                  "Raw count of the zero angle (sim: also where counting starts)");
+  cmd->add_option("--sequence-bits", o->sequence_bits,
+                  "Width of the drive's sample counter [bits]");
+  cmd->add_option("--mode", o->mode, "Command mode: torque [Nm] or current [A]");
+  cmd->add_option("--inject", o->inject,
+                  "sim: a sensor fault KIND@START[+LENGTH][=MAGNITUDE] (repeatable)");
+  cmd->add_option("--supervisor", o->supervisor,
+                  "A supervisor limit KEY=VALUE (repeatable; see docs/realtime.md)");
+  cmd->add_option("--reaction", o->reaction, "Safe reaction on a fault: damping or zero_torque");
+  cmd->add_option("--priority", o->priority, "SCHED_FIFO priority, 0 = normal scheduling");
+  cmd->add_option("--cpu", o->cpu, "CPU to pin the loop to; -1 = the last CPU; -2 = no pinning");
+  cmd->add_flag("--no-mlock", o->no_mlock, "Do not lock memory");
+  cmd->add_option("--trace-every", o->trace_every, "Trace every n-th period");
+  cmd->add_flag("--no-enable", o->no_enable, "Start disabled (enable with --commands)");
+  cmd->add_flag("--watch", o->watch, "Reload the controller when the config file changes");
+  cmd->add_flag("--commands", o->commands,
+                "Read commands from standard input (see docs/realtime.md)");
+  cmd->add_flag("--fail-on-fault", o->fail_on_fault, "Exit 1 when the run ends in fault");
+  cmd->callback([o] { run(*o); });
+}
+
+const CommandRegistration kRun("run", &add_run);
+
+}  // namespace
+}  // namespace seaforce::cli
+
+#endif  // SEAFORCE_RT_AVAILABLE

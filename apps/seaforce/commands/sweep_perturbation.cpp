@@ -1,0 +1,112 @@
+#include "tools/perturbation.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+#include "seaforce/config/field_table.hpp"
+#include "seaforce/core/config_error.hpp"
+
+namespace seaforce::cli {
+namespace {
+
+[[noreturn]] void fail(std::string_view spec, const std::string& message) {
+  throw ConfigError("--perturb '" + std::string(spec) + "': " + message);
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+// SplitMix64's finaliser: a well-mixed 64-bit function of its input.
+constexpr std::uint64_t mix(std::uint64_t z) noexcept {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ull;
+
+// FNV-1a of the field name: a draw depends on the field, not on its place on the command line.
+std::uint64_t name_hash(std::string_view name) noexcept {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : name) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+// Uniform in [0, 1) from the top 53 bits of the hash of (seed, sample, field, draw).
+double uniform_draw(std::uint64_t seed, std::size_t sample, std::uint64_t field,
+                    std::uint64_t draw) noexcept {
+  std::uint64_t h = mix(seed + kGolden);
+  h = mix(h ^ (kGolden * (static_cast<std::uint64_t>(sample) + 1)));
+  h = mix(h ^ field);
+  h = mix(h ^ (kGolden * (draw + 1)));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+std::string_view to_string(PerturbationDistribution d) noexcept {
+  return d == PerturbationDistribution::kNormal ? "normal" : "uniform";
+}
+
+PerturbationDistribution parse_distribution(std::string_view name) {
+  if (name == "uniform") return PerturbationDistribution::kUniform;
+  if (name == "normal") return PerturbationDistribution::kNormal;
+  throw ConfigError("--distribution '" + std::string(name) + "': expected uniform or normal");
+}
+
+Perturbation parse_perturbation(std::string_view spec) {
+  Perturbation p;
+  p.spec = std::string(spec);
+  const std::size_t equals = spec.find('=');
+  if (equals == std::string_view::npos) fail(spec, "expected dotted.key=REL%, e.g. plant.spring_stiffness=5%");
+  p.key = std::string(trim(spec.substr(0, equals)));
+  if (p.key.empty()) fail(spec, "the key before '=' is empty: expected dotted.key=REL%");
+  const FieldInfo* field = find_field(p.key);
+  if (field == nullptr) fail(spec, unknown_key_message(p.key));
+  if (field->type != FieldType::kNumber && field->type != FieldType::kNumberOrAuto) {
+    fail(spec, p.key + " is not a real number (it is " + std::string(to_string(field->type)) +
+                   "): only real-valued fields can be perturbed");
+  }
+  std::string_view size = trim(spec.substr(equals + 1));
+  if (size.empty() || size.back() != '%') {
+    fail(spec, "the size '" + std::string(size) + "' must be a percentage, e.g. 5%");
+  }
+  size.remove_suffix(1);
+  size = trim(size);
+  double percent = 0.0;
+  const auto [end, error] = std::from_chars(size.data(), size.data() + size.size(), percent);
+  if (size.empty() || error != std::errc() || end != size.data() + size.size() ||
+      !std::isfinite(percent)) {
+    fail(spec, "the size '" + std::string(size) + "%' is not a number followed by %");
+  }
+  if (!(percent > 0.0 && percent < 100.0)) {
+    fail(spec, "the size " + std::string(size) + "% is out of range: allowed (0, 100)%");
+  }
+  p.relative = percent / 100.0;
+  return p;
+}
+
+double perturbation_factor(std::uint64_t seed, std::size_t sample, const Perturbation& p,
+                           PerturbationDistribution distribution) noexcept {
+  const std::uint64_t field = name_hash(p.key);
+  if (distribution == PerturbationDistribution::kUniform) {
+    return 1.0 + p.relative * (2.0 * uniform_draw(seed, sample, field, 0) - 1.0);
+  }
+  // Box-Muller on successive pairs of draws; the chance of 64 redraws in a row is nil (0.27 %
+  // each), and the bound keeps the loop finite whatever happens.
+  for (std::uint64_t pair = 0; pair < 64; ++pair) {
+    const double u1 = 1.0 - uniform_draw(seed, sample, field, 2 * pair);  // (0, 1]
+    const double u2 = uniform_draw(seed, sample, field, 2 * pair + 1);
+    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    if (std::abs(z) <= kNormalTruncation) return 1.0 + p.relative * z;
+  }
+  return 1.0;
+}
+
+}  // namespace seaforce::cli

@@ -1,0 +1,65 @@
+/// `seaforce`: one executable, verbs registered by the files in commands/ and reproduce/
+/// (command_registry.hpp). Exit codes: 0 ok, 2 configuration or usage error, 1 runtime failure;
+/// errors are one line "seaforce: error: <message>" on stderr.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "command_registry.hpp"
+#include "seaforce/core/config_error.hpp"
+
+#ifndef SEAFORCE_VERSION
+#error "SEAFORCE_VERSION must be defined by the build (apps/seaforce/CMakeLists.txt)"
+#endif
+
+namespace {
+
+constexpr int kExitUsage = 2;
+constexpr int kExitRuntime = 1;
+
+int report(const std::string& message, int code) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::cerr << "seaforce: error: " << line << '\n';
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "seaforce: robust force control of series elastic actuators (Calanca, Capisani, "
+      "Fiorini). Run `seaforce VERB --help` for a verb's options.",
+      "seaforce"};
+  app.set_version_flag("--version", std::string("seaforce ") + SEAFORCE_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  for (const seaforce::cli::RegisteredCommand& command : seaforce::cli::registered_commands()) {
+    command.add(app);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::RequiredError& e) {
+    const std::string what = e.what();
+    return report(what + " (see seaforce --help)", kExitUsage);
+  } catch (const CLI::ParseError& e) {
+    return report(std::string(e.what()) + " (see seaforce --help)", kExitUsage);
+  } catch (const seaforce::ConfigError& e) {
+    return report(e.what(), kExitUsage);
+  } catch (const seaforce::cli::UsageError& e) {
+    return report(e.what(), kExitUsage);
+  } catch (const std::exception& e) {
+    return report(e.what(), kExitRuntime);
+  }
+  return 0;
+}

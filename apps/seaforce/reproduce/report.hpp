@@ -1,0 +1,73 @@
+#pragma once
+/// What `seaforce reproduce` writes: the figures' manifest for python/seaforce/plot.py, the trace
+/// CSVs, Table 4 (csv and markdown), report.md and summary.json. The evaluation (evaluate.hpp)
+/// fills a Report; the functions here only format and write it.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "seaforce/sim/trace.hpp"
+
+namespace seaforce::reproduce {
+
+enum class Verdict { kYes, kPartly, kNo };
+[[nodiscard]] const char* to_string(Verdict verdict) noexcept;
+
+/// One claim of the paper and whether the simulation reproduces it, with the numbers.
+struct Claim {
+  std::string experiment;  ///< the section it belongs to ("fig10")
+  std::string statement;   ///< the paper's claim, in a few words
+  Verdict verdict = Verdict::kNo;
+  std::string evidence;  ///< the numbers, computed at run time
+};
+
+/// One section of report.md.
+struct Section {
+  std::string id;  ///< anchor, the experiment id
+  std::string heading;
+  std::vector<std::string> figures;  ///< PNG file names, shown in order
+  std::string body;                  ///< markdown
+};
+
+/// Table 4 as the paper lays it out: columns high/low impedance x ILA/ILAR/AD.
+struct Table4Cell {
+  double rms_mean = 0.0;  ///< [Nm]
+  double rms_std = 0.0;   ///< [Nm]
+  double max_mean = 0.0;  ///< [Nm]
+  double max_std = 0.0;   ///< [Nm]
+  std::size_t periods = 0;
+};
+struct Table4 {
+  static constexpr const char* kColumns[6] = {"high_ila", "high_ilar", "high_adaptive",
+                                              "low_ila",  "low_ilar",  "low_adaptive"};
+  Table4Cell simulated[6];
+  Table4Cell paper[6];  ///< the paper's Table 4, quoted
+  bool filled = false;
+};
+
+struct Report {
+  bool quick = false;
+  std::vector<Section> sections;
+  std::vector<Claim> claims;
+  nlohmann::json figures = nlohmann::json::array();   ///< manifest entries for plot.py
+  nlohmann::json summary = nlohmann::json::object();  ///< per experiment numbers
+  Table4 table4;
+  std::vector<std::string> progress;  ///< the progress lines, repeated in the report
+  double simulation_wall_seconds = 0.0;
+  double simulated_seconds = 0.0;
+  unsigned threads = 1;
+};
+
+/// traces/<id>.csv: every trace column, header of column names.
+void write_trace_csv(const std::filesystem::path& file, const Trace& trace);
+/// manifest.json.
+void write_manifest(const std::filesystem::path& directory, const Report& report);
+/// table4.csv and table4.md (values in 1e-3 Nm).
+void write_table4(const std::filesystem::path& directory, const Table4& table);
+/// report.md and summary.json. plot_seconds < 0: the figures were not rendered.
+void write_report(const std::filesystem::path& directory, const Report& report,
+                  double total_wall_seconds, double plot_seconds);
+
+}  // namespace seaforce::reproduce

@@ -1,0 +1,66 @@
+#pragma once
+/// Runs the plan's simulations on a few threads and reports each experiment as soon as all of
+/// its runs are done, in plan order (one progress line per experiment with its wall time).
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reproduce/plan.hpp"
+#include "seaforce/analysis/metrics.hpp"
+#include "seaforce/sim/scenario.hpp"
+#include "seaforce/sim/trace.hpp"
+
+namespace seaforce::reproduce {
+
+/// One finished simulation.
+struct RunResult {
+  RunSpec spec;
+  Scenario scenario;           ///< the effective scenario (file + overrides)
+  std::optional<Trace> trace;  ///< the samples, when spec.keep_trace
+  /// summarize_run() over [spec.settle_time, end) (divergence over the whole run); periodic
+  /// statistics only for sine references.
+  RunMetrics metrics;
+  double wall_seconds = 0.0;       ///< compute time of this run [s]
+  double simulated_seconds = 0.0;  ///< [s]
+};
+
+/// All the runs of one experiment, in the plan's order.
+struct ExperimentResult {
+  const ExperimentSpec* spec = nullptr;
+  std::vector<RunResult> runs;
+  double wall_seconds = 0.0;  ///< sum of the runs' compute times [s]
+
+  /// The run with this id; throws std::out_of_range naming it.
+  [[nodiscard]] const RunResult& run(const std::string& id) const;
+};
+
+struct RunnerSettings {
+  std::filesystem::path configs_dir;  ///< where the plan's config files live
+  unsigned threads = 2;               ///< worker threads (>= 1)
+};
+
+/// Called on the main thread once per experiment, in plan order, as soon as it is complete. It
+/// may release the traces it no longer needs (reset RunResult::trace) to bound the memory.
+using ExperimentDone = std::function<void(ExperimentResult&)>;
+
+/// Loads every run's scenario (throws ConfigError before any simulation starts if one is bad),
+/// simulates them on settings.threads threads and returns the results in plan order.
+[[nodiscard]] std::vector<ExperimentResult> run_plan(const std::vector<ExperimentSpec>& plan,
+                                                     const RunnerSettings& settings,
+                                                     const ExperimentDone& on_done);
+
+/// The scenario of one run: configs_dir / spec.config with spec.overrides.
+[[nodiscard]] Scenario load_run_scenario(const RunSpec& spec,
+                                         const std::filesystem::path& configs_dir);
+
+/// The column the tracking error is measured against: "tau_r" for the adaptive controller, which
+/// tracks its reference model (26) (Appendix B: e = tau_s - tau_r), "tau_d" for every other law.
+[[nodiscard]] const char* reference_column(const Scenario& scenario) noexcept;
+
+/// The signals of a trace as analysis/metrics.hpp takes them, tau_d being the reference column.
+[[nodiscard]] RunSignals signals_of(const Trace& trace, const Scenario& scenario);
+
+}  // namespace seaforce::reproduce

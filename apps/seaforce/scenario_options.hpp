@@ -1,0 +1,34 @@
+#pragma once
+/// The options every verb that runs a scenario shares:
+///   --config FILE.yaml   (optional; default: the built-in defaults)
+///   --controller NAME    (shorthand for --set controller.kind=NAME)
+///   --set dotted.key=value  (repeatable, applied in order)
+/// and the one way to turn them into a validated Scenario.
+///
+///   auto options = std::make_shared<ScenarioOptions>();
+///   add_scenario_options(*cmd, *options);
+///   cmd->callback([options] { Scenario s = load_scenario_options(*options); ... });
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "seaforce/sim/scenario.hpp"
+
+namespace seaforce::cli {
+
+struct ScenarioOptions {
+  std::string config;                  ///< empty: the built-in defaults
+  std::string controller;              ///< empty: as the configuration says
+  std::vector<std::string> overrides;  ///< "dotted.key=value"
+};
+
+/// Adds --config, --controller and --set to a verb; the options write into `options`, which must
+/// outlive the parse (keep it in a shared_ptr captured by the verb's callback).
+void add_scenario_options(CLI::App& command, ScenarioOptions& options);
+
+/// The file, then --controller, then every --set, then the nominal-model rule and validation
+/// (ScenarioBuilder). Throws ConfigError naming the source and the field.
+[[nodiscard]] Scenario load_scenario_options(const ScenarioOptions& options);
+
+}  // namespace seaforce::cli

@@ -1,0 +1,53 @@
+#pragma once
+/// The summary metrics of one simulated run, as the columns of `seaforce sweep`'s sweep.csv.
+/// They are read from the same metrics as `seaforce simulate`'s metrics.json (run_metrics.hpp:
+/// e = tau_s - tau_d with the true spring torque, the same windows), so a sweep row and a
+/// simulate run of that point agree. Implemented in commands/sweep_run_summary.cpp.
+///
+/// Metric names, in column order ([Nm] unless stated):
+///   whole_run.rms, whole_run.max_abs          every sample of the run
+///   W.rms_mean, W.rms_std, W.max_mean, W.max_std
+///                                             per-period RMS / max |e| across the whole
+///                                             reference periods of window W (Table 4), for
+///                                             each window of the schedule (before_release and
+///                                             after_release, or held, or free); W.rms and
+///                                             W.max_abs instead for a non-periodic reference
+///   chattering.rms_above_cutoff               RMS of tau_m above 50 Hz, whole run
+///   chattering.total_variation_rate           [Nm/s], whole run
+///   effort.rms, effort.max_abs                tau_m, whole run
+///   saturated_fraction                        [-] share of periods at the torque limit
+///   sliding.max_abs_w                         max |w| [Nm/s]; NaN without a sliding variable
+///   sliding.inside_boundary                   [-] share of samples with |w| <= Phi (ILA, ILAR;
+///                                             NaN for the others)
+/// plus `diverged` and `divergence_reason` (analysis/metrics.hpp's detect_divergence).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "seaforce/sim/scenario.hpp"
+#include "seaforce/sim/trace.hpp"
+
+namespace seaforce::cli {
+
+struct RunSummary {
+  std::vector<double> values;  ///< one per summary_metric_names(), NaN where undefined
+  bool diverged = false;
+  std::string divergence_reason = "none";  ///< none, non_finite, error_bound, envelope_growth
+  double divergence_time = 0.0;            ///< [s]; NaN when not diverged
+};
+
+/// The metric names of a scenario's runs (they depend on its schedule and reference kind).
+[[nodiscard]] std::vector<std::string> summary_metric_names(const Scenario& scenario);
+
+/// The metrics of one run, in the order of summary_metric_names(scenario).
+[[nodiscard]] RunSummary summarize_for_sweep(const Scenario& scenario, const Trace& trace);
+
+/// The unit of a metric, for printing ("Nm", "Nm/s", "-").
+[[nodiscard]] std::string metric_unit(std::string_view name);
+
+/// True for the metrics where more is better (sliding.inside_boundary); for all the others the
+/// worst value is the largest.
+[[nodiscard]] bool higher_is_better(std::string_view name) noexcept;
+
+}  // namespace seaforce::cli

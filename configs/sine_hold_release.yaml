@@ -1,0 +1,65 @@
+# Figs. 4-9 of the paper (Section 5.1): 4 Hz, 0.2 Nm sinusoidal torque tracking with the wood
+# frame held by hand "as stiff as possible" for the first seconds, then released (an extremely low
+# impedance). `seaforce reproduce` runs it with controller.kind = sm, ism, ila, ilar, stw and the
+# release times of the captions (1.1 s for SM/ISM, 1.4 s for ILA/ILAR/STW, 3.2 s for the longer
+# ILAR run of Fig. 8); see docs/reproduction.md.
+#
+#   seaforce simulate --config configs/sine_hold_release.yaml --controller ilar
+name: sine_hold_release
+description: 4 Hz 0.2 Nm sine; wood frame held by hand, released at 1.4 s (Figs. 4-9)
+
+# The true actuator: Table 1, with the wood frame as the link. Friction is not in the paper
+# (ERRATA 12); the values are the ones chosen in docs/reproduction.md.
+plant:
+  spring_stiffness: 1.040        # k [Nm/rad]
+  torque_constant: 0.42          # kt [Nm/A]
+  motor_inertia: 0.00041         # Jm [kg m^2]
+  link_inertia: 0.00025          # J_W, the wood frame [kg m^2]
+  motor_friction: 0.05           # Coulomb [Nm] (not in the paper; see docs/reproduction.md)
+  motor_viscous_friction: 2.0e-4 # [Nm s/rad] (not in the paper)
+  link_viscous_friction: 1.0e-3  # [Nm s/rad] (not in the paper)
+
+# The hand: a stiff co-contracted grip while held, nothing after the release.
+human:
+  schedule: hold_release
+  stiffness: 10.0                # K while held [Nm/rad] (not in the paper)
+  damping: 0.15                  # B while held [Nm s/rad] (not in the paper)
+  inertia: 0.0015                # hand inertia while held [kg m^2] (not in the paper)
+  released_stiffness: 0.0
+  released_damping: 0.0
+  released_inertia: 0.0
+  release_time: 1.4              # [s], Figs. 6, 7, 9
+
+contact:
+  enabled: false
+
+# The prototype's measurement chain (ERRATA 11): 0.018 deg encoders, pulse-timing velocities,
+# a filtered finite-difference link acceleration, one period of actuation delay at 3 kHz.
+sensors:
+  encoder_resolution_deg: 0.018
+  velocity_estimator: pulse_timing
+  acceleration_cutoff: 15.0      # [Hz] (not in the paper; see docs/reproduction.md)
+  actuation_delay_samples: 1
+
+reference:
+  kind: sine
+  amplitude: 0.2                 # [Nm]
+  frequency: 4.0                 # [Hz]
+
+# Section 5 gains with ERRATA 2: lambda1 = 2 sqrt(k/Jm), lambda2 = k/Jm (8 Hz, k_p = 0).
+controller:
+  kind: ila
+  lambda1: auto
+  lambda2: auto
+  switching_gain: 0.5            # Table 2's k [Nm]
+  boundary_layer: 20.0           # Phi [Nm/s]
+  reset_threshold: 30.0          # w_th [Nm/s]
+  resonator:
+    frequency: 4.0               # omega_r / 2 pi [Hz]: the task frequency
+    damping: 0.9                 # psi, "slightly < 1" (ERRATA 6)
+    gain: 0.2                    # k_r [s/Nm] (not in the paper)
+
+sim:
+  duration: 3.0                  # [s]
+  control_rate: 3000.0           # [Hz], the prototype's loop
+  seed: 1

@@ -1,0 +1,43 @@
+# libFuzzer targets for the drive-protocol parser and the supervisor's input path. Included from
+# src/rt/CMakeLists.txt (when BUILD_TESTING). The project compiler may be GCC, so the targets are
+# built by fuzz/run.sh with Debian's clang++ as a custom command of the `all` target, and run by
+# CTest (test rt.fuzz, a bounded number of inputs and seconds per target). Without clang++ and
+# libFuzzer (libclang-rt-14-dev) nothing is added.
+find_program(SEAFORCE_FUZZ_CXX NAMES clang++-14 clang++)
+set(SEAFORCE_FUZZ_DIR ${CMAKE_BINARY_DIR}/fuzz)
+set(SEAFORCE_FUZZ_AVAILABLE OFF)
+if(SEAFORCE_FUZZ_CXX)
+  file(MAKE_DIRECTORY ${SEAFORCE_FUZZ_DIR})
+  file(WRITE ${SEAFORCE_FUZZ_DIR}/probe.cpp
+       "extern \"C\" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }\n")
+  execute_process(COMMAND ${SEAFORCE_FUZZ_CXX} -fsanitize=fuzzer,address
+                          ${SEAFORCE_FUZZ_DIR}/probe.cpp -o ${SEAFORCE_FUZZ_DIR}/probe
+                  RESULT_VARIABLE probe_result OUTPUT_QUIET ERROR_QUIET)
+  if(probe_result EQUAL 0)
+    set(SEAFORCE_FUZZ_AVAILABLE ON)
+  endif()
+endif()
+
+if(SEAFORCE_FUZZ_AVAILABLE)
+  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
+  file(GLOB fuzz_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rt/*.cpp
+       ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/include/seaforce/rt/*.hpp
+       ${PROJECT_SOURCE_DIR}/include/seaforce/core/*.hpp)
+  set(fuzz_binaries)
+  foreach(source ${fuzz_sources})
+    get_filename_component(name ${source} NAME_WE)
+    list(APPEND fuzz_binaries ${SEAFORCE_FUZZ_DIR}/${name})
+  endforeach()
+  add_custom_command(
+    OUTPUT ${fuzz_binaries}
+    COMMAND bash ${PROJECT_SOURCE_DIR}/fuzz/run.sh --build-dir ${SEAFORCE_FUZZ_DIR} --build-only
+    DEPENDS ${fuzz_sources} ${fuzz_inputs} ${PROJECT_SOURCE_DIR}/fuzz/run.sh
+    COMMENT "Building the libFuzzer targets with ${SEAFORCE_FUZZ_CXX}"
+    VERBATIM)
+  add_custom_target(seaforce_fuzzers ALL DEPENDS ${fuzz_binaries})
+  add_test(NAME rt.fuzz COMMAND bash ${PROJECT_SOURCE_DIR}/fuzz/run.sh --build-dir
+                                ${SEAFORCE_FUZZ_DIR} --runs 200000 --max-time 4)
+  set_tests_properties(rt.fuzz PROPERTIES LABELS rt SKIP_RETURN_CODE 77 TIMEOUT 600)
+else()
+  message(STATUS "clang++ with libFuzzer not found: the rt.fuzz test is not added")
+endif()

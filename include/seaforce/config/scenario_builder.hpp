@@ -1,0 +1,64 @@
+#pragma once
+/// Builds a Scenario from layered sources: the built-in defaults, then YAML files or strings,
+/// then `dotted.key=value` overrides, in the order they are given. Remembers which fields were
+/// set and where (file and line, or the override), so that
+///   - the controller's nominal model follows the plant: each controller.nominal.X that no source
+///     set takes the value of plant.X (spring_stiffness, motor_inertia, link_inertia,
+///     torque_constant), so a file that changes the plant describes a controller that knows it
+///     unless it says otherwise;
+///   - a value rejected by Scenario::validate() is reported at the line that set it.
+///
+///   ScenarioBuilder b;
+///   b.merge_file("configs/fig6_ila.yaml");
+///   b.apply_override("controller.kind=ilar");
+///   Scenario s = b.build();   // resolves the nominal model, validates, throws ConfigError
+///
+/// Error messages have the shape
+///   configs/x.yaml:12: plant.spring_stiffness = -1 is out of range: allowed (0, 1e+06] Nm/rad
+///   --set 'plant.spring_stifness=2': unknown key 'plant.spring_stifness' (did you mean ...?)
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include "seaforce/sim/scenario.hpp"
+
+namespace seaforce {
+
+class ScenarioBuilder {
+ public:
+  /// Starts from the built-in defaults with no field set.
+  ScenarioBuilder() = default;
+  /// Starts from base and counts every one of its fields as set (no nominal-model following).
+  explicit ScenarioBuilder(const Scenario& base);
+
+  /// Reads a YAML file (a map of sections) on top of the current values.
+  void merge_file(const std::filesystem::path& file);
+  /// The same for YAML text; source_name stands for the file in messages.
+  void merge_yaml(std::string_view yaml, std::string_view source_name);
+  /// "dotted.key=value"; the value is read as a YAML scalar would be.
+  void apply_override(std::string_view assignment);
+  /// Sets one field from text; origin names the source in messages (e.g. "python").
+  void set(std::string_view path, std::string_view value, std::string_view origin);
+
+  /// True when a source set this field.
+  [[nodiscard]] bool is_set(std::string_view path) const;
+  /// Where the field was set ("configs/x.yaml:12", "--set 'k=v'"), or empty.
+  [[nodiscard]] std::string origin(std::string_view path) const;
+
+  /// The values as set so far, without the nominal-model rule and without validation.
+  [[nodiscard]] const Scenario& current() const noexcept { return scenario_; }
+  /// Applies the nominal-model rule, validates (Scenario::validate()) and returns the scenario.
+  /// Throws ConfigError prefixed with the origin of the offending field.
+  [[nodiscard]] Scenario build() const;
+  /// build() without validation, for tools that report problems themselves.
+  [[nodiscard]] Scenario resolve() const;
+
+ private:
+  Scenario scenario_;
+  std::map<std::string, std::string, std::less<>> origins_;  ///< path -> where it was set
+  std::string last_source_ = "the built-in defaults";
+};
+
+}  // namespace seaforce

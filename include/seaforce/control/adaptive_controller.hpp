@@ -1,0 +1,88 @@
+#pragma once
+/// Adaptive force control of Appendix B ([18]), Eqs. (26)-(28):
+///   tau_r'' + lambda1 tau_r' + lambda2 tau_r = lambda2 r               (26), r = tau_d
+///   e = tau_s - tau_r,   s = e' + lambda e
+///   tau_m = Jm/k (tau_r'' - 2 lambda e' - lambda^2 e) + b-hat tau_s' + c-hat tau_s - delta   (27)
+///   b-hat' = -rho_b (s tau_s' + sigma b-hat),  c-hat' = -rho_c (s tau_s + sigma c-hat)      (28)
+///   delta = epsilon s theta_e',  theta_e' = omega_h (the link velocity estimate)
+/// With the true b, c of (Jm/k) tau_s'' + b tau_s' + c tau_s = tau_m the error obeys
+/// e'' + 2 lambda e' + lambda^2 e = 0. For a pure inertia load J, b = 0 and c = 1 + Jm/J.
+///
+/// Choices the paper leaves open (docs/controllers.md):
+/// - separate rates rho_b, rho_c: the regressors tau_s' and tau_s differ in scale by ~2 pi f
+///   (ERRATA 10), one rate is either too slow for c or unstable for b in a sampled loop;
+/// - the reference model is critically damped at reference_bandwidth, discretised exactly, and
+///   starts on the measured (tau_s, tau_s') at the first update after reset (bumpless start);
+/// - r entering the model is clipped to +-kReferenceEnvelope torque_limit, which bounds tau_r;
+/// - the adaptation is forward Euler; each step moves an estimate by at most
+///   kMaxEstimateStep estimate_limit, and the estimates are clipped to +-estimate_limit, so a
+///   wild sample cannot throw the estimates across their range.
+/// ControllerOutput.w carries s, ControllerOutput.tau_r the reference model's output.
+///
+///   AdaptiveController ad;
+///   ad.configure({}, 1.0 / 3000.0);
+///   ControllerOutput out = ad.update(input);   // out.tau_r: the reference-model torque
+
+#include <optional>
+#include <string>
+
+#include "seaforce/control/controller.hpp"
+#include "seaforce/control/reference_model.hpp"
+#include "seaforce/model/nominal_model.hpp"
+
+namespace seaforce {
+
+class AdaptiveController {
+ public:
+  /// |r| entering the reference model is clipped to this times torque_limit [-].
+  static constexpr double kReferenceEnvelope = 2.0;
+  /// The largest change of an estimate in one sample, as a fraction of estimate_limit [-].
+  static constexpr double kMaxEstimateStep = 1.0e-3;
+
+  struct Parameters {
+    NominalModel nominal;
+    double reference_bandwidth = 8.0;  ///< omega_n / 2 pi of (26) [Hz]
+    double tracking_bandwidth = 16.0;  ///< lambda / 2 pi of s = e' + lambda e [Hz]
+    double adaptation_rate_b = 0.5;    ///< rho_b [s^2/Nm^2]
+    double adaptation_rate_c = 50.0;   ///< rho_c [1/Nm^2]
+    double forgetting = 1.0e-4;        ///< sigma of (28), SI units of the regressor products
+    double robust_gain = 1.0e-4;       ///< epsilon of delta = epsilon s theta_e' [s^2/rad]
+    double initial_b = 0.0;            ///< b-hat(0) [s]
+    double initial_c = 1.0;            ///< c-hat(0) [-]
+    double estimate_limit = 50.0;      ///< |b-hat|, |c-hat| <= this
+    double torque_limit = 2.0;         ///< |tau_m| <= torque_limit [Nm]
+
+    [[nodiscard]] std::optional<std::string> validate(
+        const std::string& prefix = "controller") const;
+  };
+  struct State {
+    ReferenceModel::State reference;  ///< tau_r, tau_r'
+    double b_hat = 0.0;               ///< [s]
+    double c_hat = 1.0;               ///< [-]
+    double s = 0.0;                   ///< last tracking measure s = e' + lambda e [Nm/s]
+    bool initialized = false;         ///< false until the first update after reset
+  };
+
+  AdaptiveController();
+  AdaptiveController(const Parameters& parameters, double dt);
+
+  void configure(const Parameters& parameters, double dt);
+  void reset() noexcept;
+  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
+  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+
+  [[nodiscard]] const State& state() const noexcept { return state_; }
+  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+  [[nodiscard]] const ReferenceModel& reference_model() const noexcept { return reference_; }
+
+ private:
+  Parameters parameters_;
+  double dt_ = 1.0 / 3000.0;
+  ReferenceModel reference_;
+  double lambda_ = 0.0;
+  double jm_over_k_ = 0.0;
+  State state_;
+};
+
+}  // namespace seaforce

@@ -1,0 +1,71 @@
+#pragma once
+/// Passive PID / PD force control (Section 5, the controller of [36]):
+///   e_p = tau_d - tau_s
+///   tau_m = f tau_d + P e_p + D LP(s) e_p' + I / (s + 2 pi f_ro) e_p
+/// - e_p' = tau_d' - k (omega_m - omega_h) comes from the measured velocities (no numerical
+///   differentiation), optionally through the first-order low-pass LP at derivative_cutoff.
+/// - The integral is rolled off at f_ro (a leaky integrator): a pure integrator breaks the
+///   passivity of the SEA force loop (ERRATA 7). f_ro = 0 gives the pure integrator anyway.
+/// - Anti-windup: |I x| <= torque_limit, x the integrator state.
+/// - f is the feed-forward gain: 1 for the PID; for the PD of Section 5, the static inverse of the
+///   wood-load plant, 1 + Jm/J_W = 2.64 (ERRATA 8), with P = 1.3, D = 0.078, I = 0.
+/// With f = 0 and a pure inertia load this is the PD(s) = P + D s of Eq. (17).
+/// All gains are non-negative, which is what makes the controller passive.
+///
+///   PassivePidController pid;
+///   pid.configure({}, 1.0 / 3000.0);          // P = 10, D = 0.1, I = 4, f_ro = 1 Hz
+///   ControllerOutput out = pid.update(input);
+
+#include <optional>
+#include <string>
+
+#include "seaforce/control/controller.hpp"
+#include "seaforce/control/first_order_filter.hpp"
+#include "seaforce/model/nominal_model.hpp"
+
+namespace seaforce {
+
+class PassivePidController {
+ public:
+  struct Parameters {
+    NominalModel nominal;              ///< only k is used, to measure tau_s
+    double p_gain = 10.0;              ///< P [-]
+    double i_gain = 4.0;               ///< I [1/s]
+    double d_gain = 0.1;               ///< D [s]
+    double integral_rolloff = 1.0;     ///< f_ro [Hz]; 0 = pure integrator
+    double derivative_cutoff = 300.0;  ///< low-pass of e_p' [Hz]; 0 = none
+    double feedforward_gain = 1.0;     ///< f [-]
+    double torque_limit = 2.0;         ///< |tau_m| <= torque_limit [Nm]
+
+    [[nodiscard]] std::optional<std::string> validate(
+        const std::string& prefix = "controller") const;
+  };
+  struct State {
+    double integral = 0.0;     ///< x of I / (s + 2 pi f_ro): I x is the integral action [Nm s]
+    double derivative = 0.0;   ///< filtered e_p' [Nm/s]
+    bool initialized = false;  ///< the derivative filter starts on the first sample's value
+  };
+
+  PassivePidController();
+  PassivePidController(const Parameters& parameters, double dt);
+
+  void configure(const Parameters& parameters, double dt);
+  void reset() noexcept;
+  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
+  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+
+  [[nodiscard]] const State& state() const noexcept { return state_; }
+  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+
+ private:
+  Parameters parameters_;
+  double dt_ = 1.0 / 3000.0;
+  FirstOrderFilter integrator_;
+  FirstOrderFilter derivative_filter_;
+  double integral_limit_ = 0.0;    ///< torque_limit / I [Nm s]
+  double derivative_limit_ = 0.0;  ///< kDerivativeMargin torque_limit / D [Nm/s]
+  State state_;
+};
+
+}  // namespace seaforce

@@ -1,0 +1,67 @@
+#pragma once
+/// First-order sliding-mode force control (SM, Table 2): the standard surface (12) with the
+/// equivalent control (13)-(14) and a sign switching term, Eq. (5):
+///   e = tau_s - tau_d,   w = e' + lambda e,
+///   tau_eq = tau_s + Jm/k (tau_d'' - lambda e') + Jm theta_h''-hat
+///          = e - Jm lambda / k e' + Jm/k tau_d'' + tau_d + Jm theta_h''-hat,        (14)
+///   tau_m  = tau_eq - g sign(w).
+/// tau_s and tau_s' are measured through the nominal stiffness (measure_spring_torque). Eq. (14)
+/// is a PD with k_p = -1 (positive feedback): its gain margin is only Jm / (Jl + Jh) (Eq. (17)),
+/// which is why SM with g = 0 goes unstable on a real plant (Section 5, ERRATA 12).
+///
+/// Parameters: nominal model, lambda (NaN = 2 sqrt(k/Jm), the lambda1 of Appendix A), g, the
+/// acceleration feed-forward switch and the torque limit.
+///
+///   SlidingModeController sm;
+///   sm.configure({}, 1.0 / 3000.0);
+///   ControllerOutput out = sm.update(input);
+
+#include <optional>
+#include <string>
+
+#include "seaforce/control/controller.hpp"
+#include "seaforce/control/sliding_surface.hpp"
+#include "seaforce/model/nominal_model.hpp"
+
+namespace seaforce {
+
+class SlidingModeController {
+ public:
+  struct Parameters {
+    NominalModel nominal;
+    double lambda = kNaN;                  ///< [rad/s]; NaN = 2 sqrt(k/Jm)
+    double switching_gain = 0.5;           ///< g [Nm] (Table 2)
+    bool acceleration_feedforward = true;  ///< the + Jm theta_h''-hat term of Eq. (14)
+    double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
+
+    [[nodiscard]] std::optional<std::string> validate(
+        const std::string& prefix = "controller") const;
+  };
+  /// SM has no dynamic state; these are the last update's values, for logs and tests.
+  struct State {
+    double w = 0.0;       ///< sliding variable [Nm/s]
+    double tau_eq = 0.0;  ///< equivalent control [Nm]
+  };
+
+  SlidingModeController();
+  SlidingModeController(const Parameters& parameters, double dt);
+
+  /// Validates (ConfigError naming the field) and resolves lambda. dt [s] is the control period.
+  void configure(const Parameters& parameters, double dt);
+  void reset() noexcept;
+  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
+  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+
+  [[nodiscard]] const State& state() const noexcept { return state_; }
+  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+
+ private:
+  Parameters parameters_;
+  double dt_ = 1.0 / 3000.0;
+  SlidingSurface surface_;
+  double jm_over_k_ = 0.0;
+  State state_;
+};
+
+}  // namespace seaforce

@@ -1,0 +1,80 @@
+#pragma once
+/// Super-twisting force control (STW, Table 2) on the integral surface (18), with the equivalent
+/// control (19) and the re-initialisation (20) of ISM:
+///   w      = e' + lambda1 e + lambda2 \int e dt
+///   tau_m  = tau_eq - alpha |w|^(1/2) sign(w) + z
+///   z'     = -beta sign(w),   |z| <= z_max
+/// In the sliding regime w' = (k/Jm)(tau_m - tau_eq) + eta, so the loop is the classical
+/// super-twisting algorithm on w with gains (k/Jm) alpha and (k/Jm) beta, z acting as the
+/// estimate of the unmatched residual -(Jm/k) eta. z is the "term with the discontinuous
+/// derivative" whose amplitude Table 2 gives as 0.2 Nm: z_max. alpha and beta are not in the
+/// paper (ERRATA 9): both are exposed, defaults and their tuning in docs/controllers.md.
+///
+/// Discretisation: z is advanced by forward Euler after the command is formed and clipped to
+/// [-z_max, z_max] (that clip is the anti-windup). A re-initialisation of the surface leaves z
+/// alone: z is the disturbance estimate, not part of the surface. |w| <= w_th after each update
+/// keeps alpha |w|^(1/2) <= alpha sqrt(w_th), so the command stays bounded even for a huge error.
+///
+///   SuperTwistingController stw;
+///   stw.configure({}, 1.0 / 3000.0);
+///   ControllerOutput out = stw.update(input);
+
+#include <optional>
+#include <string>
+
+#include "seaforce/control/controller.hpp"
+#include "seaforce/control/integral_sliding_surface.hpp"
+#include "seaforce/control/surface_gains.hpp"
+#include "seaforce/model/nominal_model.hpp"
+
+namespace seaforce {
+
+class SuperTwistingController {
+ public:
+  struct Parameters {
+    NominalModel nominal;
+    double lambda1 = kNaN;                 ///< [rad/s]; NaN = 2 sqrt(lambda2)
+    double lambda2 = kNaN;                 ///< [rad^2/s^2]; NaN = k/Jm (k_p = 0)
+    double proportional_gain = 0.13;       ///< alpha [Nm/(Nm/s)^(1/2)]
+    double integral_gain = 20.0;           ///< beta [Nm/s]
+    double integral_limit = 0.2;           ///< z_max [Nm] (Table 2)
+    double reset_threshold = 30.0;         ///< w_th [Nm/s]
+    bool reinitialize = true;              ///< Eq. (20)
+    bool acceleration_feedforward = true;  ///< the + Jm theta_h''-hat term of Eq. (19)
+    double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
+
+    [[nodiscard]] std::optional<std::string> validate(
+        const std::string& prefix = "controller") const;
+  };
+  struct State {
+    IntegralSlidingSurface::State surface;  ///< the integral of Eq. (18)
+    double z = 0.0;                         ///< the integral term [Nm]
+    double w = 0.0;                         ///< last sliding variable [Nm/s]
+    double tau_eq = 0.0;                    ///< last equivalent control [Nm]
+  };
+
+  SuperTwistingController();
+  SuperTwistingController(const Parameters& parameters, double dt);
+
+  void configure(const Parameters& parameters, double dt);
+  void reset() noexcept;
+  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
+  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+
+  [[nodiscard]] const State& state() const noexcept { return state_; }
+  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+  [[nodiscard]] const EquivalentControlGains& equivalent_control_gains() const noexcept {
+    return pd_;
+  }
+
+ private:
+  Parameters parameters_;
+  double dt_ = 1.0 / 3000.0;
+  IntegralSlidingSurface surface_;
+  EquivalentControlGains pd_;
+  double jm_over_k_ = 0.0;
+  State state_;
+};
+
+}  // namespace seaforce

@@ -1,0 +1,197 @@
+#pragma once
+/// The SEA of Eq. (8) with the effects the prototype adds (ERRATA 12):
+///
+///   Jm theta_m''        = tau_motor - tau_s - b_m theta_m' - F_c sign(theta_m')
+///   (Jl + J) theta_h''  = tau_s - tau_load - b_l theta_h'
+///   tau_s               = k (theta_m - theta_h) + d_s (theta_m' - theta_h')
+///   tau_load            = K (theta_h - r) + B theta_h' + T          (LinkLoad, one per sub-step)
+///
+/// Integration of one sub-step of length h:
+///  1. The smooth part is linear, x' = A x + B u with u = [tau_motor, K r - T] held, so one
+///     step of any one-step method is an affine map x+ = x + D x + G u:
+///       kRk4:   classical RK4, which for a linear system is exactly
+///               x+ = x + S (A x + B u),  S = h (I + hA/2 + (hA)^2/6 + (hA)^3/24)
+///       kExact: zero-order-hold discretisation, D = exp(hA) - I, G = A^-1 (exp(hA) - I) B
+///               (from one matrix exponential of the augmented matrix).
+///     D and G depend only on the load impedance (K, B, J) and h, so they are cached (4 entries:
+///     held, released and in-contact impedances keep theirs) and recomputed only on a change,
+///     e.g. during a release ramp. A sub-step then costs one 4x4 matrix-vector product instead
+///     of four dependent RK4 stages; the arithmetic is RK4's, in another order.
+///  2. Coulomb friction is applied as a velocity impulse of at most F_c h / Jm that opposes the
+///     motor velocity and can stop it but never reverse it. Sliding (the impulse does not reach
+///     zero velocity): the motor angle is corrected by half the impulse times h, the effect of a
+///     friction torque acting over the whole sub-step. Sticking (it would overshoot zero): the
+///     velocity is set to 0 and the angle to the trapezoid theta_m0 + h omega_m0 / 2, so a stuck
+///     motor does not creep. A motor at rest whose net torque |tau_motor - tau_s| is within F_c
+///     stays stuck for the whole sub-step: only the link is integrated (RK4, theta_m fixed).
+/// Why not a smooth friction law such as F_c tanh(theta_m' / v_s): with Jm = 4.1e-4 kg m^2 and a
+/// realistic v_s of 1e-3 rad/s, the term's slope F_c / (v_s Jm) is ~2.4e5 1/s, far beyond RK4's
+/// stability limit (about 2.8 / h) at h = 83 us, and softening v_s enough to be stable turns the
+/// stiction of the prototype into viscous creep. The impulse is exact for a constant net torque
+/// and well posed at any step size.
+///
+///   SeaPlant plant(parameters);               // validates, throws ConfigError
+///   plant.reset({});
+///   plant.step(tau_delivered, load, h);       // real-time safe, no allocation
+///   double tau_s = plant.spring_torque();
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "seaforce/core/numeric.hpp"
+#include "seaforce/model/link_load.hpp"
+#include "seaforce/model/sea_parameters.hpp"
+#include "seaforce/model/sea_state.hpp"
+#include "seaforce/sim/simulation_parameters.hpp"
+
+namespace seaforce {
+
+class SeaPlant {
+ public:
+  explicit SeaPlant(const SeaParameters& parameters,
+                    PlantIntegrator integrator = PlantIntegrator::kRk4);
+
+  /// Sets the state; `load` is the load assumed for link_acceleration() until the first step.
+  void reset(const SeaState& state, const LinkLoad& load = {}) noexcept;
+
+  /// One sub-step of length h [s] with the motor torque and the load held. The torque is clamped
+  /// to motor_torque_limit (NaN gives zero): the drive cannot exceed it whatever the caller asks.
+  [[gnu::always_inline]] void step(double motor_torque_delivered, const LinkLoad& load,
+                                   double h) noexcept {
+    const double tau = clamp_symmetric(motor_torque_delivered, p_.motor_torque_limit);
+    last_torque_ = tau;
+    last_load_ = load;
+    const double theta_m0 = x_.theta_m;
+    const double omega_m0 = x_.omega_m;
+    if (omega_m0 == 0.0 && p_.motor_friction > 0.0 &&
+        std::fabs(tau - spring_torque(x_)) <= p_.motor_friction) {
+      step_stuck(tau, load, h);
+      return;
+    }
+    step_linear(tau, load, h);
+    apply_coulomb_impulse(theta_m0, omega_m0, h);
+  }
+
+  [[nodiscard]] const SeaState& state() const noexcept { return x_; }
+  [[nodiscard]] const SeaParameters& parameters() const noexcept { return p_; }
+  [[nodiscard]] PlantIntegrator integrator() const noexcept { return integrator_; }
+
+  /// True spring torque k (theta_m - theta_h) + d_s (theta_m' - theta_h') [Nm].
+  [[nodiscard]] double spring_torque() const noexcept { return spring_torque(x_); }
+  /// Link acceleration [rad/s^2] at the current state under the last step's torque and load.
+  [[nodiscard]] double link_acceleration() const noexcept {
+    return link_acceleration(x_, last_torque_, last_load_,
+                             1.0 / (p_.link_inertia + last_load_.inertia));
+  }
+  /// Kinetic energy of motor and link (with the load inertia), spring energy and the energy of
+  /// the load's stiffness [J]. Conserved without friction, damping and input.
+  [[nodiscard]] double mechanical_energy(const LinkLoad& load) const noexcept;
+
+ private:
+  /// The affine map of one sub-step: x+ = x + D x + G u, u = [tau_motor, K r - T].
+  struct LinearMap {
+    double stiffness = kNaN, damping = kNaN, inertia = kNaN, h = kNaN;  // the key
+    double d[4][4] = {};
+    double g[4][2] = {};
+  };
+
+  [[nodiscard]] double spring_torque(const SeaState& x) const noexcept {
+    return p_.spring_stiffness * (x.theta_m - x.theta_h) +
+           p_.spring_damping * (x.omega_m - x.omega_h);
+  }
+  /// Right-hand side of Eq. (8) for the link; inv_link = 1 / (Jl + J).
+  [[nodiscard]] double link_acceleration(const SeaState& x, double, const LinkLoad& load,
+                                         double inv_link) const noexcept {
+    return (spring_torque(x) - load.stiffness * (x.theta_h - load.rest_angle) -
+            (load.damping + p_.link_viscous_friction) * x.omega_h - load.torque) *
+           inv_link;
+  }
+
+  void step_linear(double tau, const LinkLoad& load, double h) noexcept {
+    const LinearMap& m = linear_map(load, h);
+    const double u0 = tau;
+    const double u1 = load.stiffness * load.rest_angle - load.torque;
+    const double x0 = x_.theta_m, x1 = x_.omega_m, x2 = x_.theta_h, x3 = x_.omega_h;
+    const auto increment = [&](int i) {
+      return m.d[i][0] * x0 + m.d[i][1] * x1 + m.d[i][2] * x2 + m.d[i][3] * x3 +
+             m.g[i][0] * u0 + m.g[i][1] * u1;
+    };
+    x_.theta_m = x0 + increment(0);
+    x_.omega_m = x1 + increment(1);
+    x_.theta_h = x2 + increment(2);
+    x_.omega_h = x3 + increment(3);
+  }
+
+  /// The motor is stuck: only the link moves (RK4 with theta_m fixed, for both integrators).
+  void step_stuck(double tau, const LinkLoad& load, double h) noexcept {
+    const double theta_m = x_.theta_m;
+    const double inv_link = 1.0 / (p_.link_inertia + load.inertia);
+    const auto rate = [&](double theta_h, double omega_h) {
+      return link_acceleration({theta_m, 0.0, theta_h, omega_h}, tau, load, inv_link);
+    };
+    const double th = x_.theta_h;
+    const double wh = x_.omega_h;
+    const double hh = 0.5 * h;
+    const double a1 = rate(th, wh);
+    const double w2 = wh + hh * a1;
+    const double a2 = rate(th + hh * wh, w2);
+    const double w3 = wh + hh * a2;
+    const double a3 = rate(th + hh * w2, w3);
+    const double w4 = wh + h * a3;
+    const double a4 = rate(th + h * w3, w4);
+    x_.theta_h = th + h / 6.0 * (wh + 2.0 * (w2 + w3) + w4);
+    x_.omega_h = wh + h / 6.0 * (a1 + 2.0 * (a2 + a3) + a4);
+  }
+
+  void apply_coulomb_impulse(double theta_m0, double omega_m0, double h) noexcept {
+    if (p_.motor_friction <= 0.0) return;
+    const double max_change = p_.motor_friction * h * inv_motor_inertia_;
+    const double w = x_.omega_m;
+    if (w > max_change || w < -max_change) {
+      // Sliding: friction acted over the whole sub-step.
+      const double removed = w > 0.0 ? max_change : -max_change;
+      x_.omega_m = w - removed;
+      x_.theta_m -= 0.5 * h * removed;
+    } else {
+      // Stuck by the end of the sub-step: the velocity went from omega_m0 to 0, so the angle
+      // moves by the trapezoid; a motor at rest stays exactly where it is.
+      x_.omega_m = 0.0;
+      x_.theta_m = theta_m0 + 0.5 * h * omega_m0;
+    }
+  }
+
+  /// The cached map for this load impedance and step; computed on a miss (no allocation).
+  const LinearMap& linear_map(const LinkLoad& load, double h) noexcept {
+    const LinearMap& last = cache_[last_hit_];
+    if (last.stiffness == load.stiffness && last.damping == load.damping &&
+        last.inertia == load.inertia && last.h == h) {
+      return last;
+    }
+    for (std::size_t i = 0; i < cache_.size(); ++i) {
+      const LinearMap& m = cache_[i];
+      if (m.stiffness == load.stiffness && m.damping == load.damping &&
+          m.inertia == load.inertia && m.h == h) {
+        last_hit_ = i;
+        return m;
+      }
+    }
+    last_hit_ = next_slot_;
+    next_slot_ = (next_slot_ + 1) % cache_.size();
+    compute_map(load, h, cache_[last_hit_]);
+    return cache_[last_hit_];
+  }
+  void compute_map(const LinkLoad& load, double h, LinearMap& out) const noexcept;
+
+  SeaParameters p_;
+  PlantIntegrator integrator_;
+  double inv_motor_inertia_;
+  SeaState x_;
+  double last_torque_ = 0.0;
+  LinkLoad last_load_;
+  std::array<LinearMap, 4> cache_{};
+  std::size_t last_hit_ = 0;
+  std::size_t next_slot_ = 0;
+};
+
+}  // namespace seaforce

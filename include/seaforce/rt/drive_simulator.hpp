@@ -1,0 +1,102 @@
+#pragma once
+/// The drive's side of the drive protocol with a simulated SEA and human behind it: the engine
+/// of `seaforce drive-sim`, and of the udp tests (in process, over real loopback sockets).
+///
+/// Clocking: like an EtherCAT slave clocked by the master's cyclic frame, the drive runs one
+/// period when a new valid command arrives: it applies the command, steps the plant, latches the
+/// encoders and answers with a feedback packet at once, so the controller finds it at its next
+/// wake-up. When commands stop (1.5 periods without one), service() steps on its own every
+/// period (the plant does not wait for the controller) with the last command held, and, while
+/// the power stage is enabled, after watchdog_periods such periods
+/// turns the power stage off and reports kFeedbackWatchdog | kFeedbackFault until the controller
+/// sends a disabled command (its acknowledgement of the fault).
+///
+/// Faults for tests: packet faults on both directions (link_fault_injector.hpp), sensor faults
+/// on the samples (sample_fault_injector.hpp). The peer is the sender of the first valid
+/// command (loopback only unless allowed); datagrams from anyone else are counted and ignored.
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+
+#include "seaforce/rt/actuator_interface.hpp"
+#include "seaforce/rt/link_fault_injector.hpp"
+#include "seaforce/rt/sequence_tracker.hpp"
+#include "seaforce/rt/simulated_drive.hpp"
+#include "seaforce/rt/udp_actuator.hpp"
+#include "seaforce/rt/udp_socket.hpp"
+
+namespace seaforce::rt {
+
+struct DriveSimulatorOptions {
+  UdpEndpoint bind{"127.0.0.1", kDefaultDrivePort};  ///< where the drive listens
+  bool allow_non_loopback = false;
+  int watchdog_periods = 30;         ///< periods without a valid command before torque off
+  LinkFaultOptions feedback_faults;  ///< on drive -> controller packets
+  LinkFaultOptions command_faults;   ///< on controller -> drive packets
+  SimulatedDriveOptions drive;
+  int max_datagrams_per_service = 64;  ///< bound on the work of one service() [datagrams]
+};
+
+struct DriveCounters {
+  LinkCounters link;        ///< commands received, dropped by reason, sequence counters
+  std::uint64_t steps = 0;  ///< plant periods run
+  std::uint64_t steps_on_command = 0;
+  std::uint64_t steps_on_timeout = 0;
+  std::uint64_t feedback_sent = 0;     ///< feedback packets handed to the link (before faults)
+  std::uint64_t feedback_dropped = 0;  ///< samples dropped by a scheduled sensor fault
+  std::uint64_t watchdog_trips = 0;
+  LinkFaultCounters feedback_faults;
+  LinkFaultCounters command_faults;
+};
+
+class DriveSimulator {
+ public:
+  /// Validates and binds (ConfigError, std::system_error).
+  DriveSimulator(const Scenario& scenario, const DriveSimulatorOptions& options);
+
+  /// Drains the queued commands; steps when a new one arrived, or when a period has passed
+  /// since the last step (now_ns on CLOCK_MONOTONIC). True when it stepped.
+  bool service(std::int64_t now_ns) noexcept;
+  /// Drains the queued commands and steps once, whatever arrived (lock-step tests).
+  void step_now(std::int64_t now_ns) noexcept;
+
+  /// Runs service() until `stop` or duration [s] (0 = until stop), sleeping on the socket in
+  /// between. Not real-time itself, but nothing in it allocates.
+  void run(double duration, const std::atomic<bool>& stop) noexcept;
+
+  [[nodiscard]] std::uint16_t port() const noexcept { return socket_.local_port(); }
+  [[nodiscard]] const DriveCounters& counters() const noexcept { return counters_; }
+  [[nodiscard]] const SimulatedDrive& drive() const noexcept { return drive_; }
+  [[nodiscard]] const EncoderSpec& encoders() const noexcept { return drive_.encoders(); }
+  [[nodiscard]] bool has_peer() const noexcept { return socket_.has_peer(); }
+  [[nodiscard]] bool watchdog_tripped() const noexcept { return watchdog_tripped_; }
+  [[nodiscard]] UdpSocket& socket() noexcept { return socket_; }
+
+ private:
+  /// Receives, filters and parses; true when a new valid command arrived.
+  bool drain() noexcept;
+  void handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from) noexcept;
+  void step(bool on_command, std::int64_t now_ns) noexcept;
+  void send_feedback() noexcept;
+  [[nodiscard]] std::int64_t next_self_step_ns() const noexcept;
+
+  DriveSimulatorOptions options_;
+  SimulatedDrive drive_;
+  UdpSocket socket_;
+  std::int64_t period_ns_;
+  LinkFaultInjector feedback_faults_;
+  LinkFaultInjector command_faults_;
+  SequenceTracker tracker_;
+  DriveCounters counters_;
+
+  CommandPacket command_;       // the command being applied
+  bool fresh_command_ = false;  // a new command arrived since the last step
+  int periods_without_command_ = 0;
+  bool watchdog_tripped_ = false;
+  std::int64_t last_step_ns_ = 0;
+  bool last_step_on_command_ = false;
+  bool stepped_once_ = false;
+};
+
+}  // namespace seaforce::rt

@@ -1,0 +1,58 @@
+#pragma once
+/// What a real-time run reports at its end (printed, and written as JSON by `seaforce run`).
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seaforce/rt/actuator_interface.hpp"
+#include "seaforce/rt/latency_histogram.hpp"
+#include "seaforce/rt/realtime_thread.hpp"
+#include "seaforce/rt/safety_fault.hpp"
+#include "seaforce/rt/safety_supervisor.hpp"
+
+namespace seaforce::rt {
+
+struct RunReport {
+  std::string hardware;             ///< backend name
+  std::string controller;           ///< controller kind
+  double control_rate = 0.0;        ///< [Hz]
+  double requested_duration = 0.0;  ///< [s]
+  double elapsed = 0.0;             ///< wall time of the loop [s]
+
+  std::uint64_t cycles = 0;           ///< periods run
+  std::uint64_t expected_cycles = 0;  ///< duration times rate
+  std::uint64_t overruns = 0;         ///< periods whose work ran past the next deadline
+  std::uint64_t skipped_periods = 0;  ///< whole periods missed and skipped
+
+  LatencySummary wakeup_latency;  ///< wake-up minus deadline
+  LatencySummary period_jitter;   ///< |actual period - nominal|
+  LatencySummary update_time;     ///< controller update() execution
+  LatencySummary cycle_time;      ///< read -> update -> write
+
+  RealtimeStatus realtime;
+
+  SupervisorState final_state = SupervisorState::kDisabled;
+  FaultSet latched;
+  std::optional<SafetyFault> first_fault;
+  SupervisorCounters supervisor;
+  LinkCounters link;
+
+  std::uint64_t active_cycles = 0;
+  double rms_error = 0.0;      ///< RMS of tau_s - tau_d while active [Nm]
+  double max_abs_error = 0.0;  ///< [Nm]
+
+  std::uint64_t trace_records = 0;  ///< records taken by the logging thread
+  std::uint64_t trace_dropped = 0;  ///< records lost to a full ring
+  std::uint64_t parameter_updates = 0;
+  std::uint64_t requests_rejected = 0;  ///< enable/disable/clear refused by the supervisor
+
+  std::vector<std::string> warnings;
+};
+
+/// A short human-readable summary (a few lines and a latency table).
+void print_report(std::ostream& out, const RunReport& report);
+
+}  // namespace seaforce::rt

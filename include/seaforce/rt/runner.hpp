@@ -1,0 +1,266 @@
+#pragma once
+/// The real-time runner: a controller at control_rate against any ActuatorInterface.
+///
+///   real-time thread   SCHED_FIFO, pinned, memory locked (each when permitted, else a warning);
+///                      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) to each deadline, then
+///                      ControlCycle::step(): read -> supervise -> update -> supervise -> write.
+///                      No allocation, lock, I/O or exception in the loop.
+///   logging thread     drains an SPSC ring of TraceRecords, writes the CSV trace (--out).
+///   any other thread   set_controller_config(): builds and configures the new controller off
+///                      the real-time thread and publishes it through a triple buffer; the loop
+///                      takes it at the next period boundary and resets it (the integral surface
+///                      re-initialises, Eq. (20), so the hand-over has no reaching phase).
+///                      request_enable/disable/clear/stop(): atomic flags, applied by the loop
+///                      at the next period boundary.
+///
+///   Runner<AnyController> runner(hardware, scenario, supervisor_config,
+///                                [dt](const ControllerConfig& c) { return make_controller(c, dt);
+///                                }, options);
+///   RunReport report = runner.run();   // blocks for options.duration
+///
+/// Safety limits (SupervisorConfig) are fixed for a run; only the controller can be retuned.
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include "seaforce/core/validation.hpp"
+#include "seaforce/rt/actuator_interface.hpp"
+#include "seaforce/rt/control_cycle.hpp"
+#include "seaforce/rt/latency_histogram.hpp"
+#include "seaforce/rt/periodic_timer.hpp"
+#include "seaforce/rt/realtime_thread.hpp"
+#include "seaforce/rt/run_report.hpp"
+#include "seaforce/rt/safety_supervisor.hpp"
+#include "seaforce/rt/spsc_ring.hpp"
+#include "seaforce/rt/trace_logger.hpp"
+#include "seaforce/rt/triple_buffer.hpp"
+#include "seaforce/sim/scenario.hpp"
+
+namespace seaforce::rt {
+
+struct RunnerOptions {
+  double duration = 3.0;  ///< [s]; 0 = until request_stop()
+  RealtimeOptions realtime;
+  std::size_t trace_capacity = 1u << 15;  ///< records the ring holds (~11 s at 3 kHz) [records]
+  int trace_decimation = 1;               ///< trace every n-th period [periods]
+  std::string trace_csv;                  ///< CSV trace file; empty = none
+  bool auto_enable = true;                ///< request enable before the first period
+  CommandMode mode = CommandMode::kTorque;
+};
+
+template <RealtimeController C>
+class Runner {
+ public:
+  using Factory = std::function<C(const ControllerConfig&)>;
+
+  /// Validates everything and builds the first controller from scenario.controller (ConfigError).
+  Runner(ActuatorInterface& hardware, const Scenario& scenario, const SupervisorConfig& supervisor,
+         Factory factory, RunnerOptions options)
+      : hardware_(hardware),
+        scenario_(scenario),
+        supervisor_(supervisor, scenario.sim.control_period()),
+        factory_(std::move(factory)),
+        options_(std::move(options)),
+        controllers_(ControllerSlot<C>{scenario.controller, factory_(scenario.controller), 0}),
+        ring_(options_.trace_capacity),
+        cycle_(hardware, supervisor_, controllers_, scenario, options_.mode) {
+    Validator("run")
+        .in_range("duration", options_.duration, 0.0, 1e7, "s")
+        .in_range_int("trace_decimation", options_.trace_decimation, 1, 1'000'000)
+        .throw_if_invalid();
+  }
+
+  /// Runs to the end (duration or request_stop()). Call once.
+  RunReport run() {
+    RunReport report;
+    report.hardware = std::string(hardware_.name());
+    report.controller = std::string(to_string(scenario_.controller.kind));
+    report.control_rate = scenario_.sim.control_rate;
+    report.requested_duration = options_.duration;
+    if (options_.realtime.lock_memory) lock_process_memory(realtime_);
+
+    TraceLogger logger(ring_, options_.trace_csv);
+    hardware_.start();
+    logger.start();
+    running_.store(true);
+    std::thread loop([this] { realtime_loop(); });
+    loop.join();
+    running_.store(false);
+    logger.finish();
+    hardware_.stop();
+    if (logger.write_failed()) realtime_.warnings.push_back("writing the trace failed");
+    report.realtime = realtime_;  // before unlocking, so that it says what the loop ran with
+    unlock_process_memory(realtime_);
+
+    report.elapsed = elapsed_s_;
+    report.cycles = cycle_.counters().cycles;
+    report.expected_cycles = expected_cycles_;
+    report.overruns = overruns_;
+    report.skipped_periods = skipped_;
+    report.wakeup_latency = wakeup_.summary();
+    report.period_jitter = jitter_.summary();
+    report.update_time = update_.summary();
+    report.cycle_time = cycle_time_.summary();
+    report.warnings = report.realtime.warnings;
+    report.final_state = final_state_;
+    report.latched = final_latched_;
+    report.first_fault = final_first_fault_;
+    report.supervisor = supervisor_.counters();
+    report.link = hardware_.link_counters();
+    report.active_cycles = cycle_.counters().active_cycles;
+    report.rms_error = report.active_cycles == 0
+                           ? 0.0
+                           : std::sqrt(cycle_.counters().sum_squared_error /
+                                       static_cast<double>(report.active_cycles));
+    report.max_abs_error = cycle_.counters().max_abs_error;
+    report.trace_records = logger.records();
+    report.trace_dropped = trace_dropped_;
+    report.parameter_updates = cycle_.counters().parameter_updates;
+    report.requests_rejected = requests_rejected_;
+    return report;
+  }
+
+  /// Builds the controller for `config` here (ConfigError when invalid; nothing is published)
+  /// and hands it to the loop. One writer at a time; never blocks the loop.
+  void set_controller_config(const ControllerConfig& config) {
+    C controller = factory_(config);
+    std::lock_guard<std::mutex> writer(writer_mutex_);
+    ControllerSlot<C>& slot = controllers_.back();
+    slot.config = config;
+    slot.controller = std::move(controller);
+    slot.version = ++published_version_;
+    controllers_.publish();
+  }
+
+  void request_stop() noexcept { stop_.store(true, std::memory_order_relaxed); }
+  void request_enable() noexcept { requests_.fetch_or(kEnable, std::memory_order_relaxed); }
+  void request_disable() noexcept { requests_.fetch_or(kDisable, std::memory_order_relaxed); }
+  void request_clear() noexcept { requests_.fetch_or(kClear, std::memory_order_relaxed); }
+
+  // Live view for other threads (relaxed snapshots).
+  [[nodiscard]] bool running() const noexcept { return running_.load(); }
+  [[nodiscard]] std::uint64_t cycles() const noexcept { return live_cycles_.load(); }
+  [[nodiscard]] SupervisorState state() const noexcept {
+    return static_cast<SupervisorState>(live_state_.load());
+  }
+  [[nodiscard]] FaultSet latched() const noexcept { return FaultSet(live_latched_.load()); }
+  [[nodiscard]] std::uint64_t parameter_version() const noexcept { return live_version_.load(); }
+
+ private:
+  static constexpr std::uint32_t kEnable = 1u << 0;
+  static constexpr std::uint32_t kDisable = 1u << 1;
+  static constexpr std::uint32_t kClear = 1u << 2;
+
+  void apply_requests() noexcept {
+    const std::uint32_t r = requests_.exchange(0, std::memory_order_relaxed);
+    if (r == 0) return;
+    // A clear and an enable together mean "clear, then enable again".
+    if ((r & kClear) && !supervisor_.request_clear()) ++requests_rejected_;
+    if ((r & kDisable) && !supervisor_.request_disable()) ++requests_rejected_;
+    if ((r & kEnable) && !supervisor_.request_enable()) ++requests_rejected_;
+  }
+
+  void realtime_loop() noexcept {
+    try {
+      make_current_thread_realtime(options_.realtime, realtime_);
+    } catch (...) {
+      // Only warning text can fail to allocate here; the loop runs regardless.
+    }
+    const double period = scenario_.sim.control_period();
+    const auto period_ns = static_cast<std::int64_t>(std::llround(period * 1e9));
+    expected_cycles_ = options_.duration > 0.0
+                           ? static_cast<std::uint64_t>(
+                                 std::llround(options_.duration * scenario_.sim.control_rate))
+                           : std::numeric_limits<std::uint64_t>::max();
+    if (options_.auto_enable) supervisor_.request_enable();
+
+    PeriodicTimer timer(period_ns);
+    const std::int64_t start = monotonic_now_ns();
+    timer.start(start + period_ns);
+    std::int64_t previous_woke = -1;
+    std::uint64_t consumed = 0;  // deadlines run or skipped
+    int decimation = 0;
+    while (consumed < expected_cycles_ && !stop_.load(std::memory_order_relaxed)) {
+      const Wakeup w = timer.wait();
+      consumed += 1 + w.skipped;
+      if (w.overrun) ++overruns_;
+      skipped_ += w.skipped;
+      apply_requests();
+
+      const std::int64_t begin = monotonic_now_ns();
+      const TraceRecord record = cycle_.step({w.lateness_ns, w.overrun});
+      const std::int64_t end = monotonic_now_ns();
+
+      wakeup_.record(w.lateness_ns);
+      if (previous_woke >= 0) {
+        const std::int64_t expected = static_cast<std::int64_t>(1 + w.skipped) * period_ns;
+        const std::int64_t deviation = w.woke_ns - previous_woke - expected;
+        jitter_.record(deviation < 0 ? -deviation : deviation);
+      }
+      previous_woke = w.woke_ns;
+      cycle_time_.record(end - begin);
+      if (record.update_ns >= 0) update_.record(record.update_ns);
+      if (++decimation >= options_.trace_decimation) {
+        decimation = 0;
+        if (!ring_.try_push(record)) ++trace_dropped_;
+      }
+      live_cycles_.store(record.cycle + 1, std::memory_order_relaxed);
+      live_state_.store(record.state, std::memory_order_relaxed);
+      live_latched_.store(record.latched, std::memory_order_relaxed);
+      live_version_.store(record.parameter_version, std::memory_order_relaxed);
+    }
+    final_state_ = supervisor_.state();
+    final_latched_ = supervisor_.latched();
+    final_first_fault_ = supervisor_.first_fault();
+    cycle_.finish();
+    elapsed_s_ = static_cast<double>(monotonic_now_ns() - start) * 1e-9;
+    if (options_.duration > 0.0 && consumed < expected_cycles_) expected_cycles_ = consumed;
+    if (options_.duration == 0.0) expected_cycles_ = consumed;
+  }
+
+  ActuatorInterface& hardware_;
+  Scenario scenario_;
+  SafetySupervisor supervisor_;
+  Factory factory_;
+  RunnerOptions options_;
+  TripleBuffer<ControllerSlot<C>> controllers_;
+  SpscRing<TraceRecord> ring_;
+  ControlCycle<C> cycle_;
+
+  std::mutex writer_mutex_;  // serialises writers only; the loop never takes it
+  std::uint64_t published_version_ = 0;
+
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint32_t> requests_{0};
+  std::atomic<bool> running_{false};
+  std::atomic<std::uint64_t> live_cycles_{0};
+  std::atomic<std::uint8_t> live_state_{0};
+  std::atomic<std::uint32_t> live_latched_{0};
+  std::atomic<std::uint64_t> live_version_{0};
+
+  // Written by the loop thread, read after it is joined.
+  RealtimeStatus realtime_;
+  LatencyHistogram wakeup_;
+  LatencyHistogram jitter_;
+  LatencyHistogram update_;
+  LatencyHistogram cycle_time_;
+  std::uint64_t expected_cycles_ = 0;
+  std::uint64_t overruns_ = 0;
+  std::uint64_t skipped_ = 0;
+  std::uint64_t trace_dropped_ = 0;
+  std::uint64_t requests_rejected_ = 0;
+  double elapsed_s_ = 0.0;
+  SupervisorState final_state_ = SupervisorState::kDisabled;
+  FaultSet final_latched_;
+  std::optional<SafetyFault> final_first_fault_;
+};
+
+}  // namespace seaforce::rt

@@ -1,0 +1,220 @@
+#pragma once
+/// The safety supervisor: wraps any controller between the hardware and the actuator.
+///
+///   sample --check_input()--> held/fresh measurement --controller.update()--> output
+///          --check_output()--> limited torque or the safe reaction --> hardware
+///
+/// Input path: sequence numbers (missing, repeated, stale, jumps), drive status, NaN/Inf,
+/// encoder unwrapping at 2^bits in both directions and spike rejection (a jump beyond what the
+/// velocity limit allows in the elapsed periods is rejected and the previous angles held), then
+/// velocity and spring-deflection limits. Output path: the controller's anomaly (|w| far past
+/// its threshold, alarming status flags), NaN/Inf torque, the torque limit and the slew limit
+/// (both always enforced; a fault when they stay engaged). Timing: a watchdog on wake-up
+/// lateness and on overruns in a row. Each check is a named SafetyFault.
+///
+/// Lifecycle (docs/realtime.md):
+///   disabled --request_enable--> enabling --clean_samples clean, drive enabled--> active
+///   enabling, active --any fault--> fault (latched; safe reaction)
+///   fault --request_clear, accepted after clean_samples clean--> disabled
+///   disabled, enabling, active --request_disable--> disabled
+/// Faults seen while disabled do not latch but hold back enabling. Safe reaction: zero torque
+/// with the power stage off, or damping -b omega_m capped at reaction_torque_cap.
+///
+/// Real-time safe: every call after configure() is noexcept, allocation- and lock-free, and the
+/// returned torque is finite and within torque_limit whatever the input.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "seaforce/control/controller.hpp"
+#include "seaforce/rt/actuator_interface.hpp"
+#include "seaforce/rt/safety_fault.hpp"
+#include "seaforce/rt/sequence_tracker.hpp"
+#include "seaforce/rt/wrapping_counter.hpp"
+
+namespace seaforce {
+struct Scenario;
+}
+
+namespace seaforce::rt {
+
+enum class SupervisorState : std::uint8_t { kDisabled, kEnabling, kActive, kFault };
+[[nodiscard]] std::string_view to_string(SupervisorState state) noexcept;
+
+enum class SafeReaction : std::uint8_t {
+  kZeroTorque,  ///< zero torque, power stage off (safe torque off)
+  kDamping,     ///< tau = -reaction_damping omega_m, |tau| <= reaction_torque_cap, stage on
+};
+[[nodiscard]] std::string_view to_string(SafeReaction reaction) noexcept;
+[[nodiscard]] std::optional<SafeReaction> parse_safe_reaction(std::string_view name) noexcept;
+
+struct SupervisorConfig {
+  EncoderSpec encoders;    ///< from the backend (ActuatorInterface::encoders())
+  int sequence_bits = 32;  ///< width of the drive's sample counter [bits]
+
+  double torque_limit = 2.0;         ///< |tau| sent to the drive [Nm]
+  double slew_limit = 5000.0;        ///< |d tau / dt| [Nm/s]; SM's switching needs ~3000
+  int saturation_limit = 1500;       ///< clamped this many samples in a row: fault [samples]
+  int slew_saturation_limit = 1500;  ///< rate-limited this many in a row: fault [samples]
+
+  int missing_limit = 3;  ///< periods in a row without a sample [samples]
+  int repeat_limit = 3;   ///< periods in a row with only old/repeated sequence numbers [samples]
+  int stale_limit = 3;    ///< samples in a row whose timestamp does not advance [samples]
+  int max_sequence_gap = 30;  ///< samples lost at once [samples]
+
+  int spike_limit = 3;        ///< rejected encoder spikes in a row before the fault [samples]
+  double spike_margin = 4.0;  ///< spike bound = margin * max velocity * elapsed time [-]
+
+  double max_motor_velocity = 100.0;  ///< |omega_m| [rad/s]
+  double max_link_velocity = 100.0;   ///< |omega_h| [rad/s]
+  double max_deflection = 2.9;        ///< |theta_m - theta_h| [rad] (1.5 torque_limit / k)
+
+  double watchdog_timeout = 0.005;  ///< wake-up later than its deadline by this [s]
+  int overrun_limit = 10;           ///< overruns in a row [periods]
+
+  double max_sliding_variable = 600.0;  ///< |w| [Nm/s]: 20 times w_th by default
+  int anomaly_limit = 150;              ///< |w| beyond that this many samples in a row [samples]
+  /// Controller status flags that trip kControllerAnomaly at once.
+  std::uint16_t anomaly_flags = kStatusInvalidInput | kStatusNonFiniteOutput | kStatusStateClamped;
+
+  int drive_enable_timeout = 30;  ///< samples for the drive to report enabled [samples]
+
+  SafeReaction reaction = SafeReaction::kDamping;
+  double reaction_damping = 0.01;    ///< b of the damping reaction [Nm s/rad]
+  double reaction_torque_cap = 0.3;  ///< [Nm], at most torque_limit
+  int clean_samples = 300;           ///< clean samples to go active, or to accept a clear [samples]
+
+  /// The first violated constraint, naming "<prefix>.<field>", or nullopt.
+  [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "supervisor") const;
+};
+
+/// Defaults that follow a scenario: the controller's torque limit, 1.5 times its deflection at
+/// the nominal stiffness, w limit at 20 w_th, and the backend's encoders.
+[[nodiscard]] SupervisorConfig supervisor_config_for(const Scenario& scenario,
+                                                     const EncoderSpec& encoders);
+
+/// Timing of the current period, from the periodic timer.
+struct CycleTiming {
+  std::int64_t lateness_ns = 0;  ///< wake-up minus deadline [ns]
+  bool overrun = false;          ///< the previous period's work ran past this deadline
+};
+
+/// What the controller gets: the newest accepted measurement (held when this one is rejected).
+struct SupervisedMeasurement {
+  double theta_m = 0.0;  ///< [rad]
+  double theta_h = 0.0;  ///< [rad]
+  double omega_m = 0.0;  ///< [rad/s]
+  double omega_h = 0.0;  ///< [rad/s]
+  bool fresh = false;    ///< accepted this period
+  bool valid = false;    ///< at least one sample accepted since the start
+};
+
+struct SupervisedCommand {
+  double torque = 0.0;  ///< [Nm], finite, |torque| <= torque_limit
+  bool enable = false;  ///< power stage
+};
+
+struct SupervisorCounters {
+  std::uint64_t cycles = 0;
+  std::uint64_t accepted = 0;  ///< samples used
+  std::uint64_t missing = 0;   ///< periods without a sample
+  std::uint64_t repeated = 0;  ///< samples with an old or repeated sequence number
+  std::uint64_t stale = 0;     ///< samples whose timestamp did not advance
+  std::uint64_t lost = 0;      ///< sequence numbers skipped
+  std::uint64_t spikes_rejected = 0;
+  std::uint64_t torque_clamped = 0;
+  std::uint64_t slew_limited = 0;
+  std::uint64_t fault_trips = 0;  ///< transitions into kFault
+  std::uint64_t clears_rejected = 0;
+  std::uint64_t condition_cycles[kSafetyFaultCount] = {};  ///< cycles each check was failing
+};
+
+class SafetySupervisor {
+ public:
+  SafetySupervisor() = default;
+  /// Validates (ConfigError naming the field) and resets to kDisabled. Not real-time.
+  SafetySupervisor(const SupervisorConfig& config, double period) { configure(config, period); }
+  void configure(const SupervisorConfig& config, double period);
+
+  /// Back to kDisabled with no history and no latched fault (start of a run).
+  void reset() noexcept;
+
+  // ---- lifecycle requests (applied at once; call them at a period boundary) -----------------
+  /// disabled -> enabling. False (ignored) in any other state.
+  bool request_enable() noexcept;
+  /// disabled/enabling/active -> disabled. False in kFault: a fault stays latched until cleared.
+  bool request_disable() noexcept;
+  /// fault -> disabled, only after clean_samples clean samples. False otherwise.
+  bool request_clear() noexcept;
+
+  // ---- the two halves of a period --------------------------------------------------------------
+  /// Checks this period's sample (`status` kNoSample when none arrived) and the timing.
+  const SupervisedMeasurement& check_input(ReadStatus status, const SensorSample& sample,
+                                           const CycleTiming& timing) noexcept;
+  /// True when the controller's output will be used this period (state kActive).
+  [[nodiscard]] bool controller_active() const noexcept {
+    return state_ == SupervisorState::kActive;
+  }
+  /// True in the first active period after enabling: reset the controller then (bumpless start).
+  [[nodiscard]] bool just_activated() const noexcept { return just_activated_; }
+  /// Turns the controller's output (ignored unless active) into the command for the drive.
+  SupervisedCommand check_output(const ControllerOutput& output) noexcept;
+
+  // ---- observers --------------------------------------------------------------------------------
+  [[nodiscard]] SupervisorState state() const noexcept { return state_; }
+  [[nodiscard]] FaultSet latched() const noexcept { return latched_; }
+  /// The fault that caused the latest trip into kFault.
+  [[nodiscard]] std::optional<SafetyFault> first_fault() const noexcept { return first_fault_; }
+  /// Checks failing in the current period.
+  [[nodiscard]] FaultSet conditions() const noexcept { return conditions_; }
+  [[nodiscard]] const SupervisedMeasurement& measurement() const noexcept { return measurement_; }
+  [[nodiscard]] const SupervisorCounters& counters() const noexcept { return counters_; }
+  [[nodiscard]] const SupervisorConfig& config() const noexcept { return config_; }
+  /// Clean periods in a row so far.
+  [[nodiscard]] std::uint64_t clean_run() const noexcept { return clean_run_; }
+
+ private:
+  void flag(SafetyFault fault) noexcept;
+  void latch_conditions() noexcept;
+  void accept_sample(const SensorSample& sample) noexcept;
+  [[nodiscard]] SupervisedCommand reaction() const noexcept;
+
+  SupervisorConfig config_;
+  double period_ = 1.0 / 3000.0;
+  double rad_per_count_ = 0.0;
+  std::int64_t watchdog_ns_ = 0;
+
+  SupervisorState state_ = SupervisorState::kDisabled;
+  FaultSet latched_;
+  FaultSet conditions_;
+  std::optional<SafetyFault> first_fault_;
+  bool just_activated_ = false;
+
+  SequenceTracker sequence_;
+  CounterUnwrapper motor_encoder_;
+  CounterUnwrapper link_encoder_;
+  bool timestamp_primed_ = false;
+  std::uint64_t last_timestamp_ns_ = 0;
+  std::uint16_t drive_status_ = 0;
+
+  SupervisedMeasurement measurement_;
+  std::uint64_t periods_since_accept_ = 0;
+  int missing_run_ = 0;
+  int repeat_run_ = 0;
+  int stale_run_ = 0;
+  int spike_run_ = 0;
+  int overrun_run_ = 0;
+  int not_enabled_run_ = 0;
+  int anomaly_run_ = 0;
+  int saturation_run_ = 0;
+  int slew_run_ = 0;
+  std::uint64_t clean_run_ = 0;
+  std::uint64_t enabling_clean_ = 0;
+  double last_torque_ = 0.0;
+
+  SupervisorCounters counters_;
+};
+
+}  // namespace seaforce::rt

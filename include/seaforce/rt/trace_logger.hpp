@@ -1,0 +1,49 @@
+#pragma once
+/// The logging thread: drains the real-time loop's trace ring and writes CSV when asked, so that
+/// file I/O never happens on the real-time thread. It polls the ring every millisecond (the ring
+/// is sized for many milliseconds of records) and drains it completely before it stops.
+
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "seaforce/rt/spsc_ring.hpp"
+#include "seaforce/rt/trace_record.hpp"
+
+namespace seaforce::rt {
+
+class TraceLogger {
+ public:
+  /// Opens csv_path (empty: records are consumed and counted only). Throws std::runtime_error
+  /// when the file cannot be created.
+  TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path);
+  ~TraceLogger();
+  TraceLogger(const TraceLogger&) = delete;
+  TraceLogger& operator=(const TraceLogger&) = delete;
+
+  void start();
+  /// Drains what is left, joins the thread and closes the file.
+  void finish();
+
+  [[nodiscard]] std::uint64_t records() const noexcept {
+    return records_.load(std::memory_order_relaxed);
+  }
+  [[nodiscard]] bool write_failed() const noexcept {
+    return write_failed_.load(std::memory_order_relaxed);
+  }
+
+ private:
+  void run() noexcept;
+  void drain() noexcept;
+
+  SpscRing<TraceRecord>& ring_;
+  std::FILE* file_ = nullptr;
+  std::thread thread_;
+  std::atomic<bool> done_{false};
+  std::atomic<std::uint64_t> records_{0};
+  std::atomic<bool> write_failed_{false};
+};
+
+}  // namespace seaforce::rt

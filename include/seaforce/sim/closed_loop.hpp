@@ -1,0 +1,69 @@
+#pragma once
+/// The closed loop of Section 5 in simulation: at every control period
+///
+///   reference -> measure -> controller.update -> record -> plant step
+///
+/// run_closed_loop() takes any type satisfying the Controller concept (no virtual calls) and
+/// runs as many periods as the trace has room for, starting from the simulator's and the
+/// controller's current state (reset them first for a fresh run). Each row holds the true state
+/// and the sensor-derived torque at t, the command computed at t and the torque the motor
+/// delivered over [t, t + T). simulate() does the whole run from a Scenario.
+///
+///   SimulationResult r = simulate(scenario);   // throws ConfigError
+///   std::span<const double> e = r.trace.column("tau_s");
+
+#include "seaforce/control/controller.hpp"
+#include "seaforce/sim/reference.hpp"
+#include "seaforce/sim/scenario.hpp"
+#include "seaforce/sim/simulated_sea.hpp"
+#include "seaforce/sim/trace.hpp"
+
+namespace seaforce {
+
+template <Controller C>
+void run_closed_loop(SimulatedSea& sea, C& controller, const ReferenceGenerator& reference,
+                     Trace& trace) noexcept {
+  const std::size_t periods = trace.capacity() - trace.size();
+  for (std::size_t i = 0; i < periods; ++i) {
+    const double t = sea.time();
+    const ReferenceSample r = reference.sample(t);
+    ControllerInput in = sea.measure();
+    in.tau_d = r.tau_d;
+    in.tau_d_dot = r.tau_d_dot;
+    in.tau_d_ddot = r.tau_d_ddot;
+    const ControllerOutput out = controller.update(in);
+
+    const SeaState& x = sea.true_state();
+    TraceRow row;
+    row.t = t;
+    row.tau_d = r.tau_d;
+    row.tau_s = sea.spring_torque();
+    row.tau_s_meas = sea.measured_spring_torque();
+    row.tau_m = out.tau_m;
+    row.theta_m = x.theta_m;
+    row.theta_h = x.theta_h;
+    row.omega_m = x.omega_m;
+    row.omega_h = x.omega_h;
+    row.w = out.w;
+    row.tau_r = out.tau_r;
+    row.tau_contact = sea.contact_torque();
+    row.tau_human = sea.human_torque();
+    row.status = out.status.flags;
+
+    sea.step(out.tau_m);
+    row.tau_m_delivered = sea.delivered_motor_torque();
+    trace.record(row);
+  }
+}
+
+struct SimulationResult {
+  Scenario scenario;  ///< what was run
+  Trace trace;        ///< one row per control period
+};
+
+/// Validates the scenario, builds the simulator, the reference and the controller
+/// (make_controller(scenario.controller, control period)), resets them and runs the whole
+/// duration. Throws ConfigError on a bad scenario; the run itself cannot fail.
+[[nodiscard]] SimulationResult simulate(const Scenario& scenario);
+
+}  // namespace seaforce

@@ -1,0 +1,249 @@
+#include "seaforce/config/scenario_builder.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <sstream>
+
+#include "scalar_text.hpp"
+#include "seaforce/config/field_table.hpp"
+#include "seaforce/core/config_error.hpp"
+
+namespace seaforce {
+namespace {
+
+// The fields of the nominal model that follow the plant when no source sets them.
+constexpr std::array<std::string_view, 4> kNominalFollowsPlant = {
+    "spring_stiffness", "motor_inertia", "link_inertia", "torque_constant"};
+
+std::string describe_node(const YAML::Node& node) {
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list";
+  if (node.IsNull()) return "nothing";
+  return "the value " + config_detail::quoted(node.Scalar());
+}
+
+// What a field accepts, for messages: "expected a number [Nm/rad]".
+std::string expectation(const FieldInfo& f) {
+  const std::string unit = f.unit.empty() ? "" : " [" + f.unit + "]";
+  switch (f.type) {
+    case FieldType::kNumber:
+      return "expected a number" + unit;
+    case FieldType::kNumberOrAuto:
+      return "expected a number" + unit + " or auto";
+    case FieldType::kInteger:
+      return "expected an integer";
+    case FieldType::kUnsigned:
+      return "expected a non-negative integer";
+    case FieldType::kBoolean:
+      return "expected true or false";
+    case FieldType::kEnum:
+      return "expected one of " + f.allowed;
+    case FieldType::kString:
+      return "expected text";
+  }
+  return "expected a value";
+}
+
+std::string join_children(std::string_view section) {
+  std::string out;
+  for (const std::string& key : section_keys(section)) out += (out.empty() ? "" : ", ") + key;
+  return out;
+}
+
+bool is_section(std::string_view path) {
+  const auto& sections = scenario_sections();
+  return std::find(sections.begin(), sections.end(), path) != sections.end();
+}
+
+std::string at_line(std::string_view source, const YAML::Mark& mark) {
+  if (mark.is_null() || mark.line < 0) return std::string(source);
+  return std::string(source) + ":" + std::to_string(mark.line + 1);
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& message) {
+  throw ConfigError(where + ": " + message);
+}
+
+// Numbers, booleans and `auto` must be plain YAML scalars: a quoted "0.5" is a string, and a
+// string where a number is expected is a mistake worth reporting rather than converting.
+bool wants_plain_scalar(FieldType type) {
+  return type == FieldType::kNumber || type == FieldType::kNumberOrAuto ||
+         type == FieldType::kInteger || type == FieldType::kUnsigned || type == FieldType::kBoolean;
+}
+
+}  // namespace
+
+ScenarioBuilder::ScenarioBuilder(const Scenario& base) : scenario_(base) {
+  for (const FieldInfo& f : scenario_fields()) origins_[f.path] = "the base scenario";
+  last_source_ = "the base scenario";
+}
+
+void ScenarioBuilder::merge_file(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error)) {
+    throw ConfigError(name + ": cannot read the configuration: it is a directory");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    const bool exists = std::filesystem::exists(file, error);
+    throw ConfigError(name + ": cannot read the configuration: " +
+                      (exists ? "permission denied or unreadable" : "no such file"));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(name + ": cannot read the configuration: read error");
+  merge_yaml(text.str(), name);
+}
+
+void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_name) {
+  const std::string source(source_name);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    fail(at_line(source, e.mark), "malformed YAML: " + e.msg);
+  }
+  if (documents.empty() || documents.front().IsNull()) {
+    fail(source, "the configuration is empty (write {} to take every default)");
+  }
+  if (documents.size() > 1) {
+    fail(at_line(source, documents[1].Mark()),
+         "a second YAML document ('---'): a scenario file holds exactly one");
+  }
+  const YAML::Node& root = documents.front();
+  if (!root.IsMap()) {
+    fail(at_line(source, root.Mark()), "the top level must be a map of sections (" +
+                                           join_children("") + "), got " + describe_node(root));
+  }
+
+  // Depth-first walk: sections recurse, fields are set, anything else is an error.
+  auto walk = [&](auto& self, const YAML::Node& map, const std::string& section) -> void {
+    std::map<std::string, int> first_line;
+    for (const auto& entry : map) {
+      // Copies: a Node is a handle, and the iterator's pair is a temporary.
+      const YAML::Node key = entry.first;
+      const YAML::Node value = entry.second;
+      const std::string where = at_line(source, key.Mark());
+      if (!key.IsScalar()) {
+        fail(where, "a key must be a plain name, got " + describe_node(key) +
+                        (section.empty() ? "" : " in section " + section));
+      }
+      const std::string path = section.empty() ? key.Scalar() : section + "." + key.Scalar();
+      const int line = key.Mark().line + 1;
+      if (const auto seen = first_line.find(key.Scalar()); seen != first_line.end()) {
+        fail(where, "duplicate key '" + path + "' (first set at line " +
+                        std::to_string(seen->second) + ")");
+      }
+      first_line.emplace(key.Scalar(), line);
+
+      if (const FieldInfo* field = find_field(path)) {
+        if (value.IsNull() && field->type != FieldType::kString) {
+          fail(where, path + " has no value: " + expectation(*field));
+        }
+        if (value.IsNull()) fail(where, path + " has no value: write \"\" for empty text");
+        if (!value.IsScalar()) {
+          fail(where, path + ": " + expectation(*field) + ", got " + describe_node(value));
+        }
+        if (wants_plain_scalar(field->type) && value.Tag() == "!") {
+          fail(where, path + " = " + config_detail::quoted(value.Scalar()) +
+                          " is quoted text: " + expectation(*field) + " (write it without quotes)");
+        }
+        if (value.Tag() != "?" && value.Tag() != "!") {
+          fail(where, path + " has the YAML tag '" + value.Tag() + "': " + expectation(*field) +
+                          " (write the plain value)");
+        }
+        set(path, value.Scalar(), where);
+      } else if (is_section(path)) {
+        if (!value.IsMap()) {
+          fail(where, path + " is a section: expected a map of its keys (" + join_children(path) +
+                          "), got " + describe_node(value));
+        }
+        self(self, value, path);
+      } else {
+        fail(where, unknown_key_message(path));
+      }
+    }
+  };
+  walk(walk, root, "");
+  last_source_ = source;
+}
+
+void ScenarioBuilder::apply_override(std::string_view assignment) {
+  const std::string origin = "--set '" + std::string(assignment) + "'";
+  const auto equals = assignment.find('=');
+  auto trim = [](std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    return s;
+  };
+  if (equals == std::string_view::npos) {
+    fail(origin, "expected dotted.key=value, e.g. controller.switching_gain=0.2");
+  }
+  const std::string_view key = trim(assignment.substr(0, equals));
+  if (key.empty()) fail(origin, "the key before '=' is empty: expected dotted.key=value");
+  set(key, trim(assignment.substr(equals + 1)), origin);
+}
+
+void ScenarioBuilder::set(std::string_view path, std::string_view value, std::string_view origin) {
+  try {
+    set_field(scenario_, path, value);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(origin) + ": " + e.what());
+  }
+  origins_.insert_or_assign(std::string(path), std::string(origin));
+}
+
+bool ScenarioBuilder::is_set(std::string_view path) const {
+  return origins_.find(path) != origins_.end();
+}
+
+std::string ScenarioBuilder::origin(std::string_view path) const {
+  const auto it = origins_.find(path);
+  return it == origins_.end() ? std::string() : it->second;
+}
+
+Scenario ScenarioBuilder::resolve() const {
+  Scenario s = scenario_;
+  for (const std::string_view field : kNominalFollowsPlant) {
+    const std::string nominal = "controller.nominal." + std::string(field);
+    if (!is_set(nominal)) set_field(s, nominal, get_field(s, "plant." + std::string(field)));
+  }
+  return s;
+}
+
+Scenario ScenarioBuilder::build() const {
+  Scenario s = resolve();
+  const std::optional<std::string> problem = s.validate();
+  if (!problem) return s;
+
+  // Find the field the message is about (messages start with its path) and say where it was set.
+  const std::string& message = *problem;
+  const FieldInfo* named = nullptr;
+  for (const FieldInfo& f : scenario_fields()) {
+    if (message.rfind(f.path, 0) != 0) continue;
+    const char next = message.size() > f.path.size() ? message[f.path.size()] : ' ';
+    if ((next == ' ' || next == ':' || next == '=') &&
+        (named == nullptr || f.path.size() > named->path.size())) {
+      named = &f;
+    }
+  }
+  if (named == nullptr) throw ConfigError(last_source_ + ": " + message);
+  if (const std::string where = origin(named->path); !where.empty()) {
+    throw ConfigError(where + ": " + message);
+  }
+  const std::string nominal_prefix = "controller.nominal.";
+  if (named->path.rfind(nominal_prefix, 0) == 0) {
+    const std::string plant = "plant." + named->path.substr(nominal_prefix.size());
+    if (const std::string where = origin(plant); !where.empty()) {
+      throw ConfigError(where + ": " + message + " (" + named->path + " follows " + plant + ")");
+    }
+  }
+  throw ConfigError(last_source_ + ": " + message + " (" + named->path +
+                    " is not set: it has its default value " + named->get(s) + ")");
+}
+
+}  // namespace seaforce

@@ -1,0 +1,111 @@
+#include "seaforce/control/adaptive_controller.hpp"
+
+#include <algorithm>
+
+#include "parameter_checks.hpp"
+#include "seaforce/control/bounded_state.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
+
+namespace seaforce {
+
+namespace {
+/// One forward-Euler adaptation step of Eq. (28), rate-limited and clipped.
+double adapt(double estimate, double rate, double regressor_product, double forgetting, double dt,
+             double max_step, double limit, ControllerStatus& status) noexcept {
+  const double step = -dt * rate * (regressor_product + forgetting * estimate);
+  if (!is_finite(step)) {
+    status.set(kStatusStateClamped);
+    return estimate;
+  }
+  const double bounded_step = clamp_symmetric(step, max_step);
+  if (bounded_step != step) status.set(kStatusStateClamped);
+  return commit_bounded(estimate, estimate + bounded_step, limit, status);
+}
+}  // namespace
+
+std::optional<std::string> AdaptiveController::Parameters::validate(
+    const std::string& prefix) const {
+  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
+  Validator v(prefix);
+  control_checks::adaptive(
+      v, "adaptive.",
+      {reference_bandwidth, tracking_bandwidth, adaptation_rate_b, adaptation_rate_c, forgetting,
+       robust_gain, initial_b, initial_c, estimate_limit});
+  control_checks::torque_limit(v, torque_limit);
+  return v.error();
+}
+
+AdaptiveController::AdaptiveController() { configure(Parameters{}, 1.0 / 3000.0); }
+
+AdaptiveController::AdaptiveController(const Parameters& parameters, double dt) {
+  configure(parameters, dt);
+}
+
+void AdaptiveController::configure(const Parameters& parameters, double dt) {
+  if (auto error = parameters.validate()) throw ConfigError(*error);
+  ReferenceModel reference;
+  reference.configure(parameters.reference_bandwidth, dt);
+
+  parameters_ = parameters;
+  dt_ = dt;
+  reference_ = reference;
+  lambda_ = hz_to_rad_per_s(parameters.tracking_bandwidth);
+  jm_over_k_ = parameters.nominal.motor_time_constant_sq();
+  reset();
+}
+
+void AdaptiveController::reset() noexcept {
+  state_ = State{};
+  state_.b_hat = parameters_.initial_b;
+  state_.c_hat = parameters_.initial_c;
+}
+
+ControllerOutput AdaptiveController::update(const ControllerInput& in) noexcept {
+  if (!input_is_finite(in)) return invalid_input_output();
+  const MeasuredSpringTorque measured =
+      measure_spring_torque(in, parameters_.nominal.spring_stiffness);
+  const double envelope = kReferenceEnvelope * parameters_.torque_limit;
+
+  ControllerOutput out;
+  State next = state_;
+  if (!state_.initialized) {
+    // Bumpless start: the reference model begins where the spring torque is.
+    next.reference.tau_r = commit_bounded(0.0, measured.tau_s, envelope, out.status);
+    next.reference.tau_r_dot =
+        commit_bounded(0.0, measured.tau_s_dot, envelope * 2.0 * reference_.lambda1(), out.status);
+    next.initialized = true;
+  }
+  const double r = clamp_symmetric(in.tau_d, envelope);
+  const ReferenceModel::Sample reference = reference_.evaluate(next.reference, r);
+
+  const double e = measured.tau_s - reference.tau_r;
+  const double e_dot = measured.tau_s_dot - reference.tau_r_dot;
+  const double s = e_dot + lambda_ * e;
+  const double delta = parameters_.robust_gain * s * in.omega_h;
+  // Eq. (27).
+  const double raw =
+      jm_over_k_ * (reference.tau_r_ddot - 2.0 * lambda_ * e_dot - lambda_ * lambda_ * e) +
+      state_.b_hat * measured.tau_s_dot + state_.c_hat * measured.tau_s - delta;
+
+  // Eq. (28), then the reference model one sample ahead.
+  const double max_step = kMaxEstimateStep * parameters_.estimate_limit;
+  next.b_hat = adapt(state_.b_hat, parameters_.adaptation_rate_b, s * measured.tau_s_dot,
+                     parameters_.forgetting, dt_, max_step, parameters_.estimate_limit, out.status);
+  next.c_hat = adapt(state_.c_hat, parameters_.adaptation_rate_c, s * measured.tau_s,
+                     parameters_.forgetting, dt_, max_step, parameters_.estimate_limit, out.status);
+  next.reference = reference_.advance(next.reference, r);
+  next.s = s;
+
+  out.w = s;
+  out.tau_r = reference.tau_r;
+  if (is_finite(raw) && is_finite(s)) {
+    state_ = next;
+    out.tau_m = finalize_torque(raw, parameters_.torque_limit, out.status);
+  } else {
+    out.tau_m = finalize_torque(kNaN, parameters_.torque_limit, out.status);
+  }
+  return out;
+}
+
+}  // namespace seaforce

@@ -1,0 +1,178 @@
+#include "seaforce/rt/drive_simulator.hpp"
+
+#include <array>
+
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
+#include "seaforce/rt/periodic_timer.hpp"
+
+namespace seaforce::rt {
+
+namespace {
+const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
+  if (auto e = options.feedback_faults.validate("drive.feedback_faults")) throw ConfigError(*e);
+  if (auto e = options.command_faults.validate("drive.command_faults")) throw ConfigError(*e);
+  Validator("drive")
+      .in_range_int("watchdog_periods", options.watchdog_periods, 1, 1'000'000)
+      .in_range_int("max_datagrams_per_service", options.max_datagrams_per_service, 1, 1'000'000)
+      .throw_if_invalid();
+  return options;
+}
+}  // namespace
+
+DriveSimulator::DriveSimulator(const Scenario& scenario, const DriveSimulatorOptions& options)
+    : options_(validated(options)),
+      drive_(scenario, options.drive),
+      socket_(options.bind, options.allow_non_loopback),
+      period_ns_(static_cast<std::int64_t>(std::llround(scenario.sim.control_period() * 1e9))),
+      feedback_faults_(options.feedback_faults),
+      command_faults_(options.command_faults) {}
+
+void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
+                                     const sockaddr_in& from) noexcept {
+  ++counters_.link.datagrams;
+  if (socket_.has_peer() ? !same_endpoint(from, socket_.peer())
+                         : (!options_.allow_non_loopback && !is_loopback(from))) {
+    ++counters_.link.foreign;
+    return;
+  }
+  CommandPacket packet;
+  const ParseStatus status = decode(bytes, packet);
+  if (status != ParseStatus::kOk) {
+    ++counters_.link.dropped[static_cast<std::size_t>(status)];
+    return;
+  }
+  if (!socket_.has_peer()) socket_.set_peer(from);
+  const SequenceVerdict verdict = tracker_.observe(packet.sequence);
+  if (!carries_new_data(verdict)) return;
+  ++counters_.link.accepted;
+  command_ = packet;
+  fresh_command_ = true;
+}
+
+bool DriveSimulator::drain() noexcept {
+  std::array<std::uint8_t, kMaxPacketSize + 1> buffer{};
+  fresh_command_ = false;
+  for (int i = 0; i < options_.max_datagrams_per_service; ++i) {
+    sockaddr_in from{};
+    const long n = socket_.receive(buffer, from);
+    if (n < 0) break;
+    const std::size_t length =
+        static_cast<std::size_t>(n) > buffer.size() ? buffer.size() : static_cast<std::size_t>(n);
+    // Command-direction faults act as the wire would, before the drive parses anything.
+    command_faults_.submit(std::span<const std::uint8_t>(buffer.data(), length),
+                           [&](std::span<const std::uint8_t> b) { handle_datagram(b, from); });
+  }
+  command_faults_.tick([&](std::span<const std::uint8_t> b) {
+    if (socket_.has_peer()) handle_datagram(b, socket_.peer());
+  });
+  const SequenceCounters& s = tracker_.counters();
+  counters_.link.lost = s.lost;
+  counters_.link.duplicates = s.duplicates;
+  counters_.link.old = s.old;
+  counters_.link.restarts = s.restarts;
+  counters_.command_faults = command_faults_.counters();
+  return fresh_command_;
+}
+
+void DriveSimulator::step(bool on_command, std::int64_t now_ns) noexcept {
+  if (on_command) {
+    periods_without_command_ = 0;
+    ++counters_.steps_on_command;
+    // A disabled command acknowledges a watchdog trip.
+    if (watchdog_tripped_ && !command_.enabled()) watchdog_tripped_ = false;
+  } else {
+    ++counters_.steps_on_timeout;
+    // Armed only while the power stage is on: a disabled drive applies no torque, so a
+    // controller that is slow to start (or has stopped after disabling) is no hazard.
+    if (command_.enabled() && ++periods_without_command_ > options_.watchdog_periods &&
+        !watchdog_tripped_) {
+      watchdog_tripped_ = true;
+      ++counters_.watchdog_trips;
+    }
+  }
+  drive_.set_enabled(command_.enabled() && !watchdog_tripped_);
+  drive_.set_status_bits(watchdog_tripped_ ? (kFeedbackWatchdog | kFeedbackFault) : 0);
+  drive_.step(command_.mode, static_cast<double>(command_.setpoint));
+  ++counters_.steps;
+  last_step_ns_ = now_ns;
+  last_step_on_command_ = on_command;
+  stepped_once_ = true;
+  send_feedback();
+}
+
+void DriveSimulator::send_feedback() noexcept {
+  SensorSample s;
+  if (!drive_.sample(s)) {
+    ++counters_.feedback_dropped;
+  } else if (socket_.has_peer()) {
+    FeedbackPacket packet;
+    packet.sequence = s.sequence;
+    packet.status = s.drive_status;
+    packet.drive_time_ns = s.timestamp_ns;
+    packet.motor_counts = s.motor_counts;
+    packet.link_counts = s.link_counts;
+    packet.motor_velocity = static_cast<float>(s.motor_velocity);
+    packet.link_velocity = static_cast<float>(s.link_velocity);
+    packet.applied_torque = static_cast<float>(s.applied_torque);
+    packet.command_ack = command_.sequence;
+    const FeedbackBytes bytes = encode(packet);
+    ++counters_.feedback_sent;
+    feedback_faults_.submit(bytes, [&](std::span<const std::uint8_t> b) {
+      if (socket_.send(b))
+        ++counters_.link.sent;
+      else
+        ++counters_.link.send_errors;
+    });
+  }
+  feedback_faults_.tick([&](std::span<const std::uint8_t> b) {
+    if (socket_.send(b))
+      ++counters_.link.sent;
+    else
+      ++counters_.link.send_errors;
+  });
+  counters_.feedback_faults = feedback_faults_.counters();
+}
+
+bool DriveSimulator::service(std::int64_t now_ns) noexcept {
+  if (drain()) {
+    step(true, now_ns);
+    return true;
+  }
+  // No new command: the plant goes on in real time. Before the first command there is nobody to
+  // answer and nothing to simulate.
+  if (socket_.has_peer() && stepped_once_ && now_ns >= next_self_step_ns()) {
+    step(false, now_ns);
+    return true;
+  }
+  return false;
+}
+
+std::int64_t DriveSimulator::next_self_step_ns() const noexcept {
+  // After a commanded step, wait one and a half periods: commands arrive once a period with
+  // jitter, and stepping just before a late one would run two periods back to back. Without
+  // commands the drive then keeps its own period.
+  return last_step_ns_ + (last_step_on_command_ ? period_ns_ + period_ns_ / 2 : period_ns_);
+}
+
+void DriveSimulator::step_now(std::int64_t now_ns) noexcept {
+  const bool fresh = drain();
+  step(fresh, now_ns);
+}
+
+void DriveSimulator::run(double duration, const std::atomic<bool>& stop) noexcept {
+  const std::int64_t start = monotonic_now_ns();
+  const std::int64_t end =
+      duration > 0.0 ? start + static_cast<std::int64_t>(duration * 1e9) : INT64_MAX;
+  while (!stop.load(std::memory_order_relaxed)) {
+    const std::int64_t now = monotonic_now_ns();
+    if (now >= end) break;
+    // Sleep on the socket until a command arrives or the next self-clocked step is due.
+    const std::int64_t due = stepped_once_ ? next_self_step_ns() : now + period_ns_;
+    const std::int64_t wait = due - now;
+    if (wait > 0) socket_.wait_readable(wait < 100'000'000 ? wait : 100'000'000);
+    service(monotonic_now_ns());
+  }
+}
+
+}  // namespace seaforce::rt

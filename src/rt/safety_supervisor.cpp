@@ -1,0 +1,350 @@
+#include "seaforce/rt/safety_supervisor.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/numeric.hpp"
+#include "seaforce/core/validation.hpp"
+#include "seaforce/sim/scenario.hpp"
+
+namespace seaforce::rt {
+
+std::string_view to_string(SupervisorState state) noexcept {
+  switch (state) {
+    case SupervisorState::kDisabled:
+      return "disabled";
+    case SupervisorState::kEnabling:
+      return "enabling";
+    case SupervisorState::kActive:
+      return "active";
+    case SupervisorState::kFault:
+      return "fault";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(SafeReaction reaction) noexcept {
+  switch (reaction) {
+    case SafeReaction::kZeroTorque:
+      return "zero_torque";
+    case SafeReaction::kDamping:
+      return "damping";
+  }
+  return "unknown";
+}
+
+std::optional<SafeReaction> parse_safe_reaction(std::string_view name) noexcept {
+  if (name == "zero_torque" || name == "zero") return SafeReaction::kZeroTorque;
+  if (name == "damping") return SafeReaction::kDamping;
+  return std::nullopt;
+}
+
+std::optional<std::string> SupervisorConfig::validate(const std::string& prefix) const {
+  constexpr long long kMaxSamples = 100'000'000;
+  Validator v(prefix);
+  v.positive("encoders.counts_per_revolution", encoders.counts_per_revolution, 1e12, "counts/rev")
+      .in_range_int("encoders.counter_bits", encoders.counter_bits, 8, 32)
+      .in_range_int("sequence_bits", sequence_bits, 8, 32)
+      .positive("torque_limit", torque_limit, 1e3, "Nm")
+      .positive("slew_limit", slew_limit, 1e9, "Nm/s")
+      .in_range_int("saturation_limit", saturation_limit, 0, kMaxSamples)
+      .in_range_int("slew_saturation_limit", slew_saturation_limit, 0, kMaxSamples)
+      .in_range_int("missing_limit", missing_limit, 0, kMaxSamples)
+      .in_range_int("repeat_limit", repeat_limit, 0, kMaxSamples)
+      .in_range_int("stale_limit", stale_limit, 0, kMaxSamples)
+      .in_range_int("max_sequence_gap", max_sequence_gap, 0, 1 << 20)
+      .in_range_int("spike_limit", spike_limit, 0, kMaxSamples)
+      .in_range("spike_margin", spike_margin, 1.0, 1e3)
+      .positive("max_motor_velocity", max_motor_velocity, 1e6, "rad/s")
+      .positive("max_link_velocity", max_link_velocity, 1e6, "rad/s")
+      .positive("max_deflection", max_deflection, 1e3, "rad")
+      .positive("watchdog_timeout", watchdog_timeout, 10.0, "s")
+      .in_range_int("overrun_limit", overrun_limit, 0, kMaxSamples)
+      .positive("max_sliding_variable", max_sliding_variable, 1e12, "Nm/s")
+      .in_range_int("anomaly_limit", anomaly_limit, 0, kMaxSamples)
+      .in_range_int("drive_enable_timeout", drive_enable_timeout, 0, kMaxSamples)
+      .in_range("reaction_damping", reaction_damping, 0.0, 1e3, "Nm s/rad")
+      .in_range("reaction_torque_cap", reaction_torque_cap, 0.0, torque_limit, "Nm")
+      .in_range_int("clean_samples", clean_samples, 1, kMaxSamples);
+  return v.error();
+}
+
+SupervisorConfig supervisor_config_for(const Scenario& scenario, const EncoderSpec& encoders) {
+  SupervisorConfig c;
+  c.encoders = encoders;
+  c.torque_limit = scenario.controller.torque_limit;
+  c.reaction_torque_cap = std::min(c.reaction_torque_cap, c.torque_limit);
+  const double k = scenario.controller.nominal.spring_stiffness;
+  if (is_finite(k) && k > 0.0) c.max_deflection = 1.5 * c.torque_limit / k;
+  if (is_finite(scenario.controller.reset_threshold) && scenario.controller.reset_threshold > 0.0) {
+    c.max_sliding_variable = 20.0 * scenario.controller.reset_threshold;
+  }
+  return c;
+}
+
+void SafetySupervisor::configure(const SupervisorConfig& config, double period) {
+  if (auto error = config.validate()) throw ConfigError(*error);
+  Validator("supervisor").positive("period", period, 1.0, "s").throw_if_invalid();
+  config_ = config;
+  period_ = period;
+  rad_per_count_ = 2.0 * kPi / config.encoders.counts_per_revolution;
+  watchdog_ns_ = static_cast<std::int64_t>(std::llround(config.watchdog_timeout * 1e9));
+  reset();
+}
+
+void SafetySupervisor::reset() noexcept {
+  state_ = SupervisorState::kDisabled;
+  latched_.clear();
+  conditions_.clear();
+  first_fault_.reset();
+  just_activated_ = false;
+  sequence_ = SequenceTracker(config_.sequence_bits);
+  motor_encoder_ = CounterUnwrapper(config_.encoders.counter_bits, config_.encoders.motor_zero);
+  link_encoder_ = CounterUnwrapper(config_.encoders.counter_bits, config_.encoders.link_zero);
+  timestamp_primed_ = false;
+  last_timestamp_ns_ = 0;
+  drive_status_ = 0;
+  measurement_ = {};
+  periods_since_accept_ = 0;
+  missing_run_ = repeat_run_ = stale_run_ = spike_run_ = overrun_run_ = 0;
+  not_enabled_run_ = anomaly_run_ = saturation_run_ = slew_run_ = 0;
+  clean_run_ = enabling_clean_ = 0;
+  last_torque_ = 0.0;
+  counters_ = {};
+}
+
+bool SafetySupervisor::request_enable() noexcept {
+  if (state_ != SupervisorState::kDisabled) return false;
+  state_ = SupervisorState::kEnabling;
+  enabling_clean_ = 0;
+  not_enabled_run_ = 0;
+  return true;
+}
+
+bool SafetySupervisor::request_disable() noexcept {
+  if (state_ == SupervisorState::kFault) return false;
+  state_ = SupervisorState::kDisabled;
+  return true;
+}
+
+bool SafetySupervisor::request_clear() noexcept {
+  if (state_ != SupervisorState::kFault ||
+      clean_run_ < static_cast<std::uint64_t>(config_.clean_samples)) {
+    ++counters_.clears_rejected;
+    return false;
+  }
+  state_ = SupervisorState::kDisabled;
+  latched_.clear();
+  first_fault_.reset();
+  return true;
+}
+
+void SafetySupervisor::flag(SafetyFault fault) noexcept {
+  if (!conditions_.has(fault)) ++counters_.condition_cycles[static_cast<std::size_t>(fault)];
+  conditions_.set(fault);
+}
+
+void SafetySupervisor::latch_conditions() noexcept {
+  if (conditions_.empty()) return;
+  if (state_ == SupervisorState::kEnabling || state_ == SupervisorState::kActive) {
+    state_ = SupervisorState::kFault;
+    first_fault_ = conditions_.first();
+    ++counters_.fault_trips;
+    latched_ |= conditions_;
+  } else if (state_ == SupervisorState::kFault) {
+    latched_ |= conditions_;
+  }
+}
+
+void SafetySupervisor::accept_sample(const SensorSample& sample) noexcept {
+  drive_status_ = sample.drive_status;
+  if ((sample.drive_status & (kFeedbackFault | kFeedbackWatchdog)) != 0) {
+    flag(SafetyFault::kDriveFault);
+  }
+
+  // A timestamp that does not advance while the sequence does: the drive's acquisition froze.
+  if (timestamp_primed_ && sample.timestamp_ns <= last_timestamp_ns_) {
+    ++counters_.stale;
+    if (++stale_run_ > config_.stale_limit) flag(SafetyFault::kSampleStale);
+    return;
+  }
+  stale_run_ = 0;
+  timestamp_primed_ = true;
+  last_timestamp_ns_ = sample.timestamp_ns;
+
+  if (!all_finite(sample.motor_velocity, sample.link_velocity, sample.applied_torque)) {
+    flag(SafetyFault::kInputNotFinite);
+    return;
+  }
+
+  // Spike rejection: the bound is what the velocity limit allows in the time since the last
+  // accepted sample, with a margin, plus a few counts for quantisation.
+  constexpr double kQuantisationCounts = 4.0;
+  const double elapsed = period_ * static_cast<double>(periods_since_accept_ + 1);
+  const double counts_per_rad = 1.0 / rad_per_count_;
+  const double motor_bound =
+      config_.spike_margin * config_.max_motor_velocity * elapsed * counts_per_rad +
+      kQuantisationCounts;
+  const double link_bound =
+      config_.spike_margin * config_.max_link_velocity * elapsed * counts_per_rad +
+      kQuantisationCounts;
+  const auto motor_step = static_cast<double>(motor_encoder_.peek_difference(sample.motor_counts));
+  const auto link_step = static_cast<double>(link_encoder_.peek_difference(sample.link_counts));
+  if (std::abs(motor_step) > motor_bound || std::abs(link_step) > link_bound) {
+    ++counters_.spikes_rejected;
+    if (++spike_run_ > config_.spike_limit) flag(SafetyFault::kEncoderSpike);
+    return;
+  }
+  spike_run_ = 0;
+  motor_encoder_.update(sample.motor_counts);
+  link_encoder_.update(sample.link_counts);
+
+  measurement_.theta_m = static_cast<double>(motor_encoder_.position()) * rad_per_count_;
+  measurement_.theta_h = static_cast<double>(link_encoder_.position()) * rad_per_count_;
+  measurement_.omega_m = sample.motor_velocity;
+  measurement_.omega_h = sample.link_velocity;
+  measurement_.fresh = true;
+  measurement_.valid = true;
+  ++counters_.accepted;
+
+  if (std::abs(measurement_.omega_m) > config_.max_motor_velocity) {
+    flag(SafetyFault::kMotorVelocity);
+  }
+  if (std::abs(measurement_.omega_h) > config_.max_link_velocity) {
+    flag(SafetyFault::kLinkVelocity);
+  }
+  if (std::abs(measurement_.theta_m - measurement_.theta_h) > config_.max_deflection) {
+    flag(SafetyFault::kSpringDeflection);
+  }
+}
+
+const SupervisedMeasurement& SafetySupervisor::check_input(ReadStatus status,
+                                                           const SensorSample& sample,
+                                                           const CycleTiming& timing) noexcept {
+  conditions_.clear();
+  just_activated_ = false;
+  measurement_.fresh = false;
+  ++counters_.cycles;
+
+  // Watchdog on the loop itself.
+  if (timing.lateness_ns > watchdog_ns_) flag(SafetyFault::kDeadlineMissed);
+  overrun_run_ = timing.overrun ? overrun_run_ + 1 : 0;
+  if (overrun_run_ > config_.overrun_limit) flag(SafetyFault::kDeadlineMissed);
+
+  if (status == ReadStatus::kNoSample) {
+    ++counters_.missing;
+    if (++missing_run_ > config_.missing_limit) flag(SafetyFault::kSampleMissing);
+  } else {
+    missing_run_ = 0;
+    const SequenceVerdict verdict = sequence_.observe(sample.sequence);
+    if (!carries_new_data(verdict)) {
+      ++counters_.repeated;
+      if (++repeat_run_ > config_.repeat_limit) flag(SafetyFault::kSampleRepeated);
+    } else {
+      repeat_run_ = 0;
+      if (verdict == SequenceVerdict::kRestart) {
+        // The drive restarted: its counters may have been re-zeroed, so start over from it.
+        flag(SafetyFault::kSequenceJump);
+        motor_encoder_.reset();
+        link_encoder_.reset();
+        timestamp_primed_ = false;
+      } else if (verdict == SequenceVerdict::kGap) {
+        counters_.lost += sequence_.last_gap();
+        if (sequence_.last_gap() > static_cast<std::uint64_t>(config_.max_sequence_gap)) {
+          flag(SafetyFault::kSequenceJump);
+        }
+      }
+      accept_sample(sample);
+    }
+  }
+  periods_since_accept_ = measurement_.fresh ? 0 : periods_since_accept_ + 1;
+
+  // A powered drive must say so within drive_enable_timeout samples.
+  if (state_ == SupervisorState::kEnabling || state_ == SupervisorState::kActive) {
+    not_enabled_run_ = (drive_status_ & kFeedbackEnabled) ? 0 : not_enabled_run_ + 1;
+    if (not_enabled_run_ > config_.drive_enable_timeout) flag(SafetyFault::kDriveFault);
+  } else {
+    not_enabled_run_ = 0;
+  }
+
+  clean_run_ = conditions_.empty() ? clean_run_ + 1 : 0;
+  latch_conditions();
+
+  if (state_ == SupervisorState::kEnabling) {
+    enabling_clean_ = conditions_.empty() ? enabling_clean_ + 1 : 0;
+    if (enabling_clean_ >= static_cast<std::uint64_t>(config_.clean_samples) &&
+        (drive_status_ & kFeedbackEnabled) != 0 && measurement_.valid) {
+      state_ = SupervisorState::kActive;
+      just_activated_ = true;
+      anomaly_run_ = saturation_run_ = slew_run_ = 0;
+    }
+  }
+  return measurement_;
+}
+
+SupervisedCommand SafetySupervisor::reaction() const noexcept {
+  if (config_.reaction == SafeReaction::kZeroTorque) return {0.0, false};
+  const double omega = measurement_.valid ? measurement_.omega_m : 0.0;
+  const double torque =
+      clamp_symmetric(-config_.reaction_damping * omega, config_.reaction_torque_cap);
+  return {torque, true};
+}
+
+SupervisedCommand SafetySupervisor::check_output(const ControllerOutput& output) noexcept {
+  SupervisedCommand command;
+  switch (state_) {
+    case SupervisorState::kDisabled:
+      command = {0.0, false};
+      break;
+    case SupervisorState::kEnabling:
+      command = {0.0, true};
+      break;
+    case SupervisorState::kActive: {
+      const FaultSet before = conditions_;
+      if ((output.status.flags & config_.anomaly_flags) != 0) {
+        flag(SafetyFault::kControllerAnomaly);
+      }
+      if (is_finite(output.w) && std::abs(output.w) > config_.max_sliding_variable) {
+        if (++anomaly_run_ > config_.anomaly_limit) flag(SafetyFault::kControllerAnomaly);
+      } else {
+        anomaly_run_ = 0;
+      }
+
+      double torque = output.tau_m;
+      if (!is_finite(torque)) {
+        flag(SafetyFault::kOutputNotFinite);
+        torque = 0.0;
+      }
+      if (std::abs(torque) > config_.torque_limit) {
+        ++counters_.torque_clamped;
+        torque = clamp_symmetric(torque, config_.torque_limit);
+        if (++saturation_run_ > config_.saturation_limit) flag(SafetyFault::kTorqueSaturation);
+      } else {
+        saturation_run_ = 0;
+      }
+      const double max_step = config_.slew_limit * period_;
+      if (std::abs(torque - last_torque_) > max_step) {
+        ++counters_.slew_limited;
+        torque = last_torque_ + (torque > last_torque_ ? max_step : -max_step);
+        if (++slew_run_ > config_.slew_saturation_limit) flag(SafetyFault::kSlewSaturation);
+      } else {
+        slew_run_ = 0;
+      }
+      command = {clamp_symmetric(torque, config_.torque_limit), true};
+      if (!(conditions_ == before)) {
+        clean_run_ = 0;
+        latch_conditions();
+        command = reaction();
+      }
+      break;
+    }
+    case SupervisorState::kFault:
+      command = reaction();
+      break;
+  }
+  last_torque_ = command.torque;
+  return command;
+}
+
+}  // namespace seaforce::rt

@@ -1,0 +1,52 @@
+#include "seaforce/rt/trace_logger.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+namespace seaforce::rt {
+
+TraceLogger::TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path) : ring_(ring) {
+  if (csv_path.empty()) return;
+  file_ = std::fopen(csv_path.c_str(), "w");
+  if (file_ == nullptr) {
+    throw std::runtime_error("cannot write trace '" + csv_path + "': " + std::strerror(errno));
+  }
+  if (std::fputs(trace_csv_header(), file_) < 0) write_failed_ = true;
+}
+
+TraceLogger::~TraceLogger() { finish(); }
+
+void TraceLogger::start() {
+  thread_ = std::thread([this] { run(); });
+}
+
+void TraceLogger::finish() {
+  done_.store(true, std::memory_order_release);
+  if (thread_.joinable()) thread_.join();
+  drain();
+  if (file_ != nullptr) {
+    if (std::fclose(file_) != 0) write_failed_ = true;
+    file_ = nullptr;
+  }
+}
+
+void TraceLogger::drain() noexcept {
+  while (auto record = ring_.try_pop()) {
+    records_.fetch_add(1, std::memory_order_relaxed);
+    if (file_ != nullptr && !write_csv_row(file_, *record)) {
+      write_failed_.store(true, std::memory_order_relaxed);
+    }
+  }
+}
+
+void TraceLogger::run() noexcept {
+  while (!done_.load(std::memory_order_acquire)) {
+    drain();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  drain();
+}
+
+}  // namespace seaforce::rt

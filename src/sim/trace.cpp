@@ -1,0 +1,48 @@
+#include "seaforce/sim/trace.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace seaforce {
+
+namespace {
+constexpr std::array<std::string_view, Trace::kColumns> kNames = {
+    "t",       "tau_d",   "tau_s", "tau_s_meas", "tau_m",       "tau_m_delivered", "theta_m",
+    "theta_h", "omega_m", "omega_h", "w",        "tau_r",       "tau_contact",     "tau_human",
+    "status"};
+
+std::size_t index_of(std::string_view name) noexcept {
+  for (std::size_t i = 0; i < kNames.size(); ++i) {
+    if (kNames[i] == name) return i;
+  }
+  return kNames.size();
+}
+}  // namespace
+
+Trace::Trace(std::size_t capacity)
+    : capacity_(capacity), values_(kDoubleColumns * capacity), status_(capacity) {}
+
+std::span<const std::string_view> Trace::column_names() noexcept { return kNames; }
+
+bool Trace::is_double_column(std::string_view name) noexcept {
+  return index_of(name) < kDoubleColumns;
+}
+
+std::span<const double> Trace::column(std::string_view name) const {
+  const std::size_t c = index_of(name);
+  if (c == kDoubleColumns) {
+    throw std::out_of_range("trace column \"status\" holds uint16 flags: use Trace::status()");
+  }
+  if (c >= kDoubleColumns) {
+    throw std::out_of_range("unknown trace column \"" + std::string(name) + "\"");
+  }
+  return column(c);
+}
+
+TraceRow Trace::row(std::size_t i) const noexcept {
+  const auto v = [&](std::size_t c) { return values_[c * capacity_ + i]; };
+  return {v(0), v(1), v(2), v(3), v(4),  v(5),  v(6),       v(7),
+          v(8), v(9), v(10), v(11), v(12), v(13), status_[i]};
+}
+
+}  // namespace seaforce

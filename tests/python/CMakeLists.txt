@@ -1,0 +1,17 @@
+# The Python tests (pytest, Debian's python3-pytest), one CTest test per file so that they run in
+# parallel and fail separately. They import the package from the build tree.
+if(NOT TARGET seaforce_python)
+  return()
+endif()
+
+file(GLOB SEAFORCE_PYTHON_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(test_file ${SEAFORCE_PYTHON_TEST_FILES})
+  get_filename_component(name ${test_file} NAME_WE)
+  add_test(NAME python.${name}
+           COMMAND ${SEAFORCE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(
+    python.${name}
+    PROPERTIES LABELS python
+               ENVIRONMENT "PYTHONPATH=${SEAFORCE_PYTHON_BUILD_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;SEAFORCE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEAFORCE_BUILD_DIR=${PROJECT_BINARY_DIR};SEAFORCE_CMAKE=${CMAKE_COMMAND}")
+endforeach()

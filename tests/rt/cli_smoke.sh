@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# End-to-end test of `seaforce run` and `seaforce drive-sim` as a user runs them: the sim backend,
+# the udp backend against a drive-sim process with injected packet faults (all counted), a
+# sensor fault through the CLI, live commands on standard input, and the exit codes of bad
+# configurations. Every wait is bounded; only loopback addresses are used.
+# Usage: cli_smoke.sh /path/to/seaforce
+set -euo pipefail
+seaforce=${1:?usage: cli_smoke.sh SEAFORCE_BINARY}
+py=/usr/bin/python3
+work=$(mktemp -d)
+drive_pid=""
+cleanup() {
+  if [[ -n "$drive_pid" ]] && kill -0 "$drive_pid" 2>/dev/null; then kill "$drive_pid"; fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "cli_smoke: FAIL: $*" >&2; exit 1; }
+check() {  # check FILE PYTHON_EXPRESSION_ON_j
+  "$py" -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if ($2) else 1)" "$1" \
+    || fail "$1: $2"
+}
+
+# 1. sim backend, with a trace.
+"$seaforce" run --hardware sim --duration 0.5 --out "$work/trace.csv" --json "$work/sim.json" \
+  --supervisor watchdog_timeout=1 > "$work/sim.txt"
+check "$work/sim.json" 'j["hardware"]=="sim" and j["cycles"]+j["skipped_periods"]==1500'
+check "$work/sim.json" 'j["wakeup_latency"]["count"]==j["cycles"] and j["update_time"]["count"]>0'
+check "$work/sim.json" 'j["trace"]["records"]==j["cycles"]'
+rows=$(($(wc -l < "$work/trace.csv") - 1))
+[[ "$rows" -gt 1000 ]] || fail "trace has $rows rows"
+grep -q "wake-up latency" "$work/sim.txt" || fail "no latency table printed"
+
+# 2. udp backend against drive-sim with packet faults in both directions.
+"$seaforce" drive-sim --bind 127.0.0.1:0 --port-file "$work/port" --duration 8 \
+  --loss 0.02 --duplicate 0.02 --corrupt 0.02 --command-corrupt 0.02 --seed 11 \
+  --json "$work/drive.json" > "$work/drive.txt" &
+drive_pid=$!
+for _ in $(seq 100); do [[ -s "$work/port" ]] && break; sleep 0.05; done
+[[ -s "$work/port" ]] || fail "drive-sim did not start"
+"$seaforce" run --hardware udp --drive "127.0.0.1:$(cat "$work/port")" --duration 1 \
+  --json "$work/udp.json" --supervisor watchdog_timeout=1 --supervisor missing_limit=1000 \
+  --supervisor repeat_limit=1000 --supervisor max_sequence_gap=1000 > "$work/udp.txt"
+kill -TERM "$drive_pid"
+for _ in $(seq 100); do kill -0 "$drive_pid" 2>/dev/null || break; sleep 0.05; done
+wait "$drive_pid" || fail "drive-sim exited with an error"
+drive_pid=""
+check "$work/udp.json" 'j["hardware"]=="udp" and j["link"]["accepted"]>0'
+check "$work/udp.json" 'j["link"]["dropped"]["bad_checksum"]+j["link"]["dropped"]["wrong_size"]+j["link"]["dropped"]["bad_magic"]+j["link"]["dropped"]["wrong_version"]+j["link"]["dropped"]["wrong_type"]==j["link"]["dropped_total"]>0'
+check "$work/udp.json" 'j["link"]["duplicates"]>0 and j["link"]["lost"]>0'
+check "$work/drive.json" 'j["feedback_faults"]["corrupted"]>0 and j["commands"]["dropped_total"]==j["command_faults"]["corrupted"]>0'
+check "$work/drive.json" 'j["commands"]["accepted"]>0'
+
+# 3. A sensor fault through the CLI trips its fault; --fail-on-fault makes it exit 1.
+set +e
+"$seaforce" run --hardware sim --duration 0.5 --inject encoder_spike@900+10=100000 \
+  --supervisor watchdog_timeout=1 --fail-on-fault --json "$work/fault.json" > /dev/null 2>&1
+code=$?
+set -e
+[[ $code -eq 1 ]] || fail "--fail-on-fault exit code $code"
+check "$work/fault.json" 'j["supervisor"]["first_fault"]=="encoder_spike" and j["supervisor"]["final_state"]=="fault"'
+
+# 4. Live commands: a retune and an early stop.
+{ sleep 0.3; printf 'status\nset controller.switching_gain=0.3\nset plant.spring_stiffness=2\n'
+  sleep 0.3; printf 'stop\n'; } |
+  "$seaforce" run --hardware sim --duration 20 --commands --supervisor watchdog_timeout=1 \
+    --json "$work/live.json" > "$work/live.txt" 2> "$work/live.err"
+check "$work/live.json" 'j["parameter_updates"]==1 and 0<j["cycles"]<60000'
+grep -q "only controller" "$work/live.err" || fail "a plant change while running was not refused"
+
+# 5. Bad configurations exit 2 with one error line.
+expect_usage() {
+  set +e
+  "$seaforce" "$@" > /dev/null 2> "$work/err"
+  local c=$?
+  set -e
+  [[ $c -eq 2 ]] || fail "'$*' exit code $c (expected 2)"
+  grep -q "^seaforce: error:" "$work/err" || fail "'$*' printed no error line"
+}
+expect_usage run --hardware ethercat --duration 0.1
+expect_usage run --hardware udp --drive 10.0.0.1:47300 --duration 0.1
+expect_usage run --hardware sim --duration 0.1 --supervisor missing_limt=3
+expect_usage run --hardware sim --duration 0.1 --inject spike@1
+expect_usage drive-sim --loss 2 --duration 0.1
+echo "cli_smoke: 5 passed, 0 failed"
