@@ -1,7 +1,8 @@
 // Speed of the simulator: simulated seconds per wall second of the paper's closed loop (4 Hz
 // tracking at 3 kHz, 4 RK4 sub-steps per period, pulse-timing encoders, actuation delay, human
 // hold-release) with the ILA controller, and the cost of one SimulatedSea::step.
-// Each benchmark runs 10 repetitions and reports mean, max and min.
+// Each benchmark runs 10 repetitions and reports mean, max and min. Rates use wall-clock time
+// (UseRealTime), the cost per period CPU time as Google Benchmark measures it.
 
 #include <benchmark/benchmark.h>
 
@@ -42,9 +43,9 @@ void closed_loop(benchmark::State& state, C controller, const Scenario& s) {
   }
   const double simulated = s.sim.duration * static_cast<double>(state.iterations());
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-  state.counters["ns_per_period"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * s.sim.control_steps()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_period"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * s.sim.control_steps()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // The ILA law called directly (its concrete type, no variant dispatch).
@@ -107,21 +108,25 @@ void BM_SimulatedSeaStepWorstCase(benchmark::State& state) {
 
 BENCHMARK(BM_ClosedLoopIla)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Repetitions(10)
     ->ComputeStatistics("max", max_of)
     ->ComputeStatistics("min", min_of);
 BENCHMARK(BM_ClosedLoopIlaFiniteDifference)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Repetitions(10)
     ->ComputeStatistics("max", max_of)
     ->ComputeStatistics("min", min_of);
 BENCHMARK(BM_ClosedLoopAnyControllerIla)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Repetitions(10)
     ->ComputeStatistics("max", max_of)
     ->ComputeStatistics("min", min_of);
 BENCHMARK(BM_ClosedLoopIlaExactIntegrator)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Repetitions(10)
     ->ComputeStatistics("max", max_of)
     ->ComputeStatistics("min", min_of);

@@ -38,8 +38,9 @@ struct Sample {
   double contact;
 };
 
+template <class Torque>
 std::vector<Sample> run(PlantEngine& engine, const SeaState& start, LinkLoadSource& load,
-                        int periods, double (*torque)(double)) {
+                        int periods, Torque torque) {
   const double period = 1.0 / 3000.0;
   std::vector<Sample> out;
   engine.reset(start, load.load(0.0, start));
@@ -147,6 +148,20 @@ void impacts() {
       "solref (%.2f, %.4f)\n",
       c.touch_angle, c.lever_arm, c.effective_mass, c.approximate_mass, c.impedance, c.inflation,
       c.solref[0], c.solref[1]);
+  {
+    // Static stiffness: a constant motor torque presses the link into the body until it rests.
+    SeaParameters pressing = plant;
+    pressing.link_viscous_friction = 0.05;
+    pressing.motor_viscous_friction = 0.01;
+    MujocoPlantEngine engine(pressing, contact, SimulationParameters{});
+    ConstantLoad none;
+    for (double torque : {0.1, 1.0}) {
+      const auto end =
+          run(engine, {0.3, 0.0, 0.3, 0.0}, none, 6000, [torque](double) { return torque; }).back();
+      std::printf("  pressed with %.1f Nm: contact %.5f Nm, depth %.6f rad, k_static %.4f Nm/rad\n",
+                  torque, end.contact, end.x.theta_h - 0.3, end.contact / (end.x.theta_h - 0.3));
+    }
+  }
   for (double inertia : {0.0, 0.0015}) {
     for (double speed : {2.0, 13.0}) {
       BuiltinPlantEngine builtin(plant, contact, PlantIntegrator::kRk4);

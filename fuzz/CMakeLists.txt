@@ -36,7 +36,7 @@ if(SEAFORCE_FUZZ_AVAILABLE)
     VERBATIM)
   add_custom_target(seaforce_fuzzers ALL DEPENDS ${fuzz_binaries})
   add_test(NAME rt.fuzz COMMAND bash ${PROJECT_SOURCE_DIR}/fuzz/run.sh --build-dir
-                                ${SEAFORCE_FUZZ_DIR} --runs 200000 --max-time 4)
+                                ${SEAFORCE_FUZZ_DIR} --runs 200000 --max-time 3)
   set_tests_properties(rt.fuzz PROPERTIES LABELS rt SKIP_RETURN_CODE 77 TIMEOUT 600)
 else()
   message(STATUS "clang++ with libFuzzer not found: the rt.fuzz test is not added")

@@ -97,7 +97,6 @@ ControllerOutput AdaptiveController::update(const ControllerInput& in) noexcept 
   next.reference = reference_.advance(next.reference, r);
   next.s = s;
 
-  out.w = s;
   out.tau_r = reference.tau_r;
   if (is_finite(raw) && is_finite(s)) {
     state_ = next;

@@ -19,22 +19,21 @@ const HumanParameters& validated(const HumanParameters& p, double substep) {
 HumanModel::HumanModel(const HumanParameters& parameters, double substep, std::uint64_t seed)
     : p_(validated(parameters, substep)),
       held_load_{p_.stiffness, p_.damping, p_.inertia, p_.rest_angle, 0.0},
-      released_load_{p_.released_stiffness, p_.released_damping, p_.released_inertia,
-                     p_.rest_angle, 0.0},
+      released_load_{p_.released_stiffness, p_.released_damping, p_.released_inertia, p_.rest_angle,
+                     0.0},
       h_(substep),
       seed_(seed),
       reflex_enabled_(parameters.reflex_stiffness != 0.0 || parameters.reflex_damping != 0.0),
-      passive_(!reflex_enabled_ && parameters.tremor_amplitude == 0.0 &&
-               (parameters.voluntary == VoluntaryKind::kNone ||
-                parameters.voluntary_amplitude == 0.0)),
+      passive_(
+          !reflex_enabled_ && parameters.tremor_amplitude == 0.0 &&
+          (parameters.voluntary == VoluntaryKind::kNone || parameters.voluntary_amplitude == 0.0)),
       voluntary_omega_(hz_to_rad_per_s(parameters.voluntary_frequency)),
       voluntary_filter_(hz_to_rad_per_s(parameters.voluntary_frequency), 1.0 / std::sqrt(2.0),
                         substep, "human.voluntary_filter"),
       tremor_omega_(hz_to_rad_per_s(parameters.tremor_frequency)),
       tremor_phase_rate_(2.0 * kPi * substep),
       tremor_decay_(std::exp(-substep / kTremorCorrelationTime)),
-      tremor_innovation_(kTremorFrequencySpread *
-                         std::sqrt(1.0 - tremor_decay_ * tremor_decay_)) {
+      tremor_innovation_(kTremorFrequencySpread * std::sqrt(1.0 - tremor_decay_ * tremor_decay_)) {
   reflex_delay_ = static_cast<int>(std::lround(p_.reflex_delay / h_));
   history_.assign(static_cast<std::size_t>(reflex_delay_) + 1, History{0.0, 0.0});
   // Unit-variance white input held per sub-step gives this output variance; scale to the RMS.

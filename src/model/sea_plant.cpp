@@ -67,10 +67,9 @@ void SeaPlant::compute_map(const LinkLoad& load, double h, LinearMap& out) const
     gm = e.topRightCorner<4, 2>();
   } else {
     const Eigen::Matrix4d ha = a * h;
-    const Eigen::Matrix4d s =
-        h * (Eigen::Matrix4d::Identity() +
-             ha * (0.5 * Eigen::Matrix4d::Identity() +
-                   ha * (Eigen::Matrix4d::Identity() / 6.0 + ha / 24.0)));
+    const Eigen::Matrix4d s = h * (Eigen::Matrix4d::Identity() +
+                                   ha * (0.5 * Eigen::Matrix4d::Identity() +
+                                         ha * (Eigen::Matrix4d::Identity() / 6.0 + ha / 24.0)));
     dm = s * a;
     gm = s * b;
   }

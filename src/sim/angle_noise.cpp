@@ -7,7 +7,9 @@ namespace seaforce {
 
 AngleNoise::AngleNoise(double standard_deviation, std::uint64_t seed)
     : standard_deviation_(standard_deviation), seed_(seed) {
-  Validator("sensors").in_range("angle_noise", standard_deviation, 0.0, 0.1, "rad").throw_if_invalid();
+  Validator("sensors")
+      .in_range("angle_noise", standard_deviation, 0.0, 0.1, "rad")
+      .throw_if_invalid();
   reset();
 }
 

@@ -6,8 +6,7 @@
 namespace seaforce {
 
 PulseTimingVelocityEstimator::PulseTimingVelocityEstimator(const EncoderQuantizer& quantizer,
-                                                           double timer_resolution,
-                                                           double timeout)
+                                                           double timer_resolution, double timeout)
     : quantizer_(quantizer),
       tick_(timer_resolution),
       inverse_tick_(timer_resolution > 0.0 ? 1.0 / timer_resolution : 0.0),
@@ -20,27 +19,22 @@ PulseTimingVelocityEstimator::PulseTimingVelocityEstimator(const EncoderQuantize
 }
 
 void PulseTimingVelocityEstimator::reset(double t, double angle) noexcept {
+  times_[0] = t;
+  angles_[0] = angle;
+  pending_ = 1;
   count_ = quantizer_.counts(angle);
-  previous_time_ = t;
-  previous_angle_ = angle;
   direction_ = 0;
   edge_seen_ = false;
   edge_in_window_ = false;
-  last_ticks_ = reference_ticks_ = reference_count_ = 0;
-  edges_[0] = edges_[1] = {count_, t, angle, t, angle};
+  last_edge_ = {count_, t, angle, t, angle};
   last_untimed_ = false;
+  last_ticks_ = reference_ticks_ = reference_count_ = 0;
   velocity_ = 0.0;
 }
 
-double PulseTimingVelocityEstimator::last_edge_time() const noexcept {
-  if (!edge_seen_) return kNaN;
-  return static_cast<double>(last_untimed_ ? untimed_last_ticks() : last_ticks_) * tick_;
-}
-
 // The timer counts ticks; an edge between two ticks reads the earlier one.
-std::int64_t PulseTimingVelocityEstimator::crossing_ticks(double boundary, double t0,
-                                                          double angle0, double t1,
-                                                          double angle1) const noexcept {
+std::int64_t PulseTimingVelocityEstimator::crossing_ticks(double boundary, double t0, double angle0,
+                                                          double t1, double angle1) const noexcept {
   const double span = angle1 - angle0;
   double fraction = span != 0.0 ? (boundary - angle0) / span : 1.0;
   fraction = fraction < 0.0 ? 0.0 : (fraction > 1.0 ? 1.0 : fraction);
@@ -50,35 +44,68 @@ std::int64_t PulseTimingVelocityEstimator::crossing_ticks(double boundary, doubl
   return n;
 }
 
-// Within one sub-step the interpolated angle is monotone, so the reversal is the sub-step's
-// first edge and the window's last edge is the sub-step's last one (timed in sample()).
-void PulseTimingVelocityEstimator::start_direction(int direction, double t,
-                                                   double angle) noexcept {
+// Within one sub-step the interpolated angle is monotone, so a reversal is the first edge of its
+// sub-step and the window's last edge is the last one of its sub-step.
+void PulseTimingVelocityEstimator::start_direction(std::int64_t from, int direction, double t0,
+                                                   double angle0, double t1,
+                                                   double angle1) noexcept {
   // Count c spans [c r, (c + 1) r): going up from c crosses (c + 1) r, going down crosses c r.
-  const double first_boundary = quantizer_.angle(direction > 0 ? count_ + 1 : count_);
-  reference_ticks_ = crossing_ticks(first_boundary, previous_time_, previous_angle_, t, angle);
-  reference_count_ = count_ + direction;
+  const double first_boundary = quantizer_.angle(direction > 0 ? from + 1 : from);
+  reference_ticks_ = crossing_ticks(first_boundary, t0, angle0, t1, angle1);
+  reference_count_ = from + direction;
   direction_ = direction;
   edge_seen_ = true;
 }
 
-// The last boundary crossed: n r going up to count n, (n + 1) r going down to it.
-std::int64_t PulseTimingVelocityEstimator::untimed_last_ticks() const noexcept {
-  const EdgeStep& e = edges_[1];
-  const double boundary = quantizer_.angle(e.angle1 > e.angle0 ? e.count : e.count + 1);
-  return crossing_ticks(boundary, e.t0, e.angle0, e.t1, e.angle1);
+void PulseTimingVelocityEstimator::process_pending() noexcept {
+  std::int64_t counts[kBuffer];
+  counts[0] = count_;
+  int last = 0;  // the entry that ends the last sub-step with an edge; 0: none
+  for (int i = 1; i < pending_; ++i) {
+    const std::int64_t n = quantizer_.counts(angles_[i]);
+    counts[i] = n;
+    const std::int64_t previous = counts[i - 1];
+    const int direction = n > previous ? 1 : -1;
+    if (n != previous && direction != direction_) {
+      // Rare (a reversal or the first edge): a well-predicted branch.
+      start_direction(previous, direction, times_[i - 1], angles_[i - 1], times_[i], angles_[i]);
+    }
+    last = n != previous ? i : last;
+  }
+  if (last > 0) {
+    last_edge_ = {counts[last], times_[last - 1], angles_[last - 1], times_[last], angles_[last]};
+    last_untimed_ = true;
+    edge_in_window_ = true;
+  }
+  const int end = pending_ - 1;
+  count_ = counts[end];
+  times_[0] = times_[end];
+  angles_[0] = angles_[end];
+  pending_ = 1;
 }
 
 void PulseTimingVelocityEstimator::time_last_edge() noexcept {
-  last_ticks_ = untimed_last_ticks();
+  // The last boundary crossed: n r going up to count n, (n + 1) r going down to it.
+  const EdgeStep& e = last_edge_;
+  const double boundary = quantizer_.angle(e.angle1 > e.angle0 ? e.count : e.count + 1);
+  last_ticks_ = crossing_ticks(boundary, e.t0, e.angle0, e.t1, e.angle1);
   last_untimed_ = false;
 }
 
+double PulseTimingVelocityEstimator::last_edge_time() const noexcept {
+  if (!edge_seen_) return kNaN;
+  PulseTimingVelocityEstimator copy = *this;  // processing is state-changing; keep this const
+  copy.process_pending();
+  if (copy.last_untimed_) copy.time_last_edge();
+  return static_cast<double>(copy.last_ticks_) * tick_;
+}
+
 double PulseTimingVelocityEstimator::sample(double t) noexcept {
+  process_pending();
   if (last_untimed_) time_last_edge();
   if (edge_in_window_) {
     edge_in_window_ = false;
-    const std::int64_t last_count = edges_[1].count;
+    const std::int64_t last_count = last_edge_.count;
     const std::int64_t edges = last_count - reference_count_;
     if (edges != 0) {
       // Two edges inside one tick read as one tick apart: the timer's best bound.

@@ -17,8 +17,10 @@ ReferenceGenerator::ReferenceGenerator(const ReferenceParameters& parameters, do
   if (p_.kind == ReferenceKind::kChirp) {
     Validator("reference")
         .require(sweep_time_ > 0.0, "start_time",
-                 "= " + format_number(p_.start_time) + " leaves no time for the chirp: must be < "
-                 "sim.duration = " + format_number(duration) + " s")
+                 "= " + format_number(p_.start_time) +
+                     " leaves no time for the chirp: must be < "
+                     "sim.duration = " +
+                     format_number(duration) + " s")
         .throw_if_invalid();
     sweep_rate_ = (p_.frequency_end - p_.frequency) / sweep_time_;
   }
@@ -54,7 +56,7 @@ ReferenceSample ReferenceGenerator::sample(double t) const noexcept {
       const double f = p_.frequency + sweep_rate_ * swept;
       const double phase =
           2.0 * kPi * (p_.frequency * swept + 0.5 * sweep_rate_ * swept * swept + f * held);
-      const double rate = 2.0 * kPi * f;                                // phi' [rad/s]
+      const double rate = 2.0 * kPi * f;                                     // phi' [rad/s]
       const double accel = u < sweep_time_ ? 2.0 * kPi * sweep_rate_ : 0.0;  // phi''
       const double s = std::sin(phase);
       const double c = std::cos(phase);

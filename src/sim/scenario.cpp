@@ -21,8 +21,7 @@ std::optional<std::string> Scenario::validate() const {
   if (human.schedule == HumanSchedule::kHoldRelease) {
     v.in_range("human.release_time", human.release_time, 0.0, sim.duration, "s (sim.duration)");
   }
-  v.in_range("reference.start_time", reference.start_time, 0.0, sim.duration,
-             "s (sim.duration)");
+  v.in_range("reference.start_time", reference.start_time, 0.0, sim.duration, "s (sim.duration)");
   if (reference.kind == ReferenceKind::kChirp) {
     v.require(reference.start_time < sim.duration, "reference.start_time",
               "= " + format_number(reference.start_time) +

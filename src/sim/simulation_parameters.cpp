@@ -11,8 +11,8 @@ std::optional<std::string> SimulationParameters::validate(const std::string& pre
       .in_range_int("plant_substeps", plant_substeps, 1, 1000)
       .require(integrator == PlantIntegrator::kRk4 || integrator == PlantIntegrator::kExact,
                "integrator", "unknown value: allowed rk4, exact")
-      .require(engine == PlantEngineKind::kBuiltin || engine == PlantEngineKind::kMujoco,
-               "engine", "unknown value: allowed builtin, mujoco");
+      .require(engine == PlantEngineKind::kBuiltin || engine == PlantEngineKind::kMujoco, "engine",
+               "unknown value: allowed builtin, mujoco");
   if (v.ok()) {
     v.require(duration * control_rate >= 1.0, "duration",
               "= " + format_number(duration) + " s is shorter than one control period (" +

@@ -7,9 +7,9 @@ namespace seaforce {
 
 namespace {
 constexpr std::array<std::string_view, Trace::kColumns> kNames = {
-    "t",       "tau_d",   "tau_s", "tau_s_meas", "tau_m",       "tau_m_delivered", "theta_m",
-    "theta_h", "omega_m", "omega_h", "w",        "tau_r",       "tau_contact",     "tau_human",
-    "status"};
+    "t",           "tau_d",     "tau_s",   "tau_s_meas", "tau_m", "tau_m_delivered",
+    "theta_m",     "theta_h",   "omega_m", "omega_h",    "w",     "tau_r",
+    "tau_contact", "tau_human", "status"};
 
 std::size_t index_of(std::string_view name) noexcept {
   for (std::size_t i = 0; i < kNames.size(); ++i) {
@@ -41,7 +41,7 @@ std::span<const double> Trace::column(std::string_view name) const {
 
 TraceRow Trace::row(std::size_t i) const noexcept {
   const auto v = [&](std::size_t c) { return values_[c * capacity_ + i]; };
-  return {v(0), v(1), v(2), v(3), v(4),  v(5),  v(6),       v(7),
+  return {v(0), v(1), v(2),  v(3),  v(4),  v(5),  v(6),      v(7),
           v(8), v(9), v(10), v(11), v(12), v(13), status_[i]};
 }
 

@@ -5,7 +5,8 @@ if(NOT TARGET seaforce_cli)
 endif()
 find_package(nlohmann_json 3 REQUIRED)
 
-file(GLOB SEAFORCE_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*_test.cpp)
+file(GLOB SEAFORCE_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/tools_*_test.cpp)
 add_executable(seaforce_cli_tests ${SEAFORCE_CLI_TEST_SOURCES})
 target_link_libraries(seaforce_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main
                                                  seaforce_warnings)
@@ -14,3 +15,4 @@ target_compile_definitions(seaforce_cli_tests PRIVATE
                            SEAFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(seaforce_cli_tests seaforce_cli)
 gtest_discover_tests(seaforce_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tests.cmake)

@@ -65,8 +65,8 @@ TEST(CliSimulate, UndefinedColumnsAreEmptyCellsPerController) {
         simulate_args(dir.path() / "adaptive", {"--controller", "adaptive"}), dir.path());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Csv csv = read_csv(dir.path() / "adaptive" / "trace.csv");
-    // The adaptive law reports its tracking measure s = e' + lambda e as w (control library).
     EXPECT_EQ(empty_cells(csv, "tau_r"), 0u);
+    EXPECT_EQ(empty_cells(csv, "w"), csv.rows.size());
   }
   {
     const CommandResult r =

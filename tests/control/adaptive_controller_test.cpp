@@ -91,7 +91,9 @@ TEST(AdaptiveController, ReferenceModelStartsOnTheMeasuredTorque) {
   AdaptiveController ad;
   const ControllerOutput out = ad.update(testing::input_with_spring_torque(0.4, 0.0, 1.040, 0.4));
   EXPECT_NEAR(out.tau_r, 0.4, 1e-12);
-  EXPECT_NEAR(out.w, 0.0, 1e-12);
+  EXPECT_NEAR(ad.state().s, 0.0, 1e-12);
+  // s is a tracking measure, not a sliding variable: the w output stays undefined.
+  EXPECT_TRUE(std::isnan(out.w));
 }
 
 TEST(AdaptiveController, ConfigureRejectsAnInitialEstimateBeyondTheLimit) {

@@ -67,8 +67,8 @@ TEST(SeaPlant, FreeResponseMatchesTheTwoMassModes) {
     worst_velocity = std::fmax(worst_velocity, std::fabs(x.omega_m - omega_m));
   }
   // RK4's phase error after 2 s (26 periods) at omega h = 0.0068 is ~1e-10 of the amplitude.
-  EXPECT_LT(worst, 1e-9);             // rad
-  EXPECT_LT(worst_velocity, 1e-7);    // rad/s, against an amplitude of 0.62 rad/s
+  EXPECT_LT(worst, 1e-9);           // rad
+  EXPECT_LT(worst_velocity, 1e-7);  // rad/s, against an amplitude of 0.62 rad/s
 }
 
 TEST(SeaPlant, EnergyDecreasesMonotonicallyWithFrictionAndDamping) {

@@ -16,7 +16,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "command_registry.hpp"
@@ -67,8 +66,8 @@ bool emit_json(const std::string& file, const json& j) {
 
 std::string model_line(const json& m) {
   return "k = " + show(m["spring_stiffness"]) + " Nm/rad, Jm = " + show(m["motor_inertia"]) +
-         " kg m^2, Jl = " + show(m["link_inertia"]) + " kg m^2, kt = " +
-         show(m["torque_constant"]) + " Nm/A";
+         " kg m^2, Jl = " + show(m["link_inertia"]) +
+         " kg m^2, kt = " + show(m["torque_constant"]) + " Nm/A";
 }
 
 std::string k_p_comment(double k_p) {
@@ -82,29 +81,29 @@ std::string k_p_comment(double k_p) {
 
 void print_surface(std::ostream& out, const json& s) {
   if (s.contains("lambda1")) {
-    out << "Surface gains (" << s["surface"].get<std::string>() << "):\n"
+    out << "Surface gains of the " << s["surface"].get<std::string>() << ":\n"
         << "  lambda1 = " << show(s["lambda1"], 5) << " rad/s ("
         << s["lambda1_source"].get<std::string>() << "), lambda2 = " << show(s["lambda2"], 5)
         << " rad^2/s^2 (" << s["lambda2_source"].get<std::string>() << ")\n"
         << "  equivalent control (19): k_p = Jm/k lambda2 - 1 = " << show(s["k_p"])
         << ", k_d = Jm/k lambda1 = " << show(s["k_d"]) << " s\n"
-        << "  sliding dynamics e'' + lambda1 e' + lambda2 e = 0: natural frequency "
+        << "  sliding dynamics e'' + lambda1 e' + lambda2 e = 0: natural frequency\n    "
         << show(s["natural_frequency_hz"]) << " Hz (" << show(s["natural_frequency_rad"])
         << " rad/s), damping ratio " << show(s["damping_ratio"]) << "\n"
-        << "  " << k_p_comment(d(s["k_p"])) << "; k_p = 0 needs lambda2 = k/Jm = "
-        << show(s["k_p_zero_lambda2"], 5) << "\n";
+        << "  " << k_p_comment(d(s["k_p"]))
+        << "\n  (k_p = 0 needs lambda2 = k/Jm = " << show(s["k_p_zero_lambda2"], 5) << ")\n";
   } else if (s.contains("lambda")) {
-    out << "Surface gains (" << s["surface"].get<std::string>() << "):\n"
+    out << "Surface gains of the " << s["surface"].get<std::string>() << ":\n"
         << "  lambda = " << show(s["lambda"], 5) << " rad/s ("
         << s["lambda_source"].get<std::string>() << "): first-order sliding dynamics, corner "
         << show(s["corner_frequency_hz"]) << " Hz\n"
-        << "  equivalent control (14): k_p = -1, k_d = Jm/k lambda = " << show(s["k_d"])
-        << " s\n  " << k_p_comment(-1.0) << "\n";
+        << "  equivalent control (14): k_p = -1, k_d = Jm/k lambda = " << show(s["k_d"]) << " s\n  "
+        << k_p_comment(-1.0) << "\n";
   } else if (s.contains("p_gain")) {
     out << "Gains (" << s["law"].get<std::string>() << "): P = " << show(s["p_gain"])
-        << ", D = " << show(s["d_gain"]) << " s, I = " << show(s["i_gain"])
-        << " 1/s rolled off at " << show(s["integral_rolloff_hz"])
-        << " Hz, feed-forward gain " << show(s["feedforward_gain"]) << "\n";
+        << ", D = " << show(s["d_gain"]) << " s, I = " << show(s["i_gain"]) << " 1/s rolled off at "
+        << show(s["integral_rolloff_hz"]) << " Hz, feed-forward gain "
+        << show(s["feedforward_gain"]) << "\n";
   } else {
     out << "Gains (" << s["law"].get<std::string>() << "): reference model "
         << show(s["reference_bandwidth_hz"]) << " Hz, tracking bandwidth "
@@ -114,16 +113,22 @@ void print_surface(std::ostream& out, const json& s) {
 
 void print_switching(std::ostream& out, const json& s) {
   if (!s["applies"].get<bool>()) return;
-  out << "Switching: g = " << show(s["switching_gain"])
-      << " Nm dominates acceleration-estimate errors up to g/Jm = "
-      << show(s["acceleration_error_covered"]) << " rad/s^2 (Eq. (11))";
+  if (d(s["switching_gain"]) > 0.0) {
+    out << "Switching: g = " << show(s["switching_gain"])
+        << " Nm dominates acceleration-estimate errors up to g/Jm = "
+        << show(s["acceleration_error_covered"]) << " rad/s^2 (Eq. (11))\n";
+  } else {
+    out << "Switching: g = 0: only the equivalent control acts, nothing rejects the residual "
+           "disturbance\n";
+  }
   if (!s["boundary_layer"].is_null()) {
-    out << "; boundary layer Phi = " << show(s["boundary_layer"]) << " Nm/s";
+    out << "  boundary layer Phi = " << show(s["boundary_layer"]) << " Nm/s";
   }
   if (!s["reset_threshold"].is_null()) {
-    out << "; re-initialisation at |w| > " << show(s["reset_threshold"]) << " Nm/s";
+    out << (s["boundary_layer"].is_null() ? "  " : "; ") << "re-initialisation (20) at |w| > "
+        << show(s["reset_threshold"]) << " Nm/s";
   }
-  out << "\n";
+  if (!s["boundary_layer"].is_null() || !s["reset_threshold"].is_null()) out << "\n";
 }
 
 std::vector<std::string> margin_cells(const json& p) {
@@ -141,9 +146,9 @@ std::vector<std::string> margin_cells(const json& p) {
           std::string(cont ? "yes" : "no") + "/" + (samp ? "yes" : "no")};
 }
 
-const std::vector<std::string> kMarginHeader = {
-    "c0", "k_p", "mu_g", "GM", "pole [1/s]", "delay margin [ms]", "rho", "GM sampled",
-    "stable (cont./sampled)"};
+const std::vector<std::string> kMarginHeader = {"c0",  "k_p",        "mu_g",
+                                                "GM",  "pole [1/s]", "delay margin [ms]",
+                                                "rho", "GM sampled", "stable (cont./sampled)"};
 
 void print_margins(std::ostream& out, const json& m) {
   if (!m["applies"].get<bool>()) {
@@ -157,8 +162,10 @@ void print_margins(std::ostream& out, const json& m) {
       << " Nm/rad, Jm = " << show(m["plant"]["motor_inertia"])
       << " kg m^2, Jl = " << show(m["plant"]["link_inertia"])
       << " kg m^2; loop gain factor (kt/kt_nom)(k_nom/k) = " << show(m["loop_gain_factor"])
-      << (m["feedforward_folded"].get<bool>() ? "; ideal acceleration feed-forward folded into k_p"
-                                              : "; acceleration feed-forward left out, as in Eq. (17)")
+      << "\n  "
+      << (m["feedforward_folded"].get<bool>()
+              ? "the ideal acceleration feed-forward Jm theta_h'' is folded into k_p"
+              : "the acceleration feed-forward is left out, as in Eq. (17) (--with-feedforward)")
       << "\n  sampled at " << show(sampling["control_rate"]) << " Hz with "
       << sampling["delay_samples"].get<int>() << " sample(s) of actuation delay, "
       << (sampling["derivative"] == "sampled_rate" ? "sampled-rate" : "backward-difference")
@@ -177,9 +184,9 @@ void print_margins(std::ostream& out, const json& m) {
     h.insert(h.end(), kMarginHeader.begin(), kMarginHeader.end());
     TextTable configured(h);
     for (const json& p : m["configured_human"]) {
-      std::vector<std::string> row = {p["label"].get<std::string>() + " (" +
-                                          p["field"].get<std::string>() + ")",
-                                      show(p["human_inertia"])};
+      std::vector<std::string> row = {
+          p["label"].get<std::string>() + " (" + p["field"].get<std::string>() + ")",
+          show(p["human_inertia"])};
       for (std::string& cell : margin_cells(p)) row.push_back(std::move(cell));
       configured.add_row(row);
     }
@@ -210,15 +217,14 @@ void print_boundary(std::ostream& out, const json& b, const std::string& control
       << ", b = " << show(b["cubic"]["b"]) << ", c = " << show(b["cubic"]["c"]) << ": "
       << (b["stable"].get<bool>() ? "stable" : "UNSTABLE") << "\n"
       << "  k_r stability bound for psi = " << show(r["damping"]) << ": "
-      << show(b["k_r_bound"]["lower"]) << " < k_r < " << show(b["k_r_bound"]["upper"])
-      << " s/Nm\n"
+      << show(b["k_r_bound"]["lower"]) << " < k_r < " << show(b["k_r_bound"]["upper"]) << " s/Nm\n"
       << "  break-even k_r (ILAR's error at " << show(r["frequency"])
       << " Hz below ILA's above it): " << show(b["break_even_k_r"]) << " s/Nm\n"
       << "  k_r = " << show(r["gain"]) << ": " << b["k_r_verdict"].get<std::string>() << "\n"
-      << "  |eta -> e| at " << show(b["at_resonator_frequency"]["frequency"])
-      << " Hz: ILAR " << show(b["at_resonator_frequency"]["ilar"]) << ", ILA "
-      << show(b["at_resonator_frequency"]["ila"]) << " Nm/(Nm/s^2): ILAR/ILA = "
-      << show(b["at_resonator_frequency"]["relative"]) << "\n";
+      << "  |eta -> e| at " << show(b["at_resonator_frequency"]["frequency"]) << " Hz: ILAR "
+      << show(b["at_resonator_frequency"]["ilar"]) << ", ILA "
+      << show(b["at_resonator_frequency"]["ila"])
+      << " Nm/(Nm/s^2): ILAR/ILA = " << show(b["at_resonator_frequency"]["relative"]) << "\n";
   if (!b["at_reference_frequency"].is_null()) {
     out << "  at the reference frequency " << show(b["at_reference_frequency"]["frequency"])
         << " Hz: ILAR/ILA = " << show(b["at_reference_frequency"]["relative"])
@@ -228,8 +234,8 @@ void print_boundary(std::ostream& out, const json& b, const std::string& control
 
 void print_report(std::ostream& out, const json& j) {
   const std::string controller = j["controller"].get<std::string>();
-  out << "seaforce analyze: " << j["scenario"].get<std::string>() << ", controller "
-      << controller << " (" << j["surface"]["law"].get<std::string>() << ")\n"
+  out << "seaforce analyze: " << j["scenario"].get<std::string>() << ", controller " << controller
+      << " (" << j["surface"]["law"].get<std::string>() << ")\n"
       << "Nominal model (controller): " << model_line(j["nominal"]) << "\n"
       << "Plant (truth):              " << model_line(j["plant"]) << "\n\n";
   print_surface(out, j["surface"]);
@@ -275,12 +281,12 @@ void run_gains(const GainsOptions& o) {
             << "  lambda1 = 2 zeta omega = " << show(j["lambda1"], 5) << " rad/s\n"
             << "  lambda2 = omega^2      = " << show(j["lambda2"], 5) << " rad^2/s^2\n"
             << "Equivalent control (19) with the nominal k = "
-            << show(j["nominal"]["spring_stiffness"]) << " Nm/rad, Jm = "
-            << show(j["nominal"]["motor_inertia"]) << " kg m^2:\n"
+            << show(j["nominal"]["spring_stiffness"])
+            << " Nm/rad, Jm = " << show(j["nominal"]["motor_inertia"]) << " kg m^2:\n"
             << "  k_p = Jm/k lambda2 - 1 = " << show(j["k_p"]) << "\n"
             << "  k_d = Jm/k lambda1     = " << show(j["k_d"]) << " s\n"
             << "  " << k_p_comment(d(j["k_p"])) << "\n"
-            << "Appendix A's choice (k_p = 0, critically damped): lambda1 = "
+            << "Appendix A's choice (k_p = 0, critically damped):\n  lambda1 = "
             << show(safe["lambda1"], 5) << " rad/s, lambda2 = k/Jm = " << show(safe["lambda2"], 5)
             << " rad^2/s^2, i.e. " << show(safe["natural_frequency_hz"]) << " Hz\n"
             << "Use: --set " << j["set"][0].get<std::string>() << " --set "

@@ -37,9 +37,9 @@ bool is_periodic(const ReferenceParameters& r) {
 /// The PD on e that Eq. (17) closes the loop with, in the controller's own (nominal) terms.
 struct FeedbackGains {
   bool defined = false;
-  std::string law;   ///< what the PD is
-  double k_p = 0.0;  ///< on tau_d - tau_s [-]
-  double k_d = 0.0;  ///< [s]
+  std::string law;     ///< what the PD is
+  double k_p = 0.0;    ///< on tau_d - tau_s [-]
+  double k_d = 0.0;    ///< [s]
   std::string reason;  ///< why Eq. (17) does not apply, when !defined
 };
 
@@ -52,7 +52,7 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
   if (integral_surface(c.kind)) {
     const SurfaceGains g = resolve_surface_gains(c);
     const EquivalentControlGains e = equivalent_control_gains(g, n);
-    j["surface"] = "integral, Eq. (18): w = e' + lambda1 e + lambda2 int(e)";
+    j["surface"] = "integral surface (18), w = e' + lambda1 e + lambda2 int(e)";
     j["lambda1"] = num(g.lambda1);
     j["lambda2"] = num(g.lambda2);
     j["lambda1_source"] = std::isnan(c.lambda1) ? "auto" : "configured";
@@ -67,7 +67,7 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
   } else if (c.kind == ControllerKind::kSm) {
     const double lambda = resolve_surface_gains(c).lambda1;
     const double k_d = n.motor_inertia / n.spring_stiffness * lambda;
-    j["surface"] = "standard, Eq. (12): w = e' + lambda e";
+    j["surface"] = "standard surface (12), w = e' + lambda e";
     j["lambda"] = num(lambda);
     j["lambda_source"] = std::isnan(c.lambda1) ? "auto" : "configured";
     j["k_p"] = -1.0;
@@ -90,7 +90,9 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
                     ? "passive PD: P and D"
                     : "passive PID: P and D only (the rolled-off integral and the derivative "
                       "filter are left out)",
-                p.p_gain, p.d_gain, {}};
+                p.p_gain,
+                p.d_gain,
+                {}};
   } else {
     j["surface"] = nullptr;
     j["reference_bandwidth_hz"] = num(c.adaptive.reference_bandwidth);
@@ -113,8 +115,8 @@ json switching_section(const Scenario& s) {
   // v = Jm (theta_h'' - estimate) of Eq. (11) is dominated while |v| < g.
   j["acceleration_error_covered"] = num(c.switching_gain / c.nominal.motor_inertia);
   j["boundary_layer"] = has_boundary_layer(c.kind) ? num(c.boundary_layer) : json(nullptr);
-  j["reset_threshold"] = c.reinitialize && c.kind != ControllerKind::kSm ? num(c.reset_threshold)
-                                                                         : json(nullptr);
+  j["reset_threshold"] =
+      c.reinitialize && c.kind != ControllerKind::kSm ? num(c.reset_threshold) : json(nullptr);
   return j;
 }
 
@@ -172,16 +174,15 @@ json margins_section(const Scenario& s, const FeedbackGains& f, const AnalyzeSet
                 {"link_inertia", num(plant.link_inertia)}};
   const SampledLoopSettings sampling{s.sim.control_rate, s.sensors.actuation_delay_samples,
                                      settings.derivative};
-  j["sampling"] = {{"control_rate", num(sampling.control_rate)},
-                   {"delay_samples", sampling.delay_samples},
-                   {"derivative", settings.derivative == DerivativeKind::kSampledRate
-                                      ? "sampled_rate"
-                                      : "backward_difference"}};
+  j["sampling"] = {
+      {"control_rate", num(sampling.control_rate)},
+      {"delay_samples", sampling.delay_samples},
+      {"derivative", settings.derivative == DerivativeKind::kSampledRate ? "sampled_rate"
+                                                                         : "backward_difference"}};
   const std::vector<double> grid =
-      settings.inertia_points == 1
-          ? std::vector<double>{settings.min_human_inertia}
-          : log_grid(settings.min_human_inertia, settings.max_human_inertia,
-                     settings.inertia_points);
+      settings.inertia_points == 1 ? std::vector<double>{settings.min_human_inertia}
+                                   : log_grid(settings.min_human_inertia,
+                                              settings.max_human_inertia, settings.inertia_points);
   j["grid"] = json::array();
   for (const double jh : grid) j["grid"].push_back(margin_point(s, f, settings, sampling, jh));
   j["configured_human"] = json::array();
@@ -260,8 +261,9 @@ json boundary_section(const Scenario& s) {
                                  {"relative", num(at.relative)}};
   if (is_periodic(s.reference) &&
       std::abs(s.reference.frequency - d.resonator_frequency) > 1e-9 * d.resonator_frequency) {
-    j["at_reference_frequency"] = {{"frequency", num(s.reference.frequency)},
-                                   {"relative", num(relative_error_gain(d, s.reference.frequency))}};
+    j["at_reference_frequency"] = {
+        {"frequency", num(s.reference.frequency)},
+        {"relative", num(relative_error_gain(d, s.reference.frequency))}};
   } else {
     j["at_reference_frequency"] = nullptr;
   }

@@ -12,7 +12,9 @@
 ///   DIR/sweep.json       the same runs, the grid, the options, and with --monte-carlo
 ///   DIR/statistics.csv   per controller and grid point: mean, std and worst of every metric
 ///                        over the samples that did not diverge, and how many diverged
-/// Progress lines go to stderr, a summary of --metric to stdout.
+/// Progress lines go to stderr; stdout gets a table of the --metric columns (comma-separated;
+/// the first one picks each controller's best grid point) or, with --monte-carlo, their mean,
+/// std and worst per controller and grid point.
 ///
 /// How a run's scenario is built: the file, then controller.kind, then every --set, then the
 /// grid point's values (as if they were further --set), then the nominal-model rule and
@@ -95,6 +97,13 @@ std::vector<std::string> split_list(const std::string& text) {
 // controller (named once its scenario is built).
 std::vector<std::string> controller_list(const SweepOptions& o) {
   if (o.scenario.controller.empty()) return {""};
+  for (const std::string& assignment : o.scenario.overrides) {
+    const std::vector<std::string> key = split_list(assignment.substr(0, assignment.find('=')));
+    if (!key.empty() && key.front() == "controller.kind") {
+      throw UsageError("--set '" + assignment +
+                       "' would replace every controller of --controller: give the list alone");
+    }
+  }
   std::vector<std::string> list = split_list(o.scenario.controller);
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (list[i].empty()) {
@@ -146,8 +155,8 @@ std::vector<PlannedRun> plan_runs(const SweepOptions& o, const ScenarioBuilder& 
       const std::vector<std::size_t> index = grid.indices(g);
       for (std::size_t k = 0; k < grid.ranges().size(); ++k) {
         const ParameterRange& r = grid.ranges()[k];
-        builder.set(r.key, r.text[index[k]], "--param '" + r.spec + "' at " + r.key + "=" +
-                                                 r.text[index[k]]);
+        builder.set(r.key, r.text[index[k]],
+                    "--param '" + r.spec + "' at " + r.key + "=" + r.text[index[k]]);
       }
       const Scenario point = builder.build();
       for (std::size_t m = 0; m < samples; ++m) {
@@ -159,17 +168,17 @@ std::vector<PlannedRun> plan_runs(const SweepOptions& o, const ScenarioBuilder& 
         for (std::size_t p = 0; p < perturb.size(); ++p) {
           const double nominal = field_number(point, perturb[p].key);
           if (!std::isfinite(nominal)) {
-            throw ConfigError("--perturb '" + perturb[p].spec + "': " + perturb[p].key +
-                              " is " + get_field(point, perturb[p].key) +
+            throw ConfigError("--perturb '" + perturb[p].spec + "': " + perturb[p].key + " is " +
+                              get_field(point, perturb[p].key) +
                               ", not a number: give it a value to perturb with --set");
           }
           if (nominal == 0.0 && !warned[p]) {
-            std::cerr << "seaforce: warning: --perturb '" << perturb[p].spec << "': "
-                      << perturb[p].key << " is 0, which a relative perturbation leaves at 0\n";
+            std::cerr << "seaforce: warning: --perturb '" << perturb[p].spec
+                      << "': " << perturb[p].key
+                      << " is 0, which a relative perturbation leaves at 0\n";
             warned[p] = true;
           }
-          const double value =
-              nominal * perturbation_factor(o.seed, m, perturb[p], distribution);
+          const double value = nominal * perturbation_factor(o.seed, m, perturb[p], distribution);
           set_field(run.scenario, perturb[p].key, format_number(value));
           run.perturbed.push_back(value);
         }
@@ -202,8 +211,10 @@ struct SweepContext {
   const SweepGrid& grid;
   const std::vector<Perturbation>& perturb;
   PerturbationDistribution distribution;
-  std::vector<std::string> metrics;
-  std::size_t metric_index = 0;
+  std::vector<std::string> metrics;  ///< every summary metric, the sweep.csv columns
+  std::vector<std::size_t> shown;    ///< the --metric list, as indices into metrics
+  [[nodiscard]] std::size_t primary() const { return shown.front(); }
+  [[nodiscard]] const std::string& primary_name() const { return metrics[shown.front()]; }
   [[nodiscard]] bool monte_carlo() const { return options.monte_carlo > 0; }
 };
 
@@ -297,11 +308,26 @@ std::string statistics_csv(const SweepContext& x, const std::vector<PlannedRun>&
     for (std::size_t m = 0; m < x.metrics.size(); ++m) {
       const MetricStatistics s = group_statistics(runs, g, m, x.metrics[m]);
       out += prefix + "," + x.metrics[m] + "," + std::to_string(g.count) + "," +
-             std::to_string(g.diverged) + "," + std::to_string(s.count) + "," +
-             csv_number(s.mean) + "," + csv_number(s.std) + "," + csv_number(s.worst) + "\n";
+             std::to_string(g.diverged) + "," + std::to_string(s.count) + "," + csv_number(s.mean) +
+             "," + csv_number(s.std) + "," + csv_number(s.worst) + "\n";
     }
   }
   return out;
+}
+
+// The run of a controller with the best first --metric among those that did not diverge.
+const PlannedRun* best_run(const SweepContext& x, const std::vector<PlannedRun>& runs,
+                           std::size_t controller) {
+  const bool higher = higher_is_better(x.primary_name());
+  const PlannedRun* best = nullptr;
+  for (const PlannedRun& r : runs) {
+    if (r.controller != controller || r.summary.diverged) continue;
+    const double v = r.summary.values[x.primary()];
+    if (!std::isfinite(v)) continue;
+    const double b = best ? best->summary.values[x.primary()] : 0.0;
+    if (!best || (higher ? v > b : v < b)) best = &r;
+  }
+  return best;
 }
 
 json sweep_json(const SweepContext& x, const std::vector<PlannedRun>& runs,
@@ -322,7 +348,10 @@ json sweep_json(const SweepContext& x, const std::vector<PlannedRun>& runs,
                                {"values", r.values}});
   }
   j["grid_points"] = x.grid.size();
-  j["metric"] = o.metric;
+  j["metric"] = x.primary_name();
+  json shown = json::array();
+  for (const std::size_t m : x.shown) shown.push_back(x.metrics[m]);
+  j["shown_metrics"] = shown;
   j["metric_names"] = x.metrics;
   json units = json::object();
   for (const std::string& m : x.metrics) units[m] = metric_unit(m);
@@ -396,17 +425,10 @@ json sweep_json(const SweepContext& x, const std::vector<PlannedRun>& runs,
     // The best grid point of every controller for --metric.
     j["best"] = json::array();
     for (std::size_t c = 0; c < x.controllers.size(); ++c) {
-      const PlannedRun* best = nullptr;
-      for (const PlannedRun& r : runs) {
-        if (r.controller != c || r.summary.diverged) continue;
-        const double v = r.summary.values[x.metric_index];
-        if (!std::isfinite(v)) continue;
-        const double b = best ? best->summary.values[x.metric_index] : 0.0;
-        if (!best || (higher_is_better(o.metric) ? v > b : v < b)) best = &r;
-      }
+      const PlannedRun* best = best_run(x, runs, c);
       j["best"].push_back({{"controller", x.controllers[c]},
-                           {"metric", o.metric},
-                           {"value", best ? json(best->summary.values[x.metric_index]) : json()},
+                           {"metric", x.primary_name()},
+                           {"value", best ? json(best->summary.values[x.primary()]) : json()},
                            {"parameters", best ? point_json(x, best->grid_point) : json()}});
     }
   }
@@ -422,39 +444,33 @@ std::vector<std::string> point_cells(const SweepContext& x, std::size_t grid_poi
 
 void print_summary(const SweepContext& x, const std::vector<PlannedRun>& runs,
                    const std::vector<RunGroup>& groups) {
-  const std::string& metric = x.options.metric;
-  const std::string unit = metric_unit(metric);
   std::vector<std::string> header = {"controller"};
   for (const ParameterRange& r : x.grid.ranges()) header.push_back(r.key);
   if (!x.monte_carlo()) {
-    header.push_back(metric + " [" + unit + "]");
+    for (const std::size_t m : x.shown) {
+      header.push_back(x.metrics[m] + " [" + metric_unit(x.metrics[m]) + "]");
+    }
     header.emplace_back("diverged");
     TextTable table(header);
     for (const PlannedRun& r : runs) {
       std::vector<std::string> row = {x.controllers[r.controller]};
       for (std::string& cell : point_cells(x, r.grid_point)) row.push_back(std::move(cell));
-      row.push_back(display(r.summary.values[x.metric_index]));
+      for (const std::size_t m : x.shown) row.push_back(display(r.summary.values[m]));
       row.push_back(r.summary.diverged ? "yes (" + r.summary.divergence_reason + ")" : "no");
       table.add_row(row);
     }
     if (table.rows() <= kMaxPrintedRows) std::cout << table.render();
+    const std::string& metric = x.primary_name();
     std::cout << (higher_is_better(metric) ? "highest " : "lowest ") << metric
               << " per controller (runs that did not diverge):\n";
     for (std::size_t c = 0; c < x.controllers.size(); ++c) {
-      const PlannedRun* best = nullptr;
-      for (const PlannedRun& r : runs) {
-        if (r.controller != c || r.summary.diverged) continue;
-        const double v = r.summary.values[x.metric_index];
-        if (!std::isfinite(v)) continue;
-        const double b = best ? best->summary.values[x.metric_index] : 0.0;
-        if (!best || (higher_is_better(metric) ? v > b : v < b)) best = &r;
-      }
+      const PlannedRun* best = best_run(x, runs, c);
       std::cout << "  " << x.controllers[c] << ": ";
       if (!best) {
         std::cout << "none\n";
         continue;
       }
-      std::cout << display(best->summary.values[x.metric_index]) << " " << unit;
+      std::cout << display(best->summary.values[x.primary()]) << " " << metric_unit(metric);
       const std::vector<std::size_t> index = x.grid.indices(best->grid_point);
       for (std::size_t k = 0; k < x.grid.ranges().size(); ++k) {
         std::cout << (k == 0 ? " at " : ", ") << x.grid.ranges()[k].key << "="
@@ -464,18 +480,31 @@ void print_summary(const SweepContext& x, const std::vector<PlannedRun>& runs,
     }
     return;
   }
-  std::cout << metric << " [" << unit << "] over the samples that did not diverge:\n";
-  for (const char* h : {"runs", "diverged", "mean", "std", "worst"}) header.emplace_back(h);
+  const bool one = x.shown.size() == 1;
+  if (one) {
+    std::cout << x.primary_name() << " [" << metric_unit(x.primary_name())
+              << "] over the samples that did not diverge:\n";
+  } else {
+    std::cout << "Statistics over the samples that did not diverge:\n";
+  }
+  header.emplace_back("runs");
+  header.emplace_back("diverged");
+  for (const std::size_t m : x.shown) {
+    const std::string prefix = one ? "" : x.metrics[m] + " ";
+    for (const char* h : {"mean", "std", "worst"}) header.push_back(prefix + h);
+  }
   TextTable table(header);
   for (const RunGroup& g : groups) {
-    const MetricStatistics s = group_statistics(runs, g, x.metric_index, metric);
     std::vector<std::string> row = {x.controllers[g.controller]};
     for (std::string& cell : point_cells(x, g.grid_point)) row.push_back(std::move(cell));
     row.push_back(std::to_string(g.count));
     row.push_back(std::to_string(g.diverged));
-    row.push_back(display(s.mean));
-    row.push_back(display(s.std, 2));
-    row.push_back(display(s.worst));
+    for (const std::size_t m : x.shown) {
+      const MetricStatistics st = group_statistics(runs, g, m, x.metrics[m]);
+      row.push_back(display(st.mean));
+      row.push_back(display(st.std, 2));
+      row.push_back(display(st.worst));
+    }
     table.add_row(row);
   }
   std::cout << table.render();
@@ -516,7 +545,7 @@ void run(const SweepOptions& o) {
 
   ScenarioBuilder base;
   if (!o.scenario.config.empty()) base.merge_file(o.scenario.config);
-  SweepContext x{o, controller_list(o), grid, perturb, distribution, {}, 0};
+  SweepContext x{o, controller_list(o), grid, perturb, distribution, {}, {}};
   std::vector<PlannedRun> runs = plan_runs(o, base, x.controllers, grid, perturb, distribution);
   if (o.scenario.controller.empty()) {
     x.controllers.front() = get_field(runs.front().scenario, "controller.kind");
@@ -525,18 +554,22 @@ void run(const SweepOptions& o) {
   x.metrics = summary_metric_names(runs.front().scenario);
   for (const PlannedRun& r : runs) {
     if (summary_metric_names(r.scenario) != x.metrics) {
-      throw UsageError("the runs of this sweep have different metric windows (human.schedule or "
-                       "reference.kind differ): sweep them separately");
+      throw UsageError(
+          "the runs of this sweep have different metric windows (human.schedule or "
+          "reference.kind differ): sweep them separately");
     }
   }
-  const auto found = std::find(x.metrics.begin(), x.metrics.end(), o.metric);
-  if (found == x.metrics.end()) {
-    std::string names;
-    for (const std::string& m : x.metrics) names += (names.empty() ? "" : ", ") + m;
-    throw UsageError("--metric '" + o.metric + "': unknown metric for this scenario; one of: " +
-                     names);
+  for (const std::string& name : split_list(o.metric)) {
+    const auto found = std::find(x.metrics.begin(), x.metrics.end(), name);
+    if (found == x.metrics.end()) {
+      std::string names;
+      for (const std::string& m : x.metrics) names += (names.empty() ? "" : ", ") + m;
+      throw UsageError("--metric '" + name +
+                       "': unknown metric for this scenario; one of: " + names);
+    }
+    x.shown.push_back(static_cast<std::size_t>(found - x.metrics.begin()));
   }
-  x.metric_index = static_cast<std::size_t>(found - x.metrics.begin());
+  if (x.shown.empty()) throw UsageError("--metric is empty: give a metric name");
 
   const std::filesystem::path out(o.out);
   std::error_code error;
@@ -557,8 +590,9 @@ void run(const SweepOptions& o) {
     ++done;
     if (!o.quiet) {
       std::cerr << "seaforce: sweep: [" << done << "/" << runs.size() << "] " << run_label(x, r)
-                << ": " << o.metric << " " << display(r.summary.values[x.metric_index]) << " "
-                << metric_unit(o.metric) << (r.summary.diverged ? " (diverged)" : "") << "\n";
+                << ": " << x.primary_name() << " " << display(r.summary.values[x.primary()]) << " "
+                << metric_unit(x.primary_name()) << (r.summary.diverged ? " (diverged)" : "")
+                << "\n";
     }
   });
   const double seconds =
@@ -580,8 +614,8 @@ void run(const SweepOptions& o) {
   }
   char timing[64];
   std::snprintf(timing, sizeof(timing), "%.2f", seconds);
-  std::cout << ") on " << o.threads << (o.threads == 1 ? " thread" : " threads") << " in "
-            << timing << " s, " << diverged << " diverged; wrote " << (out / "sweep.csv").string()
+  std::cout << ") on " << o.threads << (o.threads == 1 ? " thread" : " threads") << " in " << timing
+            << " s, " << diverged << " diverged; wrote " << (out / "sweep.csv").string()
             << ", sweep.json" << (x.monte_carlo() ? ", statistics.csv" : "") << "\n";
   print_summary(x, runs, groups);
 }
@@ -594,15 +628,18 @@ void add_sweep(CLI::App& app) {
       "controllers; write sweep.csv and sweep.json");
   add_scenario_options(*cmd, options->scenario);
   cmd->get_option("--controller")
-      ->description("Controllers to run, comma-separated (e.g. ila,ilar); default: the "
-                    "configuration's controller.kind");
+      ->description(
+          "Controllers to run, comma-separated (e.g. ila,ilar); default: the "
+          "configuration's controller.kind");
   cmd->add_option("-p,--param", options->params,
                   "Sweep a numeric field: dotted.key=START:STOP:N[:log] (repeatable; the grid is "
                   "the cartesian product, first --param slowest)")
       ->take_all()
       ->allow_extra_args(false);
-  cmd->add_option("-m,--metric", options->metric,
-                  "Metric summarised on stdout (a sweep.csv column); default whole_run.rms");
+  cmd->add_option(
+      "-m,--metric", options->metric,
+      "Metrics summarised on stdout, comma-separated sweep.csv columns; the first picks "
+      "the best point (default whole_run.rms)");
   cmd->add_option("-o,--out", options->out, "Output directory (created if missing)")->required();
   cmd->add_option("-j,--threads", options->threads, "Simulation threads (default 2)")
       ->check(CLI::Range(1u, 256u));

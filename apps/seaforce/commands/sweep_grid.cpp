@@ -13,7 +13,7 @@
 namespace seaforce::cli {
 namespace {
 
-constexpr std::size_t kMaxPoints = 100000;      // per range
+constexpr std::size_t kMaxPoints = 100000;       // per range
 constexpr std::size_t kMaxGridPoints = 1000000;  // whole grid
 
 [[noreturn]] void fail(std::string_view spec, const std::string& message) {
@@ -86,8 +86,8 @@ ParameterRange parse_parameter_range(std::string_view spec) {
     fail(spec, "STOP '" + std::string(parts[1]) + "' is not a finite number (" + kSyntax + ")");
   }
   if (!parse_count(parts[2], r.points)) {
-    fail(spec, "N '" + std::string(parts[2]) + "' is not a whole number of points (" + kSyntax +
-                   ")");
+    fail(spec,
+         "N '" + std::string(parts[2]) + "' is not a whole number of points (" + kSyntax + ")");
   }
   if (parts.size() == 4) {
     if (parts[3] != "log") {
@@ -109,9 +109,11 @@ ParameterRange parse_parameter_range(std::string_view spec) {
 
   r.values.resize(r.points);
   for (std::size_t i = 0; i < r.points; ++i) {
-    const double f = r.points == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(r.points - 1);
-    r.values[i] = r.logarithmic ? std::exp(std::log(r.start) + f * (std::log(r.stop) - std::log(r.start)))
-                                : r.start + f * (r.stop - r.start);
+    const double f =
+        r.points == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(r.points - 1);
+    r.values[i] = r.logarithmic
+                      ? std::exp(std::log(r.start) + f * (std::log(r.stop) - std::log(r.start)))
+                      : r.start + f * (r.stop - r.start);
   }
   // 15 significant digits: the inner values as one would write them (10, not 10.000000000000002
   // from exp(log(1) + log(100) / 2)), and the ends exactly as written.

@@ -1,11 +1,10 @@
-#include "tools/perturbation.hpp"
-
 #include <charconv>
 #include <cmath>
 #include <numbers>
 
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "tools/perturbation.hpp"
 
 namespace seaforce::cli {
 namespace {
@@ -64,7 +63,8 @@ Perturbation parse_perturbation(std::string_view spec) {
   Perturbation p;
   p.spec = std::string(spec);
   const std::size_t equals = spec.find('=');
-  if (equals == std::string_view::npos) fail(spec, "expected dotted.key=REL%, e.g. plant.spring_stiffness=5%");
+  if (equals == std::string_view::npos)
+    fail(spec, "expected dotted.key=REL%, e.g. plant.spring_stiffness=5%");
   p.key = std::string(trim(spec.substr(0, equals)));
   if (p.key.empty()) fail(spec, "the key before '=' is empty: expected dotted.key=REL%");
   const FieldInfo* field = find_field(p.key);

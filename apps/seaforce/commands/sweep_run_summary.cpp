@@ -45,9 +45,9 @@ std::vector<std::string> summary_metric_names(const Scenario& s) {
       names.push_back(w.name + ".max_abs");
     }
   }
-  for (const char* m : {"chattering.rms_above_cutoff", "chattering.total_variation_rate",
-                        "effort.rms", "effort.max_abs", "saturated_fraction", "sliding.max_abs_w",
-                        "sliding.inside_boundary"}) {
+  for (const char* m :
+       {"chattering.rms_above_cutoff", "chattering.total_variation_rate", "effort.rms",
+        "effort.max_abs", "saturated_fraction", "sliding.max_abs_w", "sliding.inside_boundary"}) {
     names.emplace_back(m);
   }
   return names;

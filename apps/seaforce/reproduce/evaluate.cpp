@@ -31,7 +31,9 @@ std::string format(const char* pattern, ...) {
 }
 
 // 1e-3 Nm with one decimal, the paper's unit for errors.
-std::string mnm(double nm) { return std::isfinite(nm) ? format("%.1f", 1e3 * nm) : "n/a"; }
+std::string mnm(double nm, int digits = 1) {
+  return std::isfinite(nm) ? format("%.*f", digits, 1e3 * nm) : "n/a";
+}
 
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
@@ -595,17 +597,18 @@ void Evaluator::table4(ExperimentResult& e) {
       "Per-period RMS and maximum error in 10^-3 Nm, simulation (paper):\n\n"
       "| | High ILA | High ILAR | High AD | Low ILA | Low ILAR | Low AD |\n"
       "|---|---|---|---|---|---|---|\n";
-  auto row = [&](const char* name, double Table4Cell::*field) {
+  auto row = [&](const char* name, double Table4Cell::*field, int digits) {
     body += std::string("| ") + name;
     for (int c = 0; c < 6; ++c) {
-      body += " | " + mnm(table.simulated[c].*field) + " (" + mnm(table.paper[c].*field) + ")";
+      body += " | " + mnm(table.simulated[c].*field, digits) + " (" +
+              mnm(table.paper[c].*field, digits) + ")";
     }
     body += " |\n";
   };
-  row("RMS", &Table4Cell::rms_mean);
-  row("σ_RMS", &Table4Cell::rms_std);
-  row("Max", &Table4Cell::max_mean);
-  row("σ_Max", &Table4Cell::max_std);
+  row("RMS", &Table4Cell::rms_mean, 1);
+  row("σ_RMS", &Table4Cell::rms_std, 2);
+  row("Max", &Table4Cell::max_mean, 1);
+  row("σ_Max", &Table4Cell::max_std, 2);
   body += format("| periods | %zu | %zu | %zu | %zu | %zu | %zu |\n", table.simulated[0].periods,
                  table.simulated[1].periods, table.simulated[2].periods, table.simulated[3].periods,
                  table.simulated[4].periods, table.simulated[5].periods);
@@ -638,9 +641,9 @@ void Evaluator::table4(ExperimentResult& e) {
     }
     const Table4Cell h = cell("held", kinds[k]), l = cell("free", kinds[k]);
     body += format("| %s | %s ± %s | %s ± %s | %s ± %s | %s ± %s |\n", labels[k],
-                   mnm(h.rms_mean).c_str(), mnm(h.rms_std).c_str(), mnm(h.max_mean).c_str(),
-                   mnm(h.max_std).c_str(), mnm(l.rms_mean).c_str(), mnm(l.rms_std).c_str(),
-                   mnm(l.max_mean).c_str(), mnm(l.max_std).c_str());
+                   mnm(h.rms_mean).c_str(), mnm(h.rms_std, 2).c_str(), mnm(h.max_mean).c_str(),
+                   mnm(h.max_std, 2).c_str(), mnm(l.rms_mean).c_str(), mnm(l.rms_std, 2).c_str(),
+                   mnm(l.max_mean).c_str(), mnm(l.max_std, 2).c_str());
     stats[labels[k]] = per;
   }
   report_.summary["table4"] = summary;
@@ -823,10 +826,11 @@ void Evaluator::sweep(ExperimentResult& e) {
       row_predicted.push_back(finite_or_null(ratio_predicted));
       if (k_r == 0.0) continue;
       const double ratio = value / sweep_ila_rms_;
+      const std::string simulated = diverged ? std::string("div.") : format("%.2f", ratio);
       body += ' ';
       body += diverged ? std::string("diverged") : mnm(value);
-      body += stable ? format(" (%.2f / %.2f) |", ratio, ratio_predicted)
-                     : format(" (%.2f / unst.) |", ratio);
+      body += stable ? format(" (%s / %.2f) |", simulated.c_str(), ratio_predicted)
+                     : format(" (%s / unst.) |", simulated.c_str());
       // Agreement: an unstable prediction should give a diverged or degraded run; a stable one
       // should be better than ILA exactly when the prediction says the resonator helps at w_r.
       const bool degraded = diverged || !(ratio < 1.0);

@@ -23,8 +23,8 @@ struct ParameterRange {
   double stop = 0.0;
   std::size_t points = 0;  ///< N >= 1
   bool logarithmic = false;
-  bool integral = false;        ///< the field holds an integer: values are whole numbers
-  std::vector<double> values;   ///< the N values, start first, stop exactly last
+  bool integral = false;          ///< the field holds an integer: values are whole numbers
+  std::vector<double> values;     ///< the N values, start first, stop exactly last
   std::vector<std::string> text;  ///< each value as the field table reads it back
 };
 

@@ -31,14 +31,15 @@ class BuiltinPlantEngine final : public PlantEngine {
                     Load& load) noexcept {
     const int n = substeps > 0 ? substeps : 1;
     const double h = period / n;
+    LinkLoad human = human_load_;
     for (int i = 0; i < n; ++i) {
       const SeaState& s = plant_.state();
-      human_load_ = load.load(t_start + i * h, s);
+      human = load.load(t_start + i * h, s);
       // One call site, so that the sub-step is inlined into the loop.
-      const LinkLoad total =
-          contact_.enabled() ? combine(human_load_, contact_.load(s)) : human_load_;
+      const LinkLoad total = contact_.enabled() ? combine(human, contact_.load(s)) : human;
       plant_.step(motor_torque, total, h);
     }
+    human_load_ = human;
   }
 
   [[nodiscard]] const SeaState& state() const noexcept override { return plant_.state(); }

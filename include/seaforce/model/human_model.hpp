@@ -5,7 +5,8 @@
 ///   s(t)     = 0 while held, 1 released; hold_release ramps 0 -> 1 over release_duration from
 ///              release_time as s = (1 - cos(pi (t - t_r) / T_r)) / 2 (a step when T_r = 0)
 ///   K, B, J  = held + s (released - held)
-///   T        = tau_voluntary(t) + tau_tremor(t) + (1 - s) [K_r (theta_h(t-d) - r) + B_r theta_h'(t-d)]
+///   T        = tau_voluntary(t) + tau_tremor(t) + (1 - s) [K_r (theta_h(t-d) - r) + B_r
+///   theta_h'(t-d)]
 ///
 /// Voluntary torque: a sine, or Gaussian white noise held per sub-step through a Butterworth
 /// low-pass at voluntary_frequency, scaled to an RMS of voluntary_amplitude and started in its
@@ -66,8 +67,8 @@ class HumanModel final : public LinkLoadSource {
 
   /// What load(t, s) would return, without side effects.
   [[nodiscard]] LinkLoad current_load(double t, const SeaState& s) const noexcept {
-    return current_load_with(t, s, reflex_delay_ == 0 ? History{s.theta_h, s.omega_h}
-                                                      : history_[next_index(write_)]);
+    return current_load_with(
+        t, s, reflex_delay_ == 0 ? History{s.theta_h, s.omega_h} : history_[next_index(write_)]);
   }
 
   /// s(t) of the schedule: 0 held, 1 released [-].
@@ -88,8 +89,7 @@ class HumanModel final : public LinkLoadSource {
   [[nodiscard]] Impedance impedance(double t) const noexcept {
     const double s = release_fraction(t);
     return {blend(s, p_.stiffness, p_.released_stiffness),
-            blend(s, p_.damping, p_.released_damping),
-            blend(s, p_.inertia, p_.released_inertia)};
+            blend(s, p_.damping, p_.released_damping), blend(s, p_.inertia, p_.released_inertia)};
   }
   /// Voluntary torque at t (the random one: its current value) [Nm].
   [[nodiscard]] double voluntary_torque(double t) const noexcept {

@@ -30,9 +30,8 @@ struct LinkLoad {
 /// K_a (theta - r_a) + K_b (theta - r_b) = (K_a + K_b) (theta - r) holds exactly.
 [[nodiscard]] constexpr LinkLoad combine(const LinkLoad& a, const LinkLoad& b) noexcept {
   const double stiffness = a.stiffness + b.stiffness;
-  const double rest = stiffness > 0.0
-                          ? (a.stiffness * a.rest_angle + b.stiffness * b.rest_angle) / stiffness
-                          : 0.0;
+  const double rest =
+      stiffness > 0.0 ? (a.stiffness * a.rest_angle + b.stiffness * b.rest_angle) / stiffness : 0.0;
   return {stiffness, a.damping + b.damping, a.inertia + b.inertia, rest, a.torque + b.torque};
 }
 

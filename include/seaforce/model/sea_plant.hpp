@@ -36,8 +36,10 @@
 ///   double tau_s = plant.spring_torque();
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/model/link_load.hpp"
@@ -114,8 +116,8 @@ class SeaPlant {
     const double u1 = load.stiffness * load.rest_angle - load.torque;
     const double x0 = x_.theta_m, x1 = x_.omega_m, x2 = x_.theta_h, x3 = x_.omega_h;
     const auto increment = [&](int i) {
-      return m.d[i][0] * x0 + m.d[i][1] * x1 + m.d[i][2] * x2 + m.d[i][3] * x3 +
-             m.g[i][0] * u0 + m.g[i][1] * u1;
+      return m.d[i][0] * x0 + m.d[i][1] * x1 + m.d[i][2] * x2 + m.d[i][3] * x3 + m.g[i][0] * u0 +
+             m.g[i][1] * u1;
     };
     x_.theta_m = x0 + increment(0);
     x_.omega_m = x1 + increment(1);
@@ -164,16 +166,11 @@ class SeaPlant {
   /// The cached map for this load impedance and step; computed on a miss (no allocation).
   const LinearMap& linear_map(const LinkLoad& load, double h) noexcept {
     const LinearMap& last = cache_[last_hit_];
-    if (last.stiffness == load.stiffness && last.damping == load.damping &&
-        last.inertia == load.inertia && last.h == h) {
-      return last;
-    }
-    for (std::size_t i = 0; i < cache_.size(); ++i) {
-      const LinearMap& m = cache_[i];
-      if (m.stiffness == load.stiffness && m.damping == load.damping &&
-          m.inertia == load.inertia && m.h == h) {
-        last_hit_ = i;
-        return m;
+    if (same_key(last, load, h)) return last;
+    for (std::size_t k = 0; k < cache_.size(); ++k) {
+      if (same_key(cache_[k], load, h)) {
+        last_hit_ = k;
+        return cache_[k];
       }
     }
     last_hit_ = next_slot_;
@@ -182,6 +179,13 @@ class SeaPlant {
     return cache_[last_hit_];
   }
   void compute_map(const LinkLoad& load, double h, LinearMap& out) const noexcept;
+  /// Bitwise equality of the key, four integer compares (an empty slot's NaN key never matches
+  /// a finite load; -0 and +0 only cost a recomputation).
+  [[nodiscard]] static bool same_key(const LinearMap& m, const LinkLoad& load, double h) noexcept {
+    const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+    return ((bits(m.stiffness) ^ bits(load.stiffness)) | (bits(m.damping) ^ bits(load.damping)) |
+            (bits(m.inertia) ^ bits(load.inertia)) | (bits(m.h) ^ bits(h))) == 0;
+  }
 
   SeaParameters p_;
   PlantIntegrator integrator_;

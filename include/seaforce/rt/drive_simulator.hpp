@@ -31,7 +31,7 @@ namespace seaforce::rt {
 struct DriveSimulatorOptions {
   UdpEndpoint bind{"127.0.0.1", kDefaultDrivePort};  ///< where the drive listens
   bool allow_non_loopback = false;
-  int watchdog_periods = 30;         ///< periods without a valid command before torque off
+  int watchdog_periods = 30;  ///< periods without a valid command before torque off [periods]
   LinkFaultOptions feedback_faults;  ///< on drive -> controller packets
   LinkFaultOptions command_faults;   ///< on controller -> drive packets
   SimulatedDriveOptions drive;

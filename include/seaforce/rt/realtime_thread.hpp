@@ -25,8 +25,10 @@ struct RealtimeStatus {
   std::vector<std::string> warnings;
 };
 
-/// mlockall for the whole process. Call once before the threads start; records a warning on
-/// failure. unlock_process_memory() undoes it (at the end of a run inside a larger program).
+/// mlockall for the whole process (current and future pages); records a warning on failure.
+/// The runner calls it from its real-time thread once the logging thread exists, so that both
+/// stacks are locked. unlock_process_memory() undoes it (at the end of a run inside a larger
+/// program).
 void lock_process_memory(RealtimeStatus& status);
 void unlock_process_memory(RealtimeStatus& status) noexcept;
 

@@ -85,10 +85,8 @@ class Runner {
     report.controller = std::string(to_string(scenario_.controller.kind));
     report.control_rate = scenario_.sim.control_rate;
     report.requested_duration = options_.duration;
-    if (options_.realtime.lock_memory) lock_process_memory(realtime_);
-
-    TraceLogger logger(ring_, options_.trace_csv);
-    hardware_.start();
+    TraceLogger logger(ring_, options_.trace_csv);  // may throw: nothing is locked yet
+    hardware_.start();                              // may throw likewise
     logger.start();
     running_.store(true);
     std::thread loop([this] { realtime_loop(); });
@@ -170,6 +168,9 @@ class Runner {
 
   void realtime_loop() noexcept {
     try {
+      // Locked here, once both threads exist: their stacks are locked with the rest, and a
+      // lock limit too small for the process becomes a warning instead of a failed thread start.
+      if (options_.realtime.lock_memory) lock_process_memory(realtime_);
       make_current_thread_realtime(options_.realtime, realtime_);
     } catch (...) {
       // Only warning text can fail to allocate here; the loop runs regardless.

@@ -55,7 +55,7 @@ struct SupervisorConfig {
   int sequence_bits = 32;  ///< width of the drive's sample counter [bits]
 
   double torque_limit = 2.0;         ///< |tau| sent to the drive [Nm]
-  double slew_limit = 5000.0;        ///< |d tau / dt| [Nm/s]; SM's switching needs ~3000
+  double slew_limit = 5000.0;        ///< |d tau / dt| [Nm/s]; SM's switching needs ~3200
   int saturation_limit = 1500;       ///< clamped this many samples in a row: fault [samples]
   int slew_saturation_limit = 1500;  ///< rate-limited this many in a row: fault [samples]
 

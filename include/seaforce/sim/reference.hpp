@@ -34,9 +34,9 @@ class ReferenceGenerator {
 
  private:
   ReferenceParameters p_;
-  double omega_;        // 2 pi f [rad/s]
-  double sweep_time_;   // T [s]
-  double sweep_rate_;   // (f1 - f0) / T [Hz/s]
+  double omega_;       // 2 pi f [rad/s]
+  double sweep_time_;  // T [s]
+  double sweep_rate_;  // (f1 - f0) / T [Hz/s]
 };
 
 }  // namespace seaforce

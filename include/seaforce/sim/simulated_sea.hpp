@@ -79,9 +79,7 @@ class SimulatedSea final : private LinkLoadSource {
   }
   [[nodiscard]] double contact_torque() const noexcept { return engine_->contact_torque(); }
   [[nodiscard]] double human_torque() const noexcept { return engine_->human_torque(); }
-  [[nodiscard]] double link_acceleration() const noexcept {
-    return engine_->link_acceleration();
-  }
+  [[nodiscard]] double link_acceleration() const noexcept { return engine_->link_acceleration(); }
   /// Torque the motor delivered over the last period [Nm].
   [[nodiscard]] double delivered_motor_torque() const noexcept { return delivered_; }
   /// The command that left the delay line in the last period [Nm].
