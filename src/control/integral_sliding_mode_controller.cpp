@@ -2,6 +2,7 @@
 
 #include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
+#include "seaforce/control/integral_equivalent_control.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 
@@ -53,7 +54,6 @@ void IntegralSlidingModeController::configure(const Parameters& parameters, doub
   resonator_ = resonator;
   linear_ = LinearBoundary{resolved.boundary_layer};
   pd_ = seaforce::equivalent_control_gains(gains, resolved.nominal);
-  jm_over_k_ = resolved.nominal.motor_time_constant_sq();
   reset();
 }
 
@@ -74,11 +74,8 @@ ControllerOutput IntegralSlidingModeController::update(const ControllerInput& in
   out.w = w;
   if (surface.reinitialized) out.status.set(kStatusSurfaceReset);
 
-  // Eq. (19), the + Jm theta_h''-hat sign as derived (ERRATA 1).
-  double tau_eq = -pd_.k_p * e - pd_.k_d * e_dot + jm_over_k_ * in.tau_d_ddot + in.tau_d;
-  if (parameters_.acceleration_feedforward) {
-    tau_eq += parameters_.nominal.motor_inertia * in.alpha_h;
-  }
+  const double tau_eq = integral_equivalent_control(pd_, parameters_.nominal, in, e, e_dot,
+                                                    parameters_.acceleration_feedforward);
 
   double h = 0.0;
   switch (parameters_.boundary) {

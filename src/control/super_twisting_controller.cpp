@@ -4,6 +4,7 @@
 
 #include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
+#include "seaforce/control/integral_equivalent_control.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
@@ -41,7 +42,6 @@ void SuperTwistingController::configure(const Parameters& parameters, double dt)
   dt_ = dt;
   surface_ = surface;
   pd_ = seaforce::equivalent_control_gains(gains, resolved.nominal);
-  jm_over_k_ = resolved.nominal.motor_time_constant_sq();
   reset();
 }
 
@@ -62,10 +62,8 @@ ControllerOutput SuperTwistingController::update(const ControllerInput& in) noex
   out.w = w;
   if (surface.reinitialized) out.status.set(kStatusSurfaceReset);
 
-  double tau_eq = -pd_.k_d * e_dot - pd_.k_p * e + jm_over_k_ * in.tau_d_ddot + in.tau_d;
-  if (parameters_.acceleration_feedforward) {
-    tau_eq += parameters_.nominal.motor_inertia * in.alpha_h;
-  }
+  const double tau_eq = integral_equivalent_control(pd_, parameters_.nominal, in, e, e_dot,
+                                                    parameters_.acceleration_feedforward);
   const double sign_w = sign(w);
   const double raw =
       tau_eq - parameters_.proportional_gain * std::sqrt(std::abs(w)) * sign_w + state_.z;

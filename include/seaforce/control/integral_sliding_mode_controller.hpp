@@ -95,7 +95,6 @@ class IntegralSlidingModeController {
   LinearBoundary linear_;
   Resonator resonator_;
   EquivalentControlGains pd_;
-  double jm_over_k_ = 0.0;
   State state_;
 };
 

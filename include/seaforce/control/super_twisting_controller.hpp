@@ -73,7 +73,6 @@ class SuperTwistingController {
   double dt_ = 1.0 / 3000.0;
   IntegralSlidingSurface surface_;
   EquivalentControlGains pd_;
-  double jm_over_k_ = 0.0;
   State state_;
 };
 
