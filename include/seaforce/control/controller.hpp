@@ -50,9 +50,9 @@ struct ControllerStatus {
 };
 
 struct ControllerOutput {
-  double tau_m = 0.0;  ///< motor torque command [Nm]: finite, |tau_m| <= torque limit
-  double w = kNaN;     ///< sliding variable [Nm/s]; NaN for controllers without one
-  double tau_r = kNaN; ///< reference-model torque [Nm]; adaptive controller only
+  double tau_m = 0.0;   ///< motor torque command [Nm]: finite, |tau_m| <= torque limit
+  double w = kNaN;      ///< sliding variable [Nm/s]; NaN for controllers without one
+  double tau_r = kNaN;  ///< reference-model torque [Nm]; adaptive controller only
   ControllerStatus status;
 };
 
@@ -86,6 +86,8 @@ struct MeasuredSpringTorque {
 }
 
 /// Any type usable in the simulator, the real-time loop and the benchmarks without virtual calls.
+/// (Left unformatted: clang-format 14 splits requires-expressions apart.)
+// clang-format off
 template <class C>
 concept Controller = requires(C c, const C cc, const ControllerInput& in,
                               const typename C::Parameters& p, double dt) {
@@ -97,5 +99,6 @@ concept Controller = requires(C c, const C cc, const ControllerInput& in,
   { cc.state() } noexcept -> std::convertible_to<const typename C::State&>;
   { cc.parameters() } noexcept -> std::convertible_to<const typename C::Parameters&>;
 };
+// clang-format on
 
 }  // namespace seaforce

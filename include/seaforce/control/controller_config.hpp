@@ -78,14 +78,14 @@ struct ControllerConfig {
   NominalModel nominal;
   /// Surface gains; NaN = derive from the nominal model with k_p = 0 (lambda2 = k/Jm) and
   /// critical damping (lambda1 = 2 sqrt(k/Jm)), Appendix A.
-  double lambda1 = kNaN;  ///< [rad/s]
-  double lambda2 = kNaN;  ///< [rad^2/s^2]
-  double switching_gain = 0.5;    ///< g [Nm] (Table 2's k; ERRATA 3)
-  double boundary_layer = 20.0;   ///< Phi [Nm/s]
-  double reset_threshold = 30.0;  ///< w_th [Nm/s]
-  bool reinitialize = true;       ///< Eq. (20) on |w| > w_th and at start
+  double lambda1 = kNaN;                 ///< [rad/s]
+  double lambda2 = kNaN;                 ///< [rad^2/s^2]
+  double switching_gain = 0.5;           ///< g [Nm] (Table 2's k; ERRATA 3)
+  double boundary_layer = 20.0;          ///< Phi [Nm/s]
+  double reset_threshold = 30.0;         ///< w_th [Nm/s]
+  bool reinitialize = true;              ///< Eq. (20) on |w| > w_th and at start
   bool acceleration_feedforward = true;  ///< the + Jm theta_h''-hat term of Eqs. (14), (19)
-  double torque_limit = 2.0;      ///< |tau_m| <= torque_limit [Nm]
+  double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
   ResonatorConfig resonator;
   SuperTwistingConfig stw;
   PassivePidConfig pid;

@@ -28,15 +28,15 @@ enum class VoluntaryKind : std::uint8_t {
 
 struct HumanParameters {
   HumanSchedule schedule = HumanSchedule::kHoldRelease;
-  double stiffness = 10.0;         ///< K while held [Nm/rad]: a co-contracted wrist/hand grip
-  double damping = 0.15;           ///< B while held [Nm s/rad]
-  double inertia = 0.0015;         ///< J added while held (hand) [kg m^2]
-  double released_stiffness = 0.0; ///< K after release [Nm/rad]
-  double released_damping = 0.0;   ///< B after release [Nm s/rad]
-  double released_inertia = 0.0;   ///< J after release [kg m^2]
-  double release_time = 1.4;       ///< [s], used by kHoldRelease
-  double release_duration = 0.0;   ///< smooth transition length [s]; 0 = a step
-  double rest_angle = 0.0;         ///< equilibrium of the impedance [rad]
+  double stiffness = 10.0;          ///< K while held [Nm/rad]: a co-contracted wrist/hand grip
+  double damping = 0.15;            ///< B while held [Nm s/rad]
+  double inertia = 0.0015;          ///< J added while held (hand) [kg m^2]
+  double released_stiffness = 0.0;  ///< K after release [Nm/rad]
+  double released_damping = 0.0;    ///< B after release [Nm s/rad]
+  double released_inertia = 0.0;    ///< J after release [kg m^2]
+  double release_time = 1.4;        ///< [s], used by kHoldRelease
+  double release_duration = 0.0;    ///< smooth transition length [s]; 0 = a step
+  double rest_angle = 0.0;          ///< equilibrium of the impedance [rad]
 
   VoluntaryKind voluntary = VoluntaryKind::kNone;
   double voluntary_amplitude = 0.0;  ///< [Nm]
@@ -58,10 +58,10 @@ struct HumanParameters {
 /// side (+1: theta_h > position, -1: theta_h < position). It never pulls.
 struct ContactParameters {
   bool enabled = false;
-  double position = 0.3;   ///< [rad]
-  double side = 1.0;       ///< +1 or -1
-  double stiffness = 30.0; ///< semi-rigid body [Nm/rad]
-  double damping = 0.02;   ///< [Nm s/rad]
+  double position = 0.3;    ///< [rad]
+  double side = 1.0;        ///< +1 or -1
+  double stiffness = 30.0;  ///< semi-rigid body [Nm/rad]
+  double damping = 0.02;    ///< [Nm s/rad]
 
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "contact") const;
 };

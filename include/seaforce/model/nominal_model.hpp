@@ -21,8 +21,7 @@ struct NominalModel {
   }
   /// The nominal model that matches a plant exactly.
   [[nodiscard]] static NominalModel from(const SeaParameters& plant) noexcept {
-    return {plant.spring_stiffness, plant.motor_inertia, plant.link_inertia,
-            plant.torque_constant};
+    return {plant.spring_stiffness, plant.motor_inertia, plant.link_inertia, plant.torque_constant};
   }
   [[nodiscard]] std::optional<std::string> validate(
       const std::string& prefix = "controller.nominal") const;

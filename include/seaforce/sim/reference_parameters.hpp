@@ -23,8 +23,7 @@ struct ReferenceParameters {
   double offset = 0.0;          ///< [Nm]
   double start_time = 0.0;      ///< [s]
 
-  [[nodiscard]] std::optional<std::string> validate(
-      const std::string& prefix = "reference") const;
+  [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "reference") const;
 };
 
 }  // namespace seaforce

@@ -17,12 +17,12 @@ enum class PlantEngineKind : std::uint8_t {
 };
 
 struct SimulationParameters {
-  double duration = 3.0;        ///< [s]
-  double control_rate = 3000.0; ///< controller frequency, zero-order hold [Hz]
-  int plant_substeps = 4;       ///< plant integration steps per control period [-]
+  double duration = 3.0;         ///< [s]
+  double control_rate = 3000.0;  ///< controller frequency, zero-order hold [Hz]
+  int plant_substeps = 4;        ///< plant integration steps per control period [-]
   PlantIntegrator integrator = PlantIntegrator::kRk4;
   PlantEngineKind engine = PlantEngineKind::kBuiltin;
-  std::string mujoco_model;     ///< MJCF path for the MuJoCo engine; empty = the shipped one
+  std::string mujoco_model;  ///< MJCF path for the MuJoCo engine; empty = the shipped one
   // How the MuJoCo engine finds the SEA in the MJCF (docs/mujoco.md); resolved and checked when
   // the engine is built, which throws ConfigError naming the field.
   std::string mujoco_motor_joint = "motor";  ///< hinge of the rotor: theta_m, takes tau_motor
@@ -33,7 +33,7 @@ struct SimulationParameters {
   /// false: the plant and contact sections overwrite the MJCF's stiffness, inertias, frictions
   /// and contact; true: the MJCF is the truth (the engine reports its effective parameters).
   bool mujoco_use_model_parameters = false;
-  std::uint64_t seed = 1;       ///< seeds every random source of the run
+  std::uint64_t seed = 1;  ///< seeds every random source of the run
 
   [[nodiscard]] double control_period() const noexcept { return 1.0 / control_rate; }
   /// Plant integration step: control_period() / plant_substeps [s].
