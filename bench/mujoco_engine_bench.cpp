@@ -14,6 +14,7 @@
 #include <ctime>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/mujoco/mujoco_plant_engine.hpp"
 #include "seaforce/sim/closed_loop.hpp"
@@ -23,8 +24,8 @@ namespace {
 using seaforce::PlantEngineKind;
 using seaforce::Scenario;
 
-double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+using seaforce::bench::max_of;
+using seaforce::bench::min_of;
 
 // This thread's CPU time [ns]: on a shared machine it leaves out the time spent descheduled,
 // which a wall clock would count as the engine's worst case.
@@ -51,24 +52,9 @@ Scenario paper_scenario(PlantEngineKind engine, bool contact) {
 }
 
 void closed_loop(benchmark::State& state, PlantEngineKind engine, bool contact) {
-  const Scenario s = paper_scenario(engine, contact);
-  seaforce::SimulatedSea sea(s);  // the engine comes from sim.engine
-  const seaforce::ReferenceGenerator reference(s.reference, s.sim.duration);
-  seaforce::AnyController controller =
-      seaforce::make_controller(s.controller, s.sim.control_period());
-  seaforce::Trace trace(s.sim);
-  for (auto _ : state) {
-    sea.reset();
-    controller.reset();
-    trace.clear();
-    seaforce::run_closed_loop(sea, controller, reference, trace);
-    benchmark::DoNotOptimize(trace.column(2).data());
-  }
-  const double simulated = s.sim.duration * static_cast<double>(state.iterations());
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-  state.counters["ns_per_period"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * s.sim.control_steps()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  const Scenario s = paper_scenario(engine, contact);  // the engine comes from sim.engine
+  seaforce::bench::measure_closed_loop(
+      state, seaforce::make_controller(s.controller, s.sim.control_period()), s);
 }
 
 void BM_ClosedLoopBuiltin(benchmark::State& state) {

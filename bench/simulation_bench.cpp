@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/control/integral_sliding_mode_controller.hpp"
 #include "seaforce/sim/closed_loop.hpp"
@@ -19,8 +20,8 @@ namespace {
 
 using seaforce::Scenario;
 
-double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+using seaforce::bench::max_of;
+using seaforce::bench::min_of;
 
 Scenario paper_scenario(seaforce::PlantIntegrator integrator) {
   Scenario s;  // defaults: Table 1 plant, wood frame held until 1.4 s, 4 Hz 0.2 Nm, ILA
@@ -29,31 +30,12 @@ Scenario paper_scenario(seaforce::PlantIntegrator integrator) {
   return s;
 }
 
-template <class C>
-void closed_loop(benchmark::State& state, C controller, const Scenario& s) {
-  seaforce::SimulatedSea sea(s);
-  const seaforce::ReferenceGenerator reference(s.reference, s.sim.duration);
-  seaforce::Trace trace(s.sim);
-  for (auto _ : state) {
-    sea.reset();
-    controller.reset();
-    trace.clear();
-    seaforce::run_closed_loop(sea, controller, reference, trace);
-    benchmark::DoNotOptimize(trace.column(2).data());
-  }
-  const double simulated = s.sim.duration * static_cast<double>(state.iterations());
-  state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
-  state.counters["ns_per_period"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * s.sim.control_steps()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-}
-
 // The ILA law called directly (its concrete type, no variant dispatch).
 void BM_ClosedLoopIla(benchmark::State& state) {
   const Scenario s = paper_scenario(seaforce::PlantIntegrator::kRk4);
   seaforce::IntegralSlidingModeController ila(
       seaforce::integral_sliding_mode_parameters(s.controller), s.sim.control_period());
-  closed_loop(state, ila, s);
+  seaforce::bench::measure_closed_loop(state, ila, s);
 }
 
 // The same loop with finite-difference velocity estimation instead of edge timing.
@@ -62,18 +44,20 @@ void BM_ClosedLoopIlaFiniteDifference(benchmark::State& state) {
   s.sensors.velocity_estimator = seaforce::VelocityEstimatorKind::kFiniteDifference;
   seaforce::IntegralSlidingModeController ila(
       seaforce::integral_sliding_mode_parameters(s.controller), s.sim.control_period());
-  closed_loop(state, ila, s);
+  seaforce::bench::measure_closed_loop(state, ila, s);
 }
 
 // The same law through AnyController (std::visit), as simulate() runs it.
 void BM_ClosedLoopAnyControllerIla(benchmark::State& state) {
   const Scenario s = paper_scenario(seaforce::PlantIntegrator::kRk4);
-  closed_loop(state, seaforce::make_controller(s.controller, s.sim.control_period()), s);
+  seaforce::bench::measure_closed_loop(
+      state, seaforce::make_controller(s.controller, s.sim.control_period()), s);
 }
 
 void BM_ClosedLoopIlaExactIntegrator(benchmark::State& state) {
   const Scenario s = paper_scenario(seaforce::PlantIntegrator::kExact);
-  closed_loop(state, seaforce::make_controller(s.controller, s.sim.control_period()), s);
+  seaforce::bench::measure_closed_loop(
+      state, seaforce::make_controller(s.controller, s.sim.control_period()), s);
 }
 
 // Mean cost of one control period of the simulator alone (no controller, no trace).
