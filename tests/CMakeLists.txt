@@ -15,6 +15,10 @@ function(seaforce_area_tests area)
   add_executable(seaforce_${area}_tests ${sources})
   target_link_libraries(seaforce_${area}_tests PRIVATE ${ARGN} seaforce_test_support
                         GTest::gtest_main seaforce_warnings)
+  # Tests find the repository's files from this, not from __FILE__: a compiler launcher such as
+  # ccache with base_dir may make __FILE__ relative.
+  target_compile_definitions(seaforce_${area}_tests
+                             PRIVATE SEAFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(seaforce_${area}_tests DISCOVERY_MODE PRE_TEST
                        PROPERTIES LABELS ${area})
 endfunction()

@@ -14,8 +14,7 @@
 namespace seaforce {
 namespace {
 
-const std::filesystem::path kRepository =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+const std::filesystem::path kRepository = SEAFORCE_SOURCE_DIR;
 
 void expect_same_fields(const Scenario& a, const Scenario& b) {
   for (const FieldInfo& f : scenario_fields()) EXPECT_EQ(f.get(a), f.get(b)) << f.path;

@@ -15,9 +15,9 @@
 
 namespace seaforce::testing {
 
-/// A file of tests/mujoco/ (the build compiles this header from its absolute source path).
+/// A file of tests/mujoco/ (SEAFORCE_SOURCE_DIR comes from tests/CMakeLists.txt).
 inline std::string test_file(const char* relative) {
-  return (std::filesystem::path(__FILE__).parent_path() / relative).string();
+  return (std::filesystem::path(SEAFORCE_SOURCE_DIR) / "tests" / "mujoco" / relative).string();
 }
 
 /// The same load at every sub-step.
