@@ -1,10 +1,11 @@
-/// The loop analyses: transfer functions, the PD loop of Eqs. (15)-(17) with its margins, and the
-/// boundary-layer dynamics of Eq. (25) (corrected, ERRATA 5).
+/// The loop analyses: transfer functions and their state-space realisations, the PD loop of Eqs.
+/// (15)-(17) with its margins, and the boundary-layer dynamics of Eq. (25) (corrected, ERRATA 5).
 ///
 ///   loop = seaforce.ism_equivalent_loop(s.controller.nominal, human_inertia=0.01)
 ///   seaforce.closed_loop_poles(loop)           # numpy complex array
 ///   d = seaforce.boundary_dynamics_from(s.controller)
 ///   seaforce.boundary_denominator(d).a
+///   d = seaforce.discretize_zoh(seaforce.realize(g), 1.0 / 3000.0)   # d.a, d.b: numpy arrays
 
 #include <pybind11/complex.h>
 #include <pybind11/numpy.h>
@@ -18,6 +19,7 @@
 #include "scenario_access.hpp"
 #include "seaforce/analysis/boundary_dynamics.hpp"
 #include "seaforce/analysis/pd_loop.hpp"
+#include "seaforce/analysis/state_space.hpp"
 #include "seaforce/analysis/transfer_function.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "struct_binder.hpp"
@@ -64,6 +66,76 @@ NominalModel nominal_of(py::handle object) {
   throw py::type_error(
       "expected a NominalModel, a Scenario or its controller.nominal / plant section, got " +
       py::repr(object).cast<std::string>());
+}
+
+py::array_t<double> matrix_array(const DenseMatrix& a) {
+  py::array_t<double> out({static_cast<py::ssize_t>(a.rows), static_cast<py::ssize_t>(a.cols)});
+  std::copy(a.values.begin(), a.values.end(), out.mutable_data());
+  return out;
+}
+
+/// A DenseMatrix from a two-dimensional array (a copy).
+DenseMatrix dense_matrix(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+                         const char* name) {
+  if (a.ndim() != 2) {
+    throw py::value_error(std::string(name) + " must be two-dimensional, got " +
+                          std::to_string(a.ndim()) + " dimensions");
+  }
+  DenseMatrix m = DenseMatrix::zeros(static_cast<std::size_t>(a.shape(0)),
+                                     static_cast<std::size_t>(a.shape(1)));
+  std::copy(a.data(), a.data() + a.size(), m.values.begin());
+  return m;
+}
+
+std::vector<double> vector_of(const DoubleArray& a, const char* name) {
+  const std::span<const double> values = as_span(a, name);
+  return {values.begin(), values.end()};
+}
+
+/// The fields a, b, c, d of StateSpace and DiscreteStateSpace as numpy copies in and out.
+template <class Model>
+void bind_state_space_fields(py::class_<Model>& cls) {
+  cls.def_property(
+         "a", [](const Model& s) { return matrix_array(s.a); },
+         [](Model& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+           s.a = dense_matrix(a, "a");
+         },
+         "n x n")
+      .def_property(
+          "b", [](const Model& s) { return to_array(s.b); },
+          [](Model& s, const DoubleArray& b) { s.b = vector_of(b, "b"); }, "n")
+      .def_property(
+          "c", [](const Model& s) { return to_array(s.c); },
+          [](Model& s, const DoubleArray& c) { s.c = vector_of(c, "c"); }, "n")
+      .def_readwrite("d", &Model::d, "direct feed-through")
+      .def_property_readonly("order", &Model::order);
+}
+
+void bind_state_space(py::module_& m) {
+  py::class_<StateSpace> continuous(m, "StateSpace", "x' = A x + B u, y = C x + D u (SISO).");
+  continuous.def(
+      py::init([](const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+                  const DoubleArray& b, const DoubleArray& c, double d) {
+        return StateSpace{dense_matrix(a, "a"), vector_of(b, "b"), vector_of(c, "c"), d};
+      }),
+      py::arg("a"), py::arg("b"), py::arg("c"), py::arg("d") = 0.0);
+  bind_state_space_fields(continuous);
+
+  py::class_<DiscreteStateSpace> discrete(
+      m, "DiscreteStateSpace", "x[n+1] = Ad x[n] + Bd u[n], y[n] = C x[n] + D u[n] (SISO).");
+  bind_state_space_fields(discrete);
+  discrete.def_readonly("sample_time", &DiscreteStateSpace::sample_time, "T [s]");
+
+  m.def("realize", &realize, py::arg("g"),
+        "A realisation of order deg D: the controllable canonical form, balanced.");
+  m.def("discretize_zoh", &discretize_zoh, py::arg("model"), py::arg("sample_time"),
+        "Exact zero-order-hold discretisation: Ad = exp(A T), Bd = int_0^T exp(A t) dt B.");
+  m.def(
+      "simulate_discrete",
+      [](const DiscreteStateSpace& model, const DoubleArray& input) {
+        return to_array(simulate(model, as_span(input, "input")));
+      },
+      py::arg("model"), py::arg("input"), "y[n] for the inputs u[n], from a zero state.");
 }
 
 void bind_transfer_function(py::module_& m) {
@@ -194,11 +266,7 @@ void bind_pd_loop(py::module_& m) {
   m.def(
       "sampled_state_matrix",
       [](const PdLoop& loop, const SampledLoopSettings& settings) {
-        const DenseMatrix a = sampled_state_matrix(loop, settings);
-        py::array_t<double> out(
-            {static_cast<py::ssize_t>(a.rows), static_cast<py::ssize_t>(a.cols)});
-        std::copy(a.values.begin(), a.values.end(), out.mutable_data());
-        return out;
+        return matrix_array(sampled_state_matrix(loop, settings));
       },
       py::arg("loop"), py::arg("settings") = SampledLoopSettings{},
       "The discrete closed-loop state matrix as a 2-D array.");
@@ -319,6 +387,7 @@ void bind_boundary(py::module_& m) {
 
 void bind_analysis(py::module_& m) {
   bind_transfer_function(m);
+  bind_state_space(m);
   bind_pd_loop(m);
   bind_boundary(m);
 }

@@ -13,5 +13,6 @@ void bind_controllers(pybind11::module_& m);    ///< the laws, AnyController, ma
 void bind_metrics(pybind11::module_& m);        ///< metrics on numpy arrays
 void bind_sim(pybind11::module_& m);            ///< simulate, SimulationResult, SimulatedSea
 void bind_analysis(pybind11::module_& m);       ///< transfer functions, Eq. (17), Eq. (25)
+void bind_filters(pybind11::module_& m);        ///< the discrete filters of the laws and sensors
 
 }  // namespace seaforce::python

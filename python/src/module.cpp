@@ -14,4 +14,5 @@ PYBIND11_MODULE(_seaforce, m) {
   seaforce::python::bind_metrics(m);
   seaforce::python::bind_sim(m);
   seaforce::python::bind_analysis(m);
+  seaforce::python::bind_filters(m);
 }
