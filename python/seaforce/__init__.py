@@ -11,6 +11,7 @@ that ``import seaforce`` does not load matplotlib).
     r = seaforce.simulate(s)
     r["tau_s"], r.metrics.periodic.rms_mean
     seaforce.plot.four_panel(r, release_time=s.human.release_time)
+    r.to_dataframe(), seaforce.load_sweep("out/sweep").to_dataframe()   # pandas, if installed
 
 See docs/python.md for the tour.
 """
@@ -21,8 +22,10 @@ from . import _seaforce
 from ._seaforce import *  # noqa: F401,F403  (the compiled API is the package's API)
 from ._seaforce import __version__  # noqa: F401
 from . import results  # noqa: F401  (adds the Mapping protocol and helpers to SimulationResult)
+from .sweep_table import SweepTable, load_sweep  # noqa: F401
 
-__all__ = [name for name in dir(_seaforce) if not name.startswith("_")] + ["results"]
+__all__ = [name for name in dir(_seaforce) if not name.startswith("_")] + [
+    "results", "SweepTable", "load_sweep"]
 
 
 def __getattr__(name):

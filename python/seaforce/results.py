@@ -5,6 +5,7 @@
     r.error                      # tau_s - tau_d [Nm]
     fig = r.plot()               # seaforce.plot.four_panel with the scenario's release time
     table = seaforce.results.period_table(r, window=(1.5, 3.0))
+    df = r.to_dataframe()        # pandas (python3-pandas), imported on first use
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from typing import Dict, Optional, Sequence
 
 import numpy as np
 
+from ._optional import require
 from ._seaforce import Scenario, SimulationResult, TimeWindow
 
 # The result implements __getitem__, __iter__, __len__, keys, items, values and get: declaring it
@@ -57,5 +59,14 @@ def _plot(self: SimulationResult, **kwargs):
     return four_panel(self, **kwargs)
 
 
+def _to_dataframe(self: SimulationResult):
+    """The trace as a pandas.DataFrame: one row per control period, the columns of
+    ``self.columns`` in trace order (copies; ``status`` stays uint16). Index by time with
+    ``.set_index("t")``."""
+    pandas = require("pandas", "SimulationResult.to_dataframe()")
+    return pandas.DataFrame({name: np.array(self[name]) for name in self.columns})
+
+
 SimulationResult.error = property(_error)
 SimulationResult.plot = _plot
+SimulationResult.to_dataframe = _to_dataframe
