@@ -8,6 +8,10 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest python3-yaml
+  # Python the way Python users have it: pip into a venv (pyproject.toml, setuptools backend),
+  # DataFrames, the notebook run headless by the tests, and SciPy to cross-check the analyses.
+  python3-venv python3-setuptools python3-wheel python3-pandas
+  python3-nbclient python3-nbformat python3-ipykernel python3-scipy
   libmujoco-dev
   # The real-time part: clang with libFuzzer for the fuzz tests (fuzz/run.sh, CTest rt.fuzz) and
   # cyclictest for the latency benchmark beside the runner (bench/rt_latency.sh).
