@@ -50,7 +50,7 @@ def test_pip_install_builds_the_extension_and_imports_from_anywhere(tmp_path):
         cwd=source, env=env, capture_output=True, text=True, timeout=1200)
     seconds = time.monotonic() - started
     assert install.returncode == 0, install.stdout[-4000:] + install.stderr[-4000:]
-    print(f"pip install took {seconds:.1f} s")
+    print(f"pip install took {seconds:.1f} s")  # shown by ctest -V or pytest -s
 
     # Only the extension and what it links were built: no CLI, runner, benchmarks or tests.
     cmake_dir = source / "build-pip"
