@@ -14,8 +14,9 @@
 ///
 /// main() builds the CLI::App, calls every registered `add` in name order, parses and runs the
 /// chosen verb's callback. Exit codes (main.cpp): 0 ok; 2 configuration or usage error, i.e.
-/// seaforce::ConfigError, seaforce::cli::UsageError or a CLI11 parse error; 1 any other exception
-/// (a runtime failure). Errors are printed as one line "seaforce: error: <message>" on stderr.
+/// seaforce::ConfigError, seaforce::cli::UsageError or a CLI11 parse error; 3 (kExitNonFinite)
+/// a run that produced NaN or Inf, NonFiniteResult; 1 any other exception (a runtime failure).
+/// Errors are printed as one line "seaforce: error: <message>" on stderr.
 
 #include <CLI/CLI.hpp>
 #include <stdexcept>
@@ -46,6 +47,18 @@ struct CommandRegistration {
 class UsageError : public std::runtime_error {
  public:
   explicit UsageError(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// The exit code of a verb whose simulations finished and whose outputs were written, but hold
+/// non-finite values (NaN or Inf): the files are kept for inspection, the result is not to be
+/// trusted. Declared here once; main.cpp maps NonFiniteResult to it.
+inline constexpr int kExitNonFinite = 3;
+
+/// Thrown after the outputs are written, when a run produced non-finite values; the message says
+/// which run, which signal and when.
+class NonFiniteResult : public std::runtime_error {
+ public:
+  explicit NonFiniteResult(const std::string& what) : std::runtime_error(what) {}
 };
 
 }  // namespace seaforce::cli

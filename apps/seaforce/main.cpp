@@ -1,5 +1,6 @@
 /// `seaforce`: one executable, verbs registered by the files in commands/ and reproduce/
-/// (command_registry.hpp). Exit codes: 0 ok, 2 configuration or usage error, 1 runtime failure;
+/// (command_registry.hpp). Exit codes: 0 ok, 2 configuration or usage error, 3 a run produced
+/// non-finite values (outputs written), 1 runtime failure;
 /// errors are one line "seaforce: error: <message>" on stderr.
 
 #include <CLI/CLI.hpp>
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
     return report(e.what(), kExitUsage);
   } catch (const seaforce::cli::UsageError& e) {
     return report(e.what(), kExitUsage);
+  } catch (const seaforce::cli::NonFiniteResult& e) {
+    return report(e.what(), seaforce::cli::kExitNonFinite);
   } catch (const std::exception& e) {
     return report(e.what(), kExitRuntime);
   }

@@ -6,34 +6,20 @@
 
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/control/controller.hpp"
+#include "seaforce/core/validation.hpp"
 
 namespace seaforce::cli {
 namespace {
 
 using nlohmann::json;
 
-// NaN and Inf have no JSON form: null says "undefined here".
-json number(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+json number(double value) { return json_number(value); }
 
 bool is_periodic(const ReferenceParameters& r) {
   return (r.kind == ReferenceKind::kSine || r.kind == ReferenceKind::kSquare) && r.frequency > 0;
 }
 
 constexpr double kNonPeriodicSettle = 0.1;  // [s]
-
-std::string_view reason_name(DivergenceReason reason) {
-  switch (reason) {
-    case DivergenceReason::kNone:
-      return "none";
-    case DivergenceReason::kNonFinite:
-      return "non_finite";
-    case DivergenceReason::kErrorBound:
-      return "error_bound";
-    case DivergenceReason::kEnvelopeGrowth:
-      return "envelope_growth";
-  }
-  return "unknown";
-}
 
 json window_json(const MetricWindow& w, const RunMetrics& m, bool periodic) {
   json j;
@@ -66,6 +52,21 @@ json window_json(const MetricWindow& w, const RunMetrics& m, bool periodic) {
 }
 
 }  // namespace
+
+json json_number(double value) {
+  if (std::isfinite(value)) return value;
+  if (std::isnan(value)) return "nan";
+  return value > 0.0 ? "inf" : "-inf";
+}
+
+std::optional<std::string> describe_non_finite(const Trace& trace) {
+  const auto bad = trace.first_non_finite();
+  if (!bad) return std::nullopt;
+  const std::string value = std::isnan(bad->value) ? "nan" : (bad->value > 0.0 ? "inf" : "-inf");
+  return std::string(Trace::column_names()[bad->column]) + " = " + value +
+         " at t = " + format_number(trace.column(std::size_t{0})[bad->row]) + " s (row " +
+         std::to_string(bad->row) + ")";
+}
 
 std::vector<MetricWindow> metric_windows(const Scenario& s) {
   const ReferenceParameters& r = s.reference;
@@ -106,6 +107,7 @@ json run_metrics_json(const Scenario& s, const Trace& trace) {
   const bool periodic = is_periodic(s.reference);
   RunMetricsSettings settings;
   settings.reference_frequency = periodic ? s.reference.frequency : 0.0;
+  settings.divergence.torque_limit = s.controller.torque_limit;
   const RunSignals signals{trace.column("t"), trace.column("tau_d"), trace.column("tau_s"),
                            trace.column("tau_m"), trace.column("tau_contact")};
 
@@ -142,9 +144,11 @@ json run_metrics_json(const Scenario& s, const Trace& trace) {
         j["whole_run"] = window_json(w, m, periodic);
         const DivergenceReport& d = m.divergence;
         j["divergence"] = {{"diverged", d.diverged},
-                           {"reason", reason_name(d.reason)},
+                           {"reason", to_string(d.reason)},
                            {"time", number(d.time)},
-                           {"growth_ratio", number(d.growth_ratio)}};
+                           {"growth_ratio", number(d.growth_ratio)},
+                           {"saturated_share", number(d.saturated_share)},
+                           {"error_to_reference", number(d.error_to_reference)}};
       } else {
         windows[w.name] = window_json(w, m, periodic);
       }

@@ -14,6 +14,7 @@
 /// period of the statistics is one reference cycle. Whole periods only (partial ones dropped).
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,16 @@ struct MetricWindow {
 /// The windows above for a scenario (whole_run first).
 [[nodiscard]] std::vector<MetricWindow> metric_windows(const Scenario& scenario);
 
-/// The metrics of a run as JSON (NaN as null).
+/// A number for the JSON files: finite values as numbers, NaN as the string "nan" and infinities
+/// as "inf" / "-inf" (JSON has no such numbers). null is reserved for "not applicable".
+[[nodiscard]] nlohmann::json json_number(double value);
+
+/// The metrics of a run as JSON (json_number()). divergence is judged with the controller's
+/// torque limit (saturated oscillation, analysis/metrics.hpp).
 [[nodiscard]] nlohmann::json run_metrics_json(const Scenario& scenario, const Trace& trace);
+
+/// "tau_s = nan at t = 0.0123 s (row 37)" for the first non-finite value of a trace's defined
+/// columns, or nullopt when there is none.
+[[nodiscard]] std::optional<std::string> describe_non_finite(const Trace& trace);
 
 }  // namespace seaforce::cli

@@ -18,8 +18,12 @@ void write_trace_csv(std::ostream& out, const Trace& trace) {
     line.clear();
     for (std::size_t c = 0; c < names.size(); ++c) {
       if (c > 0) line += ',';
+      if (!trace.is_defined(c)) continue;  // not applicable to this controller: empty cell
       const double value = trace.value(c, row);
-      if (std::isnan(value)) continue;  // undefined: empty cell
+      if (std::isnan(value)) {
+        line += "nan";  // without to_chars' sign of the NaN
+        continue;
+      }
       const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
       line.append(buffer, result.ptr);
     }

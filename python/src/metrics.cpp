@@ -133,18 +133,26 @@ void bind_settings_and_results(py::module_& m) {
       .field("growth_factor", &DivergenceSettings::growth_factor, "[-]")
       .field("envelope_floor", &DivergenceSettings::envelope_floor, "[Nm]")
       .field("rising_segments", &DivergenceSettings::rising_segments, "[-]")
+      .field("torque_limit", &DivergenceSettings::torque_limit,
+             "[Nm]; inf: no saturated-oscillation test")
+      .field("saturated_fraction", &DivergenceSettings::saturated_fraction, "[-]")
+      .field("error_to_reference", &DivergenceSettings::error_to_reference, "[-]")
+      .field("reference_floor", &DivergenceSettings::reference_floor, "[Nm]")
       .finish();
   py::enum_<DivergenceReason>(m, "DivergenceReason")
       .value("NONE", DivergenceReason::kNone)
       .value("NON_FINITE", DivergenceReason::kNonFinite)
       .value("ERROR_BOUND", DivergenceReason::kErrorBound)
-      .value("ENVELOPE_GROWTH", DivergenceReason::kEnvelopeGrowth);
+      .value("ENVELOPE_GROWTH", DivergenceReason::kEnvelopeGrowth)
+      .value("SATURATED_OSCILLATION", DivergenceReason::kSaturatedOscillation);
   using D = DivergenceReport;
   StructBinder<D>(m, "DivergenceReport", "The first symptom of divergence, if any.")
       .readonly("diverged", &D::diverged, "")
       .readonly("reason", &D::reason, "")
       .readonly("time", &D::time, "[s]")
       .readonly("growth_ratio", &D::growth_ratio, "[-]")
+      .readonly("saturated_share", &D::saturated_share, "[-]")
+      .readonly("error_to_reference", &D::error_to_reference, "[-]")
       .computed(
           "envelope", [](const D& d) { return to_array(d.envelope); }, "[Nm] per segment")
       .finish();

@@ -107,7 +107,7 @@ ChatteringIndex chattering_index(std::span<const double> t, std::span<const doub
   }
   index.total_power = total;
   index.power_above_cutoff = above;
-  index.fraction_above = total > 0.0 ? above / total : 0.0;
+  index.fraction_above = total == 0.0 ? 0.0 : above / total;  // NaN stays NaN
   index.rms_above_cutoff = std::sqrt(above);
   return index;
 }

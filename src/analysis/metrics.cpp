@@ -40,6 +40,11 @@ MeanStd mean_std(const std::vector<double>& x) {
   return r;
 }
 
+// max(m, |v|) that keeps a NaN: a signal with a NaN sample has no maximum.
+double max_abs_with_nan(double m, double v) {
+  return std::isnan(m) || std::isnan(v) ? kNaN : std::max(m, std::abs(v));
+}
+
 // Linear interpolation of the time at which a signal going from y0 (at t0) to y1 (at t1) meets
 // level.
 double crossing_time(double t0, double y0, double t1, double y1, double level) {
@@ -70,7 +75,7 @@ double rms(std::span<const double> x) {
 double max_abs(std::span<const double> x) {
   if (x.empty()) return kNaN;
   double m = 0.0;
-  for (double v : x) m = std::max(m, std::abs(v));
+  for (double v : x) m = max_abs_with_nan(m, v);
   return m;
 }
 
@@ -90,7 +95,7 @@ ErrorSummary error_summary(std::span<const double> t, std::span<const double> ta
     const double e = tau_s[i] - tau_d[i];
     squares += e * e;
     sum += e;
-    s.max_abs = std::max(s.max_abs, std::abs(e));
+    s.max_abs = max_abs_with_nan(s.max_abs, e);
   }
   s.rms = std::sqrt(squares / static_cast<double>(s.samples));
   s.mean = sum / static_cast<double>(s.samples);
@@ -118,7 +123,7 @@ PeriodicErrorStatistics periodic_error_statistics(std::span<const double> t,
     const double e = tau_s[i] - tau_d[i];
     squares[k] += e * e;
     ++counts[k];
-    s.max_abs[k] = std::max(s.max_abs[k], std::abs(e));
+    s.max_abs[k] = max_abs_with_nan(s.max_abs[k], e);
   }
   s.period_start.resize(grid.count);
   s.rms.resize(grid.count);
@@ -293,6 +298,22 @@ ControlEffort control_effort(std::span<const double> t, std::span<const double> 
   return {rms(part), max_abs(part)};
 }
 
+const char* to_string(DivergenceReason reason) noexcept {
+  switch (reason) {
+    case DivergenceReason::kNone:
+      return "none";
+    case DivergenceReason::kNonFinite:
+      return "non_finite";
+    case DivergenceReason::kErrorBound:
+      return "error_bound";
+    case DivergenceReason::kEnvelopeGrowth:
+      return "envelope_growth";
+    case DivergenceReason::kSaturatedOscillation:
+      return "saturated_oscillation";
+  }
+  return "unknown";
+}
+
 DivergenceReport detect_divergence(std::span<const double> t, std::span<const double> tau_d,
                                    std::span<const double> tau_s, std::span<const double> tau_m,
                                    const DivergenceSettings& settings) {
@@ -306,6 +327,11 @@ DivergenceReport detect_divergence(std::span<const double> t, std::span<const do
       .positive("growth_factor", settings.growth_factor, 1.0e12)
       .positive("envelope_floor", settings.envelope_floor, 1.0e9, "Nm")
       .in_range_int("rising_segments", settings.rising_segments, 1, 1000000)
+      .require(settings.torque_limit > 0.0, "torque_limit",
+               "= " + format_number(settings.torque_limit) + " Nm must be > 0 (inf: not checked)")
+      .in_range("saturated_fraction", settings.saturated_fraction, 0.0, 1.0)
+      .positive("error_to_reference", settings.error_to_reference, 1.0e12)
+      .positive("reference_floor", settings.reference_floor, 1.0e9, "Nm")
       .throw_if_invalid();
 
   DivergenceReport report;
@@ -317,13 +343,20 @@ DivergenceReport detect_divergence(std::span<const double> t, std::span<const do
     }
   };
 
-  // Sample checks and per-segment envelopes in one pass.
+  // Sample checks, per-segment envelopes and the saturation statistics in one pass.
+  const double saturated_level = (1.0 - 1.0e-9) * settings.torque_limit;
+  std::size_t saturated = 0;
+  double error_squares = 0.0;
+  double reference_squares = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double e = tau_s[i] - tau_d[i];
     if (!all_finite(tau_d[i], tau_s[i], tau_m[i])) {
       flag(DivergenceReason::kNonFinite, t[i]);
       continue;
     }
+    saturated += std::abs(tau_m[i]) >= saturated_level ? 1 : 0;
+    error_squares += e * e;
+    reference_squares += tau_d[i] * tau_d[i];
     if (std::abs(e) > settings.error_bound) flag(DivergenceReason::kErrorBound, t[i]);
     const auto k = static_cast<std::size_t>(
         std::floor((t[i] - t.front()) / settings.segment_duration + 1.0e-9));
@@ -347,6 +380,15 @@ DivergenceReport detect_divergence(std::span<const double> t, std::span<const do
       }
     }
     smallest = std::min(smallest, report.envelope[k]);
+  }
+
+  const auto n = static_cast<double>(t.size());
+  report.saturated_share = static_cast<double>(saturated) / n;
+  report.error_to_reference = std::sqrt(error_squares / n) /
+                              std::max(std::sqrt(reference_squares / n), settings.reference_floor);
+  if (is_finite(settings.torque_limit) && report.saturated_share >= settings.saturated_fraction &&
+      report.error_to_reference >= settings.error_to_reference) {
+    flag(DivergenceReason::kSaturatedOscillation, t.back());
   }
   return report;
 }

@@ -1,6 +1,9 @@
 #include "seaforce/control/adaptive_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
@@ -22,7 +25,37 @@ double adapt(double estimate, double rate, double regressor_product, double forg
   if (bounded_step != step) status.set(kStatusStateClamped);
   return commit_bounded(estimate, estimate + bounded_step, limit, status);
 }
+
+// Four significant digits: enough to act on, short enough to read.
+std::string rounded(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
 }  // namespace
+
+std::optional<std::string> adaptive_law_scale_error(const NominalModel& nominal,
+                                                    double tracking_bandwidth,
+                                                    const std::string& prefix) {
+  const double motor_spring_frequency =
+      std::sqrt(nominal.spring_stiffness / nominal.motor_inertia) / (2.0 * kPi);
+  const double lowest = kMinTrackingBandwidthRatio * motor_spring_frequency;
+  if (!(tracking_bandwidth < lowest)) return std::nullopt;
+  const double gain = nominal.motor_time_constant_sq() * hz_to_rad_per_s(tracking_bandwidth) *
+                      hz_to_rad_per_s(tracking_bandwidth);
+  const std::string nominal_prefix = control_checks::nominal_prefix(prefix);
+  return prefix + ".adaptive.tracking_bandwidth = " + format_number(tracking_bandwidth) +
+         " Hz is below " + format_number(kMinTrackingBandwidthRatio) +
+         " times the nominal motor-spring frequency sqrt(k/Jm) / 2 pi = " +
+         rounded(motor_spring_frequency) + " Hz (" + nominal_prefix +
+         ".spring_stiffness = " + format_number(nominal.spring_stiffness) + " Nm/rad, " +
+         nominal_prefix + ".motor_inertia = " + format_number(nominal.motor_inertia) +
+         " kg m^2): the error feedback of law (27), (Jm/k) lambda^2 = " + rounded(gain) +
+         " Nm per Nm of error, is too weak to move the motor against its friction, so the "
+         "estimates of (28) never adapt and the command stays near zero; raise " +
+         prefix + ".adaptive.tracking_bandwidth to at least " + rounded(lowest) +
+         " Hz or use another controller";
+}
 
 std::optional<std::string> AdaptiveController::Parameters::validate(
     const std::string& prefix) const {
@@ -33,7 +66,8 @@ std::optional<std::string> AdaptiveController::Parameters::validate(
       {reference_bandwidth, tracking_bandwidth, adaptation_rate_b, adaptation_rate_c, forgetting,
        robust_gain, initial_b, initial_c, estimate_limit});
   control_checks::torque_limit(v, torque_limit);
-  return v.error();
+  if (!v.ok()) return v.error();
+  return adaptive_law_scale_error(nominal, tracking_bandwidth, prefix);
 }
 
 AdaptiveController::AdaptiveController() { configure(Parameters{}, 1.0 / 3000.0); }

@@ -31,30 +31,42 @@ double SeaPlant::mechanical_energy(const LinkLoad& load) const noexcept {
                 p_.spring_stiffness * twist * twist + load.stiffness * stretch * stretch);
 }
 
-// A and B of x' = A x + B u for the load impedance; u = [tau_motor, K r - T].
-// For RK4, S = h (I + hA/2 + (hA)^2/6 + (hA)^3/24) gives D = S A, G = S B (see the header).
-// For the exact map, exp([[A, B], [0, 0]] h) = [[exp(hA), G], [0, I]].
+PlantMatrix plant_system_matrix(const SeaParameters& p, const LinkLoad& load,
+                                bool motor_stuck) noexcept {
+  const double k = p.spring_stiffness;
+  const double d = p.spring_damping;
+  const double jm = p.motor_inertia;
+  const double jl = p.link_inertia + load.inertia;
+  PlantMatrix a{};
+  if (!motor_stuck) {
+    a[0][1] = 1.0;
+    a[1][0] = -k / jm;
+    a[1][1] = -(d + p.motor_viscous_friction) / jm;
+    a[1][2] = k / jm;
+    a[1][3] = d / jm;
+  }
+  a[2][3] = 1.0;
+  a[3][0] = k / jl;
+  a[3][1] = d / jl;
+  a[3][2] = -(k + load.stiffness) / jl;
+  a[3][3] = -(d + load.damping + p.link_viscous_friction) / jl;
+  return a;
+}
+
+// u = [tau_motor, K r - T]. For RK4, S = h (I + hA/2 + (hA)^2/6 + (hA)^3/24) gives D = S A,
+// G = S B (see the header). For the exact map, exp([[A, B], [0, 0]] h) = [[exp(hA), G], [0, I]].
 // Fixed-size Eigen matrices keep every temporary (the Pade approximant and its LU included) on
 // the stack, so a cache miss on the real-time path does not allocate (tested).
-void SeaPlant::compute_map(const LinkLoad& load, double h, LinearMap& out) const noexcept {
-  const double k = p_.spring_stiffness;
-  const double d = p_.spring_damping;
-  const double jm = p_.motor_inertia;
-  const double jl = p_.link_inertia + load.inertia;
-  Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-  a(0, 1) = 1.0;
-  a(1, 0) = -k / jm;
-  a(1, 1) = -(d + p_.motor_viscous_friction) / jm;
-  a(1, 2) = k / jm;
-  a(1, 3) = d / jm;
-  a(2, 3) = 1.0;
-  a(3, 0) = k / jl;
-  a(3, 1) = d / jl;
-  a(3, 2) = -(k + load.stiffness) / jl;
-  a(3, 3) = -(d + load.damping + p_.link_viscous_friction) / jl;
+void SeaPlant::compute_map(const LinkLoad& load, double h, bool motor_stuck,
+                           LinearMap& out) const noexcept {
+  const PlantMatrix rows = plant_system_matrix(p_, load, motor_stuck);
+  Eigen::Matrix4d a;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) a(i, j) = rows[i][j];
+  }
   Eigen::Matrix<double, 4, 2> b = Eigen::Matrix<double, 4, 2>::Zero();
-  b(1, 0) = 1.0 / jm;
-  b(3, 1) = 1.0 / jl;
+  if (!motor_stuck) b(1, 0) = 1.0 / p_.motor_inertia;
+  b(3, 1) = 1.0 / (p_.link_inertia + load.inertia);
 
   Eigen::Matrix4d dm;
   Eigen::Matrix<double, 4, 2> gm;

@@ -1,7 +1,9 @@
 #include "seaforce/sim/scenario.hpp"
 
+#include "seaforce/control/adaptive_controller.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
+#include "seaforce/model/plant_stability.hpp"
 
 namespace seaforce {
 
@@ -36,7 +38,16 @@ std::optional<std::string> Scenario::validate() const {
                 sim.substep(), "s (the plant sub-step)")
       .in_range("sensors.pulse_timeout", sensors.pulse_timeout, period, 10.0,
                 "s (from one control period)");
-  return v.error();
+  if (!v.ok()) return v.error();
+  if (controller.kind == ControllerKind::kAdaptive) {
+    if (auto e = adaptive_law_scale_error(controller.nominal,
+                                          controller.adaptive.tracking_bandwidth, "controller")) {
+      return e;
+    }
+  }
+  // Last: it needs every other field valid, and a bad plant integrator is refused here, before a
+  // run that would end in NaN.
+  return integrator_stability_error(plant, human, contact, sim);
 }
 
 void Scenario::validate_or_throw() const {

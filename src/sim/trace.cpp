@@ -1,5 +1,6 @@
 #include "seaforce/sim/trace.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,8 @@ Trace::Trace(std::size_t capacity)
 
 std::span<const std::string_view> Trace::column_names() noexcept { return kNames; }
 
+std::size_t Trace::column_index(std::string_view name) noexcept { return index_of(name); }
+
 bool Trace::is_double_column(std::string_view name) noexcept {
   return index_of(name) < kDoubleColumns;
 }
@@ -37,6 +40,22 @@ std::span<const double> Trace::column(std::string_view name) const {
     throw std::out_of_range("unknown trace column \"" + std::string(name) + "\"");
   }
   return column(c);
+}
+
+std::optional<Trace::NonFiniteValue> Trace::first_non_finite() const noexcept {
+  std::optional<NonFiniteValue> first;
+  for (std::size_t c = 0; c < kDoubleColumns; ++c) {
+    if (undefined_[c]) continue;
+    const std::size_t rows = first ? first->row : size_;
+    const double* values = values_.data() + c * capacity_;
+    for (std::size_t i = 0; i < rows; ++i) {
+      if (!std::isfinite(values[i])) {
+        first = NonFiniteValue{c, i, values[i]};
+        break;
+      }
+    }
+  }
+  return first;
 }
 
 TraceRow Trace::row(std::size_t i) const noexcept {

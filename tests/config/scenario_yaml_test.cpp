@@ -81,6 +81,7 @@ TEST(ScenarioYaml, ExponentsAreWrittenWithAMantissaDot) {
   Scenario s;
   s.plant.motor_viscous_friction = 2.0e-4;
   s.plant.spring_stiffness = 1.0e6;
+  s.sim.integrator = PlantIntegrator::kExact;  // RK4 cannot follow this spring (plant_stability)
   const std::string yaml = to_yaml(s);
   EXPECT_NE(yaml.find("motor_viscous_friction: 2.0e-04 "), std::string::npos);
   EXPECT_NE(yaml.find("spring_stiffness: 1.0e+06 "), std::string::npos);

@@ -109,5 +109,35 @@ TEST(AdaptiveController, ConfigureRejectsAnInitialEstimateBeyondTheLimit) {
   }
 }
 
+// At k = 1e5 the law's command was 1e-6 Nm with status 0 and tau_s exactly 0 (the motor stuck
+// in its friction, so (28) never adapted): configure() refuses such a spring, naming the fields.
+TEST(AdaptiveController, RefusesASpringTooStiffForItsTrackingBandwidth) {
+  AdaptiveController::Parameters p;
+  p.nominal.spring_stiffness = 1.0e5;
+  try {
+    AdaptiveController ad(p, kDt);
+    FAIL() << "configured";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    // sqrt(1e5 / 4.1e-4) / 2 pi = 2485.6 Hz; (Jm/k) (2 pi 16)^2 = 4.144e-5 Nm/Nm.
+    for (const char* part : {"controller.adaptive.tracking_bandwidth = 16 Hz", "2486 Hz",
+                             "4.144e-05", "controller.nominal.spring_stiffness = 1e+05",
+                             "controller.nominal.motor_inertia", "never adapt"}) {
+      EXPECT_NE(what.find(part), std::string::npos) << part << " in " << what;
+    }
+  }
+  // The threshold is 0.9 times the nominal motor-spring frequency sqrt(k/Jm) / 2 pi.
+  p.nominal.spring_stiffness = 4.0;
+  const double threshold =
+      kMinTrackingBandwidthRatio * std::sqrt(4.0 / p.nominal.motor_inertia) / (2.0 * kPi);
+  p.tracking_bandwidth = threshold * 1.001;
+  EXPECT_NO_THROW(AdaptiveController(p, kDt));
+  p.tracking_bandwidth = threshold * 0.999;
+  EXPECT_THROW(AdaptiveController(p, kDt), ConfigError);
+  // Table 1's spring: 8.02 Hz, so both the default 16 Hz and the 8 Hz tuning are accepted.
+  EXPECT_FALSE(adaptive_law_scale_error(NominalModel{}, 16.0).has_value());
+  EXPECT_FALSE(adaptive_law_scale_error(NominalModel{}, 8.0).has_value());
+}
+
 }  // namespace
 }  // namespace seaforce

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "data_paths.hpp"
@@ -101,7 +102,11 @@ void run(const Options& options) {
             << " thread(s), configs from " << runner.configs_dir.string() << std::endl;
 
   std::size_t index = 0;
+  std::vector<std::string> non_finite;  // "experiment/run: where"
   auto on_done = [&](ExperimentResult& e) {
+    for (const auto& r : e.runs) {
+      if (r.non_finite) non_finite.push_back(e.spec->id + "/" + r.spec.id + ": " + *r.non_finite);
+    }
     const auto eval_start = std::chrono::steady_clock::now();
     double simulated = 0.0;
     for (const auto& r : e.runs) simulated += r.simulated_seconds;
@@ -136,6 +141,12 @@ void run(const Options& options) {
   for (const auto& c : report.claims) yes += c.verdict == seaforce::reproduce::Verdict::kYes;
   std::cout << "claims reproduced: " << yes << " of " << report.claims.size() << "; wrote "
             << (out / "report.md").string() << " in " << total << " s" << std::endl;
+  if (!non_finite.empty()) {
+    throw seaforce::cli::NonFiniteResult(
+        "reproduce: " + std::to_string(non_finite.size()) +
+        " run(s) produced non-finite values, so the report cannot be trusted; the first, " +
+        non_finite.front());
+  }
 }
 
 void add_reproduce(CLI::App& app) {

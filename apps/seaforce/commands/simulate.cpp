@@ -1,6 +1,7 @@
 /// seaforce simulate --config FILE.yaml [--controller NAME] [--set key=value]... --out DIR
 /// Runs one closed-loop simulation and writes DIR/trace.csv, DIR/metrics.json and DIR/config.yaml
-/// (the effective configuration: `--config DIR/config.yaml` repeats the run exactly).
+/// (the effective configuration: `--config DIR/config.yaml` repeats the run exactly). A run that
+/// produced NaN or Inf still writes its files, then exits with kExitNonFinite (3) saying where.
 
 #include <cstdio>
 #include <filesystem>
@@ -53,6 +54,10 @@ void run(const SimulateOptions& options) {
   const nlohmann::json metrics = run_metrics_json(result.scenario, result.trace);
   write_text(out / "metrics.json", metrics.dump(2) + "\n");
   write_text(out / "config.yaml", to_yaml(result.scenario));
+  if (const auto bad = describe_non_finite(result.trace)) {
+    throw NonFiniteResult("simulate: the run produced non-finite values, first " + *bad +
+                          "; the files in " + out.string() + " are kept for inspection");
+  }
   if (!options.quiet) {
     const auto& error_rms = metrics["whole_run"]["error"]["rms"];
     std::cout << "seaforce: " << result.scenario.name << " with "
@@ -60,6 +65,11 @@ void run(const SimulateOptions& options) {
               << " samples, RMS error "
               << (error_rms.is_number() ? rounded(error_rms.get<double>()) : "n/a") << " Nm; wrote "
               << (out / "trace.csv").string() << ", metrics.json, config.yaml\n";
+    const auto& divergence = metrics["divergence"];
+    if (divergence.is_object() && divergence.value("diverged", false)) {
+      std::cout << "seaforce: the loop diverged ("
+                << divergence.value("reason", std::string("unknown")) << ")\n";
+    }
   }
 }
 

@@ -36,6 +36,7 @@
 #include <stdexcept>
 
 #include "command_registry.hpp"
+#include "run_metrics.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/config/scenario_builder.hpp"
@@ -195,8 +196,14 @@ std::vector<PlannedRun> plan_runs(const SweepOptions& o, const ScenarioBuilder& 
   return runs;
 }
 
-std::string csv_number(double v) { return std::isnan(v) ? std::string() : format_number(v); }
-json json_number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+// NaN is "nan", never an empty cell: empty (and null in JSON) means "does not apply".
+std::string csv_number(double v) { return format_number(v); }
+std::string metric_cell(const RunSummary& r, std::size_t m) {
+  return r.defined[m] ? format_number(r.values[m]) : std::string();
+}
+json metric_json(const RunSummary& r, std::size_t m) {
+  return r.defined[m] ? json_number(r.values[m]) : json(nullptr);
+}
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
@@ -249,7 +256,9 @@ std::string sweep_csv(const SweepContext& x, const std::vector<PlannedRun>& runs
       for (const double v : r.perturbed) out.append(",").append(csv_number(v));
     }
     out.append(r.summary.diverged ? ",1," : ",0,").append(r.summary.divergence_reason);
-    for (const double v : r.summary.values) out.append(",").append(csv_number(v));
+    for (std::size_t m = 0; m < r.summary.values.size(); ++m) {
+      out.append(",").append(metric_cell(r.summary, m));
+    }
     out += "\n";
   }
   return out;
@@ -386,12 +395,13 @@ json sweep_json(const SweepContext& x, const std::vector<PlannedRun>& runs,
       }
       run["perturbed"] = perturbed;
     }
-    run["divergence"] = {{"diverged", r.summary.diverged},
-                         {"reason", r.summary.divergence_reason},
-                         {"time", json_number(r.summary.divergence_time)}};
+    run["divergence"] = {
+        {"diverged", r.summary.diverged},
+        {"reason", r.summary.divergence_reason},
+        {"time", r.summary.diverged ? json_number(r.summary.divergence_time) : json(nullptr)}};
     json metrics = json::object();
     for (std::size_t m = 0; m < x.metrics.size(); ++m) {
-      metrics[x.metrics[m]] = json_number(r.summary.values[m]);
+      metrics[x.metrics[m]] = metric_json(r.summary, m);
     }
     run["metrics"] = metrics;
     j["runs"].push_back(run);
@@ -618,6 +628,22 @@ void run(const SweepOptions& o) {
             << " s, " << diverged << " diverged; wrote " << (out / "sweep.csv").string()
             << ", sweep.json" << (x.monte_carlo() ? ", statistics.csv" : "") << "\n";
   print_summary(x, runs, groups);
+
+  // Every file is written; a run with NaN or Inf makes the whole sweep untrustworthy.
+  std::size_t non_finite = 0;
+  const PlannedRun* first = nullptr;
+  for (const PlannedRun& r : runs) {
+    if (!r.summary.non_finite) continue;
+    ++non_finite;
+    if (!first) first = &r;
+  }
+  if (first) {
+    throw NonFiniteResult("sweep: " + std::to_string(non_finite) + " of " +
+                          std::to_string(runs.size()) +
+                          " runs produced non-finite values (divergence_reason non_finite in "
+                          "sweep.csv); the first, " +
+                          run_label(x, *first) + ": " + *first->summary.non_finite);
+  }
 }
 
 void add_sweep(CLI::App& app) {

@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "run_metrics.hpp"
+#include "seaforce/analysis/metrics.hpp"
 #include "seaforce/core/numeric.hpp"
+#include "seaforce/sim/closed_loop.hpp"
 #include "tools/run_summary.hpp"
 
 namespace seaforce::cli {
@@ -15,18 +18,28 @@ bool is_periodic(const ReferenceParameters& r) {
   return (r.kind == ReferenceKind::kSine || r.kind == ReferenceKind::kSquare) && r.frequency > 0;
 }
 
-// A number at a JSON path, NaN for null, a missing key or a window that failed.
-double at(const json& j, std::initializer_list<const char*> path) {
+// A number at a JSON path: nullopt (undefined) for null, a missing key or a window that
+// failed; the strings of json_number() for NaN and the infinities.
+std::optional<double> at(const json& j, std::initializer_list<const char*> path) {
   const json* node = &j;
   for (const char* key : path) {
-    if (!node->is_object() || !node->contains(key)) return kNaN;
+    if (!node->is_object() || !node->contains(key)) return std::nullopt;
     node = &(*node)[key];
   }
-  return node->is_number() ? node->get<double>() : kNaN;
+  if (node->is_number()) return node->get<double>();
+  if (*node == "nan") return kNaN;
+  if (*node == "inf") return kInf;
+  if (*node == "-inf") return -kInf;
+  return std::nullopt;
 }
 
 bool has_boundary_layer(ControllerKind kind) {
   return kind == ControllerKind::kIla || kind == ControllerKind::kIlar;
+}
+
+void add(RunSummary& r, std::optional<double> value) {
+  r.values.push_back(value.value_or(kNaN));
+  r.defined.push_back(value.has_value());
 }
 
 }  // namespace
@@ -57,49 +70,50 @@ RunSummary summarize_for_sweep(const Scenario& s, const Trace& trace) {
   const json m = run_metrics_json(s, trace);
   RunSummary r;
   const bool periodic = is_periodic(s.reference);
-  r.values.push_back(at(m, {"whole_run", "error", "rms"}));
-  r.values.push_back(at(m, {"whole_run", "error", "max_abs"}));
+  add(r, at(m, {"whole_run", "error", "rms"}));
+  add(r, at(m, {"whole_run", "error", "max_abs"}));
   for (const MetricWindow& w : metric_windows(s)) {
     if (w.name == "whole_run") continue;
     const json& window = m["windows"].contains(w.name) ? m["windows"][w.name] : json();
     if (periodic) {
       for (const char* key : {"rms_mean", "rms_std", "max_mean", "max_std"}) {
-        r.values.push_back(at(window, {"periodic", key}));
+        add(r, at(window, {"periodic", key}));
       }
     } else {
-      r.values.push_back(at(window, {"error", "rms"}));
-      r.values.push_back(at(window, {"error", "max_abs"}));
+      add(r, at(window, {"error", "rms"}));
+      add(r, at(window, {"error", "max_abs"}));
     }
   }
-  r.values.push_back(at(m, {"whole_run", "chattering", "rms_above_cutoff"}));
-  r.values.push_back(at(m, {"whole_run", "chattering", "total_variation_rate"}));
-  r.values.push_back(at(m, {"whole_run", "effort", "rms"}));
-  r.values.push_back(at(m, {"whole_run", "effort", "max_abs"}));
-  r.values.push_back(at(m, {"saturated_fraction"}));
+  add(r, at(m, {"whole_run", "chattering", "rms_above_cutoff"}));
+  add(r, at(m, {"whole_run", "chattering", "total_variation_rate"}));
+  add(r, at(m, {"whole_run", "effort", "rms"}));
+  add(r, at(m, {"whole_run", "effort", "max_abs"}));
+  add(r, at(m, {"saturated_fraction"}));
 
-  // The sliding variable: NaN rows are the controllers that have none (PID, PD).
+  // The sliding variable: undefined for the controllers that have none (PID, PD); a NaN of a
+  // controller that has one propagates.
   const std::span<const double> w = trace.column("w");
-  double max_abs_w = kNaN;
-  std::size_t defined = 0;
+  const bool has_w = outputs_sliding_variable(s.controller.kind) && !w.empty();
   std::size_t inside = 0;
-  for (const double x : w) {
-    if (std::isnan(x)) continue;
-    ++defined;
-    max_abs_w = std::isnan(max_abs_w) ? std::abs(x) : std::max(max_abs_w, std::abs(x));
-    if (std::abs(x) <= s.controller.boundary_layer) ++inside;
-  }
-  r.values.push_back(max_abs_w);
-  r.values.push_back(has_boundary_layer(s.controller.kind) && defined > 0
-                         ? static_cast<double>(inside) / static_cast<double>(defined)
-                         : kNaN);
+  for (const double x : w) inside += std::abs(x) <= s.controller.boundary_layer ? 1 : 0;
+  add(r, has_w ? std::optional<double>(max_abs(w)) : std::nullopt);
+  add(r, has_w && has_boundary_layer(s.controller.kind)
+             ? std::optional<double>(static_cast<double>(inside) / static_cast<double>(w.size()))
+             : std::nullopt);
 
+  r.non_finite = describe_non_finite(trace);
   const json& d = m["divergence"];
   if (d.is_object()) {
     r.diverged = d.value("diverged", false);
     r.divergence_reason = d.value("reason", std::string("none"));
-    r.divergence_time = at(d, {"time"});
+    r.divergence_time = at(d, {"time"}).value_or(kNaN);
   } else {
     r.divergence_time = kNaN;
+  }
+  if (r.non_finite && r.divergence_reason != "non_finite") {
+    // A NaN outside tau_d, tau_s and tau_m (e.g. the human torque) is a failed run all the same.
+    r.diverged = true;
+    r.divergence_reason = "non_finite";
   }
   return r;
 }

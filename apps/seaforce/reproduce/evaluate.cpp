@@ -502,10 +502,11 @@ void Evaluator::zero_gain(ExperimentResult& e) {
     const RunResult& r = e.run(cases[i].id);
     const DivergenceReport& d = r.metrics.divergence;
     diverged[i] = d.diverged;
-    const char* reason = d.reason == DivergenceReason::kNone         ? "-"
-                         : d.reason == DivergenceReason::kNonFinite  ? "non-finite"
-                         : d.reason == DivergenceReason::kErrorBound ? "error bound"
-                                                                     : "envelope growth";
+    const char* reason = d.reason == DivergenceReason::kNone             ? "-"
+                         : d.reason == DivergenceReason::kNonFinite      ? "non-finite"
+                         : d.reason == DivergenceReason::kErrorBound     ? "error bound"
+                         : d.reason == DivergenceReason::kEnvelopeGrowth ? "envelope growth"
+                                                                         : "saturated oscillation";
     const double final_envelope = d.envelope.empty() ? kNaN : d.envelope.back();
     traces.push_back(trace_file(r.spec));
     labels.push_back(cases[i].label);

@@ -53,7 +53,15 @@ void write_trace_csv(const std::filesystem::path& file, const Trace& trace) {
   std::fputc('\n', out);
   for (std::size_t r = 0; r < trace.size(); ++r) {
     for (std::size_t c = 0; c < names.size(); ++c) {
-      std::fprintf(out, c == 0 ? "%.9g" : ",%.9g", trace.value(c, r));
+      // As trace_csv.hpp: empty where the column does not apply, "nan" for a failed value.
+      if (c > 0) std::fputc(',', out);
+      const double value = trace.value(c, r);
+      if (!trace.is_defined(c)) continue;
+      if (std::isnan(value)) {
+        std::fputs("nan", out);
+      } else {
+        std::fprintf(out, "%.9g", value);
+      }
     }
     std::fputc('\n', out);
   }

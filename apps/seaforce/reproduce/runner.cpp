@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "run_metrics.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 
@@ -32,7 +33,9 @@ RunResult execute(const RunSpec& spec, const Scenario& scenario) {
   settings.window.begin = spec.settle_time;
   settings.reference_frequency =
       scenario.reference.kind == ReferenceKind::kSine ? scenario.reference.frequency : 0.0;
+  settings.divergence.torque_limit = scenario.controller.torque_limit;
   result.metrics = summarize_run(signals_of(simulation.trace, scenario), settings);
+  result.non_finite = cli::describe_non_finite(simulation.trace);
   if (spec.keep_trace) result.trace = std::move(simulation.trace);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

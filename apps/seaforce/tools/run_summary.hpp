@@ -21,6 +21,7 @@
 ///                                             NaN for the others)
 /// plus `diverged` and `divergence_reason` (analysis/metrics.hpp's detect_divergence).
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,10 +32,16 @@
 namespace seaforce::cli {
 
 struct RunSummary {
-  std::vector<double> values;  ///< one per summary_metric_names(), NaN where undefined
+  std::vector<double> values;  ///< one per summary_metric_names(); NaN where undefined or NaN
+  /// false where a metric does not apply to the run (sliding.* without a sliding variable, a
+  /// window too short for its statistics): written as an empty cell / null, not as nan.
+  std::vector<bool> defined;
+  /// The first non-finite value of the run's trace (run_metrics.hpp describe_non_finite()).
+  std::optional<std::string> non_finite;
   bool diverged = false;
-  std::string divergence_reason = "none";  ///< none, non_finite, error_bound, envelope_growth
-  double divergence_time = 0.0;            ///< [s]; NaN when not diverged
+  /// none, non_finite, error_bound, envelope_growth, saturated_oscillation
+  std::string divergence_reason = "none";
+  double divergence_time = 0.0;  ///< [s]; NaN when not diverged
 };
 
 /// The metric names of a scenario's runs (they depend on its schedule and reference kind).

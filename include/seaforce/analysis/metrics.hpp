@@ -176,24 +176,42 @@ struct DivergenceSettings {
   double growth_factor = 10.0;     ///< envelope growth that counts as divergence [-]
   double envelope_floor = 1.0e-3;  ///< envelopes below this count as this [Nm]
   int rising_segments = 3;         ///< the envelope must have grown over this many segments [-]
+  /// The command's limit: |tau_m| >= (1 - 1e-9) torque_limit is a saturated sample [Nm]. The
+  /// saturated-oscillation test is off while it is infinite (the default here); summarize_run's
+  /// callers pass the controller's controller.torque_limit.
+  double torque_limit = kInf;
+  double saturated_fraction = 0.5;  ///< share of saturated samples that counts as "mostly" [-]
+  double error_to_reference = 3.0;  ///< error RMS / reference RMS that counts as lost [-]
+  double reference_floor = 0.01;    ///< reference RMS below this counts as this [Nm]
 };
 enum class DivergenceReason : std::uint8_t {
   kNone,
   kNonFinite,       ///< NaN or Inf in tau_d, tau_s or tau_m
   kErrorBound,      ///< |e| > error_bound
   kEnvelopeGrowth,  ///< envelope (max |e| per segment) grew by growth_factor, rising steadily
+  /// The command sat at the torque limit for at least saturated_fraction of the run and the
+  /// error RMS is at least error_to_reference times max(reference RMS, reference_floor): a loop
+  /// that oscillates in saturation has lost the reference even within error_bound.
+  kSaturatedOscillation,
 };
+/// "none", "non_finite", "error_bound", "envelope_growth", "saturated_oscillation".
+[[nodiscard]] const char* to_string(DivergenceReason reason) noexcept;
+
 /// Checks the whole run, sample by sample, and reports the first symptom. The envelope test
 /// cuts the run into consecutive segments of segment_duration from t_first; segment k diverges
 /// when its envelope exceeds growth_factor times max(envelope_floor, the smallest earlier
-/// envelope) and each of the last rising_segments envelopes exceeded the one before.
+/// envelope) and each of the last rising_segments envelopes exceeded the one before. The
+/// saturated-oscillation test judges the whole run; its time is the last sample.
 struct DivergenceReport {
   bool diverged = false;
   DivergenceReason reason = DivergenceReason::kNone;
   double time = kNaN;  ///< first detection: the sample, or the end of the segment [s]
   /// final envelope / max(floor, smallest earlier envelope) [-], over the whole run
   double growth_ratio = kNaN;
-  std::vector<double> envelope;  ///< max |e| per segment [Nm]
+  std::vector<double> envelope;   ///< max |e| per segment [Nm]
+  double saturated_share = kNaN;  ///< share of samples with the command at torque_limit [-]
+  /// RMS e / max(RMS tau_d, reference_floor) over the whole run [-]
+  double error_to_reference = kNaN;
 };
 [[nodiscard]] DivergenceReport detect_divergence(std::span<const double> t,
                                                  std::span<const double> tau_d,

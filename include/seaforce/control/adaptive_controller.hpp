@@ -19,6 +19,15 @@
 ///   wild sample cannot throw the estimates across their range.
 /// ControllerOutput.w carries s, ControllerOutput.tau_r the reference model's output.
 ///
+/// The law's scale (adaptive_law_scale_error). Before the estimates adapt, the only terms of
+/// (27) that do not scale with the measured spring torque are multiplied by Jm/k, and the loop
+/// e'' + 2 lambda e' + lambda^2 e = (k/Jm) d turns an input disturbance d (the motor friction)
+/// into e ~ (k/Jm) / lambda^2 d: below the nominal motor-spring frequency sqrt(k/Jm) / 2 pi the
+/// law amplifies it. With a stiff spring the command then cannot overcome the friction, the
+/// motor stays stuck, tau_s and tau_s' (the regressors of (28)) stay zero and nothing ever
+/// adapts: at k = 1e5 the command was 1e-6 Nm and tau_s exactly 0. configure() refuses a
+/// tracking_bandwidth below kMinTrackingBandwidthRatio times that frequency.
+///
 ///   AdaptiveController ad;
 ///   ad.configure({}, 1.0 / 3000.0);
 ///   ControllerOutput out = ad.update(input);   // out.tau_r: the reference-model torque
@@ -31,6 +40,17 @@
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
+
+/// tracking_bandwidth / (sqrt(k/Jm) / 2 pi) below this is refused [-]. 0.9 keeps Table 1's
+/// spring at 8 Hz (ratio 0.998: poor, 63 mNm RMS held, but tracking) and refuses the default
+/// 16 Hz above k = 5.1 Nm/rad (at k = 7 the spring torque never exceeded 3 mNm on the 0.2 Nm sine).
+inline constexpr double kMinTrackingBandwidthRatio = 0.9;
+
+/// nullopt when tracking_bandwidth is at least kMinTrackingBandwidthRatio times the nominal
+/// motor-spring frequency sqrt(k/Jm) / 2 pi, else the reason and the fields to change.
+[[nodiscard]] std::optional<std::string> adaptive_law_scale_error(
+    const NominalModel& nominal, double tracking_bandwidth,
+    const std::string& prefix = "controller");
 
 class AdaptiveController {
  public:

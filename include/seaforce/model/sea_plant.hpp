@@ -23,7 +23,8 @@
 ///     friction torque acting over the whole sub-step. Sticking (it would overshoot zero): the
 ///     velocity is set to 0 and the angle to the trapezoid theta_m0 + h omega_m0 / 2, so a stuck
 ///     motor does not creep. A motor at rest whose net torque |tau_motor - tau_s| is within F_c
-///     stays stuck for the whole sub-step: only the link is integrated (RK4, theta_m fixed).
+///     stays stuck for the whole sub-step: only the link is integrated, by the same integrator
+///     with the motor rows of A and B zeroed (a second cache of maps).
 /// Why not a smooth friction law such as F_c tanh(theta_m' / v_s): with Jm = 4.1e-4 kg m^2 and a
 /// realistic v_s of 1e-3 rad/s, the term's slope F_c / (v_s Jm) is ~2.4e5 1/s, far beyond RK4's
 /// stability limit (about 2.8 / h) at h = 83 us, and softening v_s enough to be stable turns the
@@ -49,6 +50,14 @@
 
 namespace seaforce {
 
+/// The matrix A of the smooth part x' = A x + B u of a sub-step, x = [theta_m, omega_m, theta_h,
+/// omega_h], for a load impedance (its stiffness, damping and inertia). With motor_stuck the
+/// motor rows are zero: Coulomb friction holds theta_m and only the link moves. The integrators
+/// and the stability check of plant_stability.hpp use this one definition.
+using PlantMatrix = std::array<std::array<double, 4>, 4>;
+[[nodiscard]] PlantMatrix plant_system_matrix(const SeaParameters& parameters, const LinkLoad& load,
+                                              bool motor_stuck) noexcept;
+
 class SeaPlant {
  public:
   explicit SeaPlant(const SeaParameters& parameters,
@@ -68,7 +77,7 @@ class SeaPlant {
     const double omega_m0 = x_.omega_m;
     if (omega_m0 == 0.0 && p_.motor_friction > 0.0 &&
         std::fabs(tau - spring_torque(x_)) <= p_.motor_friction) {
-      step_stuck(tau, load, h);
+      step_stuck(load, h);
       return;
     }
     step_linear(tau, load, h);
@@ -111,7 +120,7 @@ class SeaPlant {
   }
 
   void step_linear(double tau, const LinkLoad& load, double h) noexcept {
-    const LinearMap& m = linear_map(load, h);
+    const LinearMap& m = cache_.find(*this, load, h, false);
     const double u0 = tau;
     const double u1 = load.stiffness * load.rest_angle - load.torque;
     const double x0 = x_.theta_m, x1 = x_.omega_m, x2 = x_.theta_h, x3 = x_.omega_h;
@@ -125,25 +134,16 @@ class SeaPlant {
     x_.omega_h = x3 + increment(3);
   }
 
-  /// The motor is stuck: only the link moves (RK4 with theta_m fixed, for both integrators).
-  void step_stuck(double tau, const LinkLoad& load, double h) noexcept {
-    const double theta_m = x_.theta_m;
-    const double inv_link = 1.0 / (p_.link_inertia + load.inertia);
-    const auto rate = [&](double theta_h, double omega_h) {
-      return link_acceleration({theta_m, 0.0, theta_h, omega_h}, tau, load, inv_link);
+  /// The motor is stuck: only the link moves, by the integrator's map of the stuck system.
+  void step_stuck(const LinkLoad& load, double h) noexcept {
+    const LinearMap& m = stuck_cache_.find(*this, load, h, true);
+    const double u1 = load.stiffness * load.rest_angle - load.torque;
+    const double x0 = x_.theta_m, x2 = x_.theta_h, x3 = x_.omega_h;
+    const auto increment = [&](int i) {
+      return m.d[i][0] * x0 + m.d[i][2] * x2 + m.d[i][3] * x3 + m.g[i][1] * u1;
     };
-    const double th = x_.theta_h;
-    const double wh = x_.omega_h;
-    const double hh = 0.5 * h;
-    const double a1 = rate(th, wh);
-    const double w2 = wh + hh * a1;
-    const double a2 = rate(th + hh * wh, w2);
-    const double w3 = wh + hh * a2;
-    const double a3 = rate(th + hh * w2, w3);
-    const double w4 = wh + h * a3;
-    const double a4 = rate(th + h * w3, w4);
-    x_.theta_h = th + h / 6.0 * (wh + 2.0 * (w2 + w3) + w4);
-    x_.omega_h = wh + h / 6.0 * (a1 + 2.0 * (a2 + a3) + a4);
+    x_.theta_h = x2 + increment(2);
+    x_.omega_h = x3 + increment(3);
   }
 
   void apply_coulomb_impulse(double theta_m0, double omega_m0, double h) noexcept {
@@ -163,22 +163,29 @@ class SeaPlant {
     }
   }
 
-  /// The cached map for this load impedance and step; computed on a miss (no allocation).
-  const LinearMap& linear_map(const LinkLoad& load, double h) noexcept {
-    const LinearMap& last = cache_[last_hit_];
-    if (same_key(last, load, h)) return last;
-    for (std::size_t k = 0; k < cache_.size(); ++k) {
-      if (same_key(cache_[k], load, h)) {
-        last_hit_ = k;
-        return cache_[k];
+  /// Maps for a few load impedances, recomputed on a miss (no allocation).
+  struct MapCache {
+    std::array<LinearMap, 4> maps{};
+    std::size_t last_hit = 0;
+    std::size_t next_slot = 0;
+
+    const LinearMap& find(const SeaPlant& plant, const LinkLoad& load, double h,
+                          bool motor_stuck) noexcept {
+      const LinearMap& last = maps[last_hit];
+      if (same_key(last, load, h)) return last;
+      for (std::size_t k = 0; k < maps.size(); ++k) {
+        if (same_key(maps[k], load, h)) {
+          last_hit = k;
+          return maps[k];
+        }
       }
+      last_hit = next_slot;
+      next_slot = (next_slot + 1) % maps.size();
+      plant.compute_map(load, h, motor_stuck, maps[last_hit]);
+      return maps[last_hit];
     }
-    last_hit_ = next_slot_;
-    next_slot_ = (next_slot_ + 1) % cache_.size();
-    compute_map(load, h, cache_[last_hit_]);
-    return cache_[last_hit_];
-  }
-  void compute_map(const LinkLoad& load, double h, LinearMap& out) const noexcept;
+  };
+  void compute_map(const LinkLoad& load, double h, bool motor_stuck, LinearMap& out) const noexcept;
   /// Bitwise equality of the key, four integer compares (an empty slot's NaN key never matches
   /// a finite load; -0 and +0 only cost a recomputation).
   [[nodiscard]] static bool same_key(const LinearMap& m, const LinkLoad& load, double h) noexcept {
@@ -193,9 +200,8 @@ class SeaPlant {
   SeaState x_;
   double last_torque_ = 0.0;
   LinkLoad last_load_;
-  std::array<LinearMap, 4> cache_{};
-  std::size_t last_hit_ = 0;
-  std::size_t next_slot_ = 0;
+  MapCache cache_;        // the motor moves
+  MapCache stuck_cache_;  // the motor is held by friction
 };
 
 }  // namespace seaforce

@@ -17,6 +17,9 @@ enum class PlantEngineKind : std::uint8_t {
 };
 
 struct SimulationParameters {
+  /// The largest sim.plant_substeps allowed [-].
+  static constexpr int kMaxPlantSubsteps = 1000;
+
   double duration = 3.0;         ///< [s]
   double control_rate = 3000.0;  ///< controller frequency, zero-order hold [Hz]
   int plant_substeps = 4;        ///< plant integration steps per control period [-]

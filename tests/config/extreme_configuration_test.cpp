@@ -1,0 +1,153 @@
+// Every valid extreme configuration either runs to a finite trace or is refused at
+// configuration: the numerics never end a run in NaN with success (issue 9). Each numeric field
+// of the field table is set, alone, to both ends of its documented range; the plant and
+// simulation fields are run with every controller, the other fields with the default one, and
+// a controller's own fields with that controller.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "seaforce/config/field_table.hpp"
+#include "seaforce/config/scenario_builder.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
+#include "seaforce/sim/closed_loop.hpp"
+
+namespace seaforce {
+namespace {
+
+// Runs are 2 s long (the release at 1.4 s included): an unstable integrator overflows within a few
+// hundred sub-steps.
+constexpr const char* kDuration = "2";
+
+struct Range {
+  double low;
+  double high;
+  bool open_low;
+  bool open_high;
+};
+
+// "[0, 100]", "(0, 1e+06]", ...: the documented range of a numeric field, when it is one.
+std::optional<Range> parse_range(const std::string& allowed) {
+  static const std::regex pattern(R"(^([\[(])\s*([-+0-9.e]+)\s*,\s*([-+0-9.e]+)\s*([\])]))");
+  std::smatch m;
+  if (!std::regex_search(allowed, m, pattern)) return std::nullopt;
+  return Range{std::stod(m[2]), std::stod(m[3]), m[1] == "(", m[4] == ")"};
+}
+
+std::vector<std::string> extremes(const FieldInfo& f, const Range& r) {
+  const double span = r.high - r.low;
+  const double low = r.open_low ? r.low + 1.0e-6 * span : r.low;
+  const double high = r.open_high ? r.high - 1.0e-6 * span : r.high;
+  if (f.type == FieldType::kInteger) {
+    return {std::to_string(static_cast<long long>(std::ceil(low))),
+            std::to_string(static_cast<long long>(std::floor(high)))};
+  }
+  return {format_number(low), format_number(high)};
+}
+
+// The controllers to run a field with.
+std::vector<std::string> kinds_for(const std::string& path) {
+  const std::vector<std::string> all = {"sm", "ism", "ila", "ilar", "stw", "pid", "pd", "adaptive"};
+  if (path.rfind("plant.", 0) == 0 || path.rfind("sim.", 0) == 0) return all;
+  for (const char* own : {"stw", "pid", "pd", "adaptive"}) {
+    if (path.rfind(std::string("controller.") + own + ".", 0) == 0) return {own};
+  }
+  if (path.rfind("controller.resonator.", 0) == 0) return {"ilar"};
+  return {"ila"};
+}
+
+struct Outcome {
+  std::size_t configurations = 0;
+  std::size_t refused = 0;
+  std::size_t finite = 0;
+  std::vector<std::string> non_finite;  // "path=value with kind: where"
+};
+
+Outcome run_all_extremes() {
+  Outcome outcome;
+  for (const FieldInfo& f : scenario_fields()) {
+    if (f.type != FieldType::kNumber && f.type != FieldType::kNumberOrAuto &&
+        f.type != FieldType::kInteger) {
+      continue;
+    }
+    const std::optional<Range> range = parse_range(f.allowed);
+    if (!range) continue;  // a range relative to another field (e.g. "[0, sim.duration]")
+    for (const std::string& value : extremes(f, *range)) {
+      // An hour-long run holds 10.8 M trace rows (1.2 GB): its numerics are the 2 s run's.
+      if (f.path == "sim.duration" && std::stod(value) > 2.0) continue;
+      for (const std::string& kind : kinds_for(f.path)) {
+        ++outcome.configurations;
+        ScenarioBuilder builder;
+        builder.set("controller.kind", kind, "test");
+        if (f.path != "sim.duration") builder.set("sim.duration", kDuration, "test");
+        Scenario scenario;
+        try {
+          builder.set(f.path, value, "test");
+          scenario = builder.build();
+        } catch (const ConfigError&) {
+          ++outcome.refused;
+          continue;
+        }
+        std::optional<SimulationResult> result;
+        try {
+          result.emplace(simulate(scenario));
+        } catch (const ConfigError&) {
+          ++outcome.refused;
+          continue;
+        }
+        if (const auto bad = result->trace.first_non_finite()) {
+          outcome.non_finite.push_back(f.path + "=" + value + " with " + kind + ": " +
+                                       std::string(Trace::column_names()[bad->column]) +
+                                       " at row " + std::to_string(bad->row));
+        } else {
+          ++outcome.finite;
+        }
+      }
+    }
+  }
+  return outcome;
+}
+
+TEST(ExtremeConfigurations, EveryOneRunsFiniteOrIsRefused) {
+  const Outcome o = run_all_extremes();
+  std::string list;
+  for (const std::string& s : o.non_finite) list += "\n  " + s;
+  EXPECT_TRUE(o.non_finite.empty()) << o.non_finite.size() << " of " << o.configurations
+                                    << " valid extreme configurations ended non-finite:" << list;
+  // The sweep is broad, and both outcomes occur (k = 1e6 with RK4 is refused).
+  EXPECT_GT(o.configurations, 200u);
+  EXPECT_GT(o.refused, 0u);
+  EXPECT_GT(o.finite, o.refused);
+  std::cout << "[ extremes ] " << o.configurations << " configurations: " << o.finite << " finite, "
+            << o.refused << " refused, " << o.non_finite.size() << " non-finite\n";
+}
+
+TEST(ExtremeConfigurations, TheIssuesStiffSpringIsRefusedWithRk4AndRunsWithTheRemedies) {
+  ScenarioBuilder builder;
+  builder.apply_override("controller.kind=pd");
+  builder.apply_override("plant.spring_stiffness=1e6");
+  builder.apply_override("controller.lambda1=1e5");
+  builder.apply_override("sim.duration=2");
+  try {
+    (void)builder.build();
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.integrator = exact"), std::string::npos) << e.what();
+  }
+  for (const char* remedy : {"sim.integrator=exact", "sim.plant_substeps=10"}) {
+    ScenarioBuilder fixed = builder;
+    fixed.apply_override(remedy);
+    const SimulationResult r = simulate(fixed.build());
+    EXPECT_FALSE(r.trace.first_non_finite().has_value()) << remedy;
+  }
+}
+
+}  // namespace
+}  // namespace seaforce
