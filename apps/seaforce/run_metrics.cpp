@@ -145,7 +145,7 @@ json run_metrics_json(const Scenario& s, const Trace& trace) {
         const DivergenceReport& d = m.divergence;
         j["divergence"] = {{"diverged", d.diverged},
                            {"reason", to_string(d.reason)},
-                           {"time", number(d.time)},
+                           {"time", d.diverged ? number(d.time) : json(nullptr)},
                            {"growth_ratio", number(d.growth_ratio)},
                            {"saturated_share", number(d.saturated_share)},
                            {"error_to_reference", number(d.error_to_reference)}};

@@ -23,7 +23,7 @@ TEST(CliNumerics, AStiffSpringThatRk4CannotFollowIsRefusedNamingTheRemedy) {
   const auto out = dir.path() / "run";
   const CommandResult r = run_seaforce(
       {"simulate", "--controller", "pd", "--set", "plant.spring_stiffness=1e6", "--set",
-       "controller.lambda1=1e5", "--set", "sim.duration=0.2", "--out", out.string()},
+       "controller.lambda1=1e5", "--set", "sim.duration=2", "--out", out.string()},
       dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   for (const char* part : {"sim.plant_substeps = 4", "RK4", "fastest mode",
@@ -35,7 +35,7 @@ TEST(CliNumerics, AStiffSpringThatRk4CannotFollowIsRefusedNamingTheRemedy) {
   // With the remedy the run is finite: no nan cell, and w (PD has none) empty everywhere.
   const CommandResult fixed =
       run_seaforce({"simulate", "--controller", "pd", "--set", "plant.spring_stiffness=1e6",
-                    "--set", "controller.lambda1=1e5", "--set", "sim.duration=0.2", "--set",
+                    "--set", "controller.lambda1=1e5", "--set", "sim.duration=2", "--set",
                     "sim.integrator=exact", "--out", out.string()},
                    dir.path());
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
@@ -98,7 +98,7 @@ TEST(CliNumerics, ASweepOverTheStiffSpringIsRefusedBeforeAnyRun) {
   ScratchDir dir("sweep");
   const CommandResult r =
       run_seaforce({"sweep", "--param", "plant.spring_stiffness=1e5:1e6:2", "--set",
-                    "sim.duration=0.2", "--out", (dir.path() / "sweep").string(), "--quiet"},
+                    "sim.duration=2", "--out", (dir.path() / "sweep").string(), "--quiet"},
                    dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("sim.integrator = exact"), std::string::npos) << r.err;
