@@ -4,11 +4,15 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
-#include <sstream>
+#include <cmath>
+#include <optional>
+#include <vector>
 
 #include "scalar_text.hpp"
+#include "seaforce/config/config_file.hpp"
 #include "seaforce/config/field_table.hpp"
+#include "seaforce/control/any_controller.hpp"
+#include "seaforce/control/surface_gains.hpp"
 #include "seaforce/core/config_error.hpp"
 
 namespace seaforce {
@@ -23,28 +27,6 @@ std::string describe_node(const YAML::Node& node) {
   if (node.IsSequence()) return "a list";
   if (node.IsNull()) return "nothing";
   return "the value " + config_detail::quoted(node.Scalar());
-}
-
-// What a field accepts, for messages: "expected a number [Nm/rad]".
-std::string expectation(const FieldInfo& f) {
-  const std::string unit = f.unit.empty() ? "" : " [" + f.unit + "]";
-  switch (f.type) {
-    case FieldType::kNumber:
-      return "expected a number" + unit;
-    case FieldType::kNumberOrAuto:
-      return "expected a number" + unit + " or auto";
-    case FieldType::kInteger:
-      return "expected an integer";
-    case FieldType::kUnsigned:
-      return "expected a non-negative integer";
-    case FieldType::kBoolean:
-      return "expected true or false";
-    case FieldType::kEnum:
-      return "expected one of " + f.allowed;
-    case FieldType::kString:
-      return "expected text";
-  }
-  return "expected a value";
 }
 
 std::string join_children(std::string_view section) {
@@ -67,13 +49,6 @@ std::string at_line(std::string_view source, const YAML::Mark& mark) {
   throw ConfigError(where + ": " + message);
 }
 
-// Numbers, booleans and `auto` must be plain YAML scalars: a quoted "0.5" is a string, and a
-// string where a number is expected is a mistake worth reporting rather than converting.
-bool wants_plain_scalar(FieldType type) {
-  return type == FieldType::kNumber || type == FieldType::kNumberOrAuto ||
-         type == FieldType::kInteger || type == FieldType::kUnsigned || type == FieldType::kBoolean;
-}
-
 }  // namespace
 
 ScenarioBuilder::ScenarioBuilder(const Scenario& base) : scenario_(base) {
@@ -82,25 +57,12 @@ ScenarioBuilder::ScenarioBuilder(const Scenario& base) : scenario_(base) {
 }
 
 void ScenarioBuilder::merge_file(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  std::error_code error;
-  if (std::filesystem::is_directory(file, error)) {
-    throw ConfigError(name + ": cannot read the configuration: it is a directory");
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    const bool exists = std::filesystem::exists(file, error);
-    throw ConfigError(name + ": cannot read the configuration: " +
-                      (exists ? "permission denied or unreadable" : "no such file"));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(name + ": cannot read the configuration: read error");
-  merge_yaml(text.str(), name);
+  merge_yaml(read_config_file(file), file.string());
 }
 
 void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_name) {
   const std::string source(source_name);
+  check_config_text(yaml, source);
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(yaml));
@@ -120,6 +82,9 @@ void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_
                                            join_children("") + "), got " + describe_node(root));
   }
 
+  // The line where each field was set, over the whole file: `plant: {spring_stiffness: 1}` and
+  // `plant.spring_stiffness: 5` are two keys of two maps but one field.
+  std::map<std::string, int, std::less<>> field_lines;
   // Depth-first walk: sections recurse, fields are set, anything else is an error.
   auto walk = [&](auto& self, const YAML::Node& map, const std::string& section) -> void {
     std::map<std::string, int> first_line;
@@ -142,20 +107,28 @@ void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_
 
       if (const FieldInfo* field = find_field(path)) {
         if (value.IsNull() && field->type != FieldType::kString) {
-          fail(where, path + " has no value: " + expectation(*field));
+          fail(where, path + " has no value: " + expected_value(*field));
         }
         if (value.IsNull()) fail(where, path + " has no value: write \"\" for empty text");
         if (!value.IsScalar()) {
-          fail(where, path + ": " + expectation(*field) + ", got " + describe_node(value));
-        }
-        if (wants_plain_scalar(field->type) && value.Tag() == "!") {
-          fail(where, path + " = " + config_detail::quoted(value.Scalar()) +
-                          " is quoted text: " + expectation(*field) + " (write it without quotes)");
+          fail(where, path + ": " + expected_value(*field) + ", got " + describe_node(value));
         }
         if (value.Tag() != "?" && value.Tag() != "!") {
-          fail(where, path + " has the YAML tag '" + value.Tag() + "': " + expectation(*field) +
+          fail(where, path + " has the YAML tag '" + value.Tag() + "': " + expected_value(*field) +
                           " (write the plain value)");
         }
+        try {
+          check_value_form(*field, value.Scalar(),
+                           value.Tag() == "!" ? ValueForm::kText : ValueForm::kPlain);
+        } catch (const ConfigError& e) {
+          fail(where, e.what());
+        }
+        if (const auto seen = field_lines.find(path); seen != field_lines.end()) {
+          fail(where, "duplicate field '" + path + "' (first set at line " +
+                          std::to_string(seen->second) +
+                          "; a file sets each field once, nested or dotted)");
+        }
+        field_lines.emplace(path, line);
         set(path, value.Scalar(), where);
       } else if (is_section(path)) {
         if (!value.IsMap()) {
@@ -215,10 +188,85 @@ Scenario ScenarioBuilder::resolve() const {
   return s;
 }
 
+std::string ScenarioBuilder::value_and_origin(const Scenario& resolved,
+                                              std::string_view path) const {
+  std::string text = std::string(path) + " = " + get_field(resolved, path);
+  if (const std::string where = origin(path); !where.empty()) return text + " (from " + where + ")";
+  const std::string_view nominal_prefix = "controller.nominal.";
+  if (path.starts_with(nominal_prefix)) {
+    const std::string plant = "plant." + std::string(path.substr(nominal_prefix.size()));
+    const std::string where = origin(plant);
+    return text + " (follows " + plant + ", " +
+           (where.empty() ? std::string("the built-in default") : "from " + where) + ")";
+  }
+  return text + " (the built-in default)";
+}
+
+std::string ScenarioBuilder::input_origin(std::span<const std::string_view> inputs) const {
+  for (const std::string_view path : inputs) {
+    if (const std::string where = origin(path); !where.empty()) return where;
+    const std::string_view nominal_prefix = "controller.nominal.";
+    if (path.starts_with(nominal_prefix)) {
+      const std::string plant = "plant." + std::string(path.substr(nominal_prefix.size()));
+      if (const std::string where = origin(plant); !where.empty()) return where;
+    }
+  }
+  return last_source_;
+}
+
+void ScenarioBuilder::check_derived_values(const Scenario& s) const {
+  try {
+    (void)make_controller(s.controller, s.sim.control_period());
+    return;
+  } catch (const ConfigError& e) {
+    // A gain left at auto is derived when the controller is configured; Scenario::validate()
+    // only saw `auto`. Validate again with one derived gain in place of `auto` to find which one
+    // the controller rejected, and say what it was derived from and where that was set.
+    const SurfaceGains derived = resolve_surface_gains(s.controller);
+    const bool lambda1_auto = std::isnan(s.controller.lambda1);
+    const bool lambda2_auto = std::isnan(s.controller.lambda2);
+    constexpr std::array<std::string_view, 2> kModel = {"controller.nominal.motor_inertia",
+                                                        "controller.nominal.spring_stiffness"};
+    Scenario with_lambda1 = s;
+    with_lambda1.controller.lambda1 = derived.lambda1;
+    Scenario with_lambda2 = s;
+    with_lambda2.controller.lambda2 = derived.lambda2;
+
+    std::vector<std::string_view> inputs;
+    std::string how;
+    std::optional<std::string> problem;
+    if (lambda1_auto && (problem = with_lambda1.validate())) {
+      if (lambda2_auto) {
+        inputs.assign(kModel.begin(), kModel.end());
+        how =
+            "controller.lambda1 was derived (auto) as 2 sqrt(k/J_m) = 2 "
+            "sqrt(spring_stiffness/motor_inertia) from " +
+            value_and_origin(s, kModel[0]) + " and " + value_and_origin(s, kModel[1]);
+      } else {
+        inputs = {"controller.lambda2"};
+        how = "controller.lambda1 was derived (auto) as 2 sqrt(lambda2) from " +
+              value_and_origin(s, "controller.lambda2");
+      }
+    } else if (lambda2_auto && (problem = with_lambda2.validate())) {
+      inputs.assign(kModel.begin(), kModel.end());
+      how =
+          "controller.lambda2 was derived (auto) as k/J_m = spring_stiffness/motor_inertia from " +
+          value_and_origin(s, kModel[0]) + " and " + value_and_origin(s, kModel[1]);
+    } else {
+      throw ConfigError(last_source_ + ": " + e.what());
+    }
+    throw ConfigError(input_origin(inputs) + ": " + *problem + "; " + how +
+                      " (set the gain, or the nominal model, explicitly)");
+  }
+}
+
 Scenario ScenarioBuilder::build() const {
   Scenario s = resolve();
   const std::optional<std::string> problem = s.validate();
-  if (!problem) return s;
+  if (!problem) {
+    check_derived_values(s);
+    return s;
+  }
 
   // Find the field the message is about (messages start with its path) and say where it was set.
   const std::string& message = *problem;

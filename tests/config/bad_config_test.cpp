@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -91,6 +92,22 @@ const BadConfig kBadConfigs[] = {
      {},
      "bad.yaml:3",
      {"duplicate key 'plant'", "line 1"}},
+    {"SameFieldNestedThenDotted",
+     "plant:\n  spring_stiffness: 1\nplant.spring_stiffness: 5\n",
+     {},
+     "bad.yaml:3",
+     {"duplicate field 'plant.spring_stiffness'", "first set at line 2"}},
+    {"SameFieldDottedThenNested",
+     "controller.nominal.motor_inertia: 0.001\ncontroller:\n  nominal:\n"
+     "    motor_inertia: 0.002\n",
+     {},
+     "bad.yaml:4",
+     {"duplicate field 'controller.nominal.motor_inertia'", "first set at line 1"}},
+    {"SameFieldInADottedSection",
+     "controller:\n  resonator:\n    gain: 0.1\ncontroller.resonator:\n  gain: 0.2\n",
+     {},
+     "bad.yaml:5",
+     {"duplicate field 'controller.resonator.gain'", "first set at line 3"}},
     {"ComplexKey",
      "plant:\n  ? [a, b]\n  : 1\n",
      {},
@@ -106,7 +123,12 @@ const BadConfig kBadConfigs[] = {
      "controller:\n  switching_gain: \"0.5\"\n",
      {},
      "bad.yaml:2",
-     {"controller.switching_gain = '0.5' is quoted text", "without quotes"}},
+     {"controller.switching_gain = '0.5' is text", "without quotes"}},
+    {"QuotedBoolean",
+     "controller:\n  reinitialize: \"true\"\n",
+     {},
+     "bad.yaml:2",
+     {"controller.reinitialize = 'true' is text", "expected true or false"}},
     {"TaggedValue",
      "plant:\n  spring_stiffness: !!str 1.0\n",
      {},
@@ -310,6 +332,38 @@ const BadConfig kBadConfigs[] = {
      {"sim.duration="},
      "--set 'sim.duration='",
      {"sim.duration = '' is empty"}},
+    // Values derived from `auto` name what they were derived from and where that was set.
+    {"DerivedLambda1FromATinyMotorInertia",
+     nullptr,
+     {"plant.motor_inertia=1e-12"},
+     "--set 'plant.motor_inertia=1e-12'",
+     {"controller.lambda1 = 2039607.8054371139 is out of range: allowed (0, 1e+05] rad/s",
+      "controller.lambda1 was derived (auto)",
+      "controller.nominal.motor_inertia = 1.0e-12 (follows plant.motor_inertia, from --set "
+      "'plant.motor_inertia=1e-12')",
+      "controller.nominal.spring_stiffness = 1.04 (follows plant.spring_stiffness, the built-in "
+      "default)"}},
+    {"DerivedLambda1FromAFileValue",
+     "plant:\n  spring_stiffness: 1\ncontroller:\n  nominal:\n    motor_inertia: 1e-12\n",
+     {},
+     "bad.yaml:5",
+     {"controller.lambda1 = 2e+06 is out of range", "controller.lambda1 was derived (auto)",
+      "controller.nominal.motor_inertia = 1.0e-12 (from bad.yaml:5)",
+      "controller.nominal.spring_stiffness = 1 (follows plant.spring_stiffness, from bad.yaml:2)"}},
+    {"DerivedLambda1FromAnExplicitLambda2",
+     "controller:\n  lambda2: 1e10\n",
+     {},
+     "bad.yaml:2",
+     {"controller.lambda1 = 2e+05 is out of range",
+      "derived (auto) as 2 sqrt(lambda2) from controller.lambda2 = 1e+10 (from bad.yaml:2)"}},
+    {"DerivedLambda2",
+     nullptr,
+     {"controller.lambda1=100", "controller.nominal.motor_inertia=1e-12"},
+     "--set 'controller.nominal.motor_inertia=1e-12'",
+     {"controller.lambda2 = 1.04e+12 is out of range",
+      "controller.lambda2 was derived (auto) as k/J_m",
+      "controller.nominal.motor_inertia = 1.0e-12 (from --set "
+      "'controller.nominal.motor_inertia=1e-12')"}},
     {"OverrideOutOfRange",
      "sim:\n  duration: 2\n",
      {"sim.duration=-2"},
@@ -326,7 +380,8 @@ TEST(BadConfigFile, MissingFileIsNamed) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
-                 "/nonexistent/seaforce/x.yaml: cannot read the configuration: no such file");
+                 "/nonexistent/seaforce/x.yaml: cannot read the configuration: No such file or "
+                 "directory");
   }
 }
 
@@ -338,6 +393,23 @@ TEST(BadConfigFile, DirectoryIsNotAFile) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("it is a directory"), std::string::npos) << e.what();
   }
+}
+
+TEST(BadConfigFile, ControllersThatDoNotUseTheSurfaceIgnoreItsDerivedGains) {
+  // PID, PD and the adaptive law have no sliding surface: lambda1 = auto derived from a tiny
+  // motor inertia is out of range, but nothing uses it.
+  for (const char* kind : {"pid", "pd", "adaptive"}) {
+    ScenarioBuilder b;
+    b.apply_override(std::string("controller.kind=") + kind);
+    b.apply_override("plant.motor_inertia=1e-12");
+    EXPECT_NO_THROW((void)b.build()) << kind;
+  }
+}
+
+TEST(BadConfigFile, AQuotedAutoIsAuto) {
+  // Python can only write auto as a str; the YAML loader takes the same text the same way.
+  const Scenario s = load_scenario_string("controller:\n  lambda1: \"auto\"\n", "q.yaml");
+  EXPECT_TRUE(std::isnan(s.controller.lambda1));
 }
 
 TEST(BadConfigFile, LineNumbersReferToTheFile) {

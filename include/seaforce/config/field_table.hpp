@@ -53,6 +53,20 @@ struct FieldInfo {
   [[nodiscard]] std::string default_value() const { return get(Scenario{}); }
 };
 
+/// How a value was written: plain (a YAML scalar without quotes, a Python number or bool), or as
+/// text (a quoted YAML scalar, a Python str).
+enum class ValueForm { kPlain, kText };
+
+/// What a field accepts, for messages: "expected a number [Nm/rad]", "expected one of sine, ...".
+[[nodiscard]] std::string expected_value(const FieldInfo& field);
+
+/// The one rule on how values are written, shared by the YAML loader and the Python bindings: a
+/// number, an integer or a boolean written as text (`"0.5"` in YAML, "0.5" in Python) is an
+/// error, not converted; `auto` may be text, since Python can only write it so. Throws
+/// ConfigError "<path> = '0.5' is text (quoted in YAML, a str in Python): expected a number
+/// [Nm/rad]; write it without quotes".
+void check_value_form(const FieldInfo& field, std::string_view value, ValueForm form);
+
 /// Every field, in the order of the structs (the order of to_yaml() and the docs).
 [[nodiscard]] const std::vector<FieldInfo>& scenario_fields();
 

@@ -6,7 +6,9 @@
 ///     set takes the value of plant.X (spring_stiffness, motor_inertia, link_inertia,
 ///     torque_constant), so a file that changes the plant describes a controller that knows it
 ///     unless it says otherwise;
-///   - a value rejected by Scenario::validate() is reported at the line that set it.
+///   - a value rejected by Scenario::validate() is reported at the line that set it;
+///   - a surface gain left at `auto` that the controller rejects once it is derived from the
+///     nominal model is reported with the inputs it was derived from and where they were set.
 ///
 ///   ScenarioBuilder b;
 ///   b.merge_file("configs/fig6_ila.yaml");
@@ -19,6 +21,7 @@
 
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -56,6 +59,16 @@ class ScenarioBuilder {
   [[nodiscard]] Scenario resolve() const;
 
  private:
+  /// Configures the controller as a run would (make_controller) and, when it rejects a gain
+  /// derived from `auto`, throws ConfigError saying what it was derived from and where those
+  /// inputs were set.
+  void check_derived_values(const Scenario& resolved) const;
+  /// "controller.nominal.motor_inertia = 1e-12 (follows plant.motor_inertia, from --set ...)".
+  [[nodiscard]] std::string value_and_origin(const Scenario& resolved, std::string_view path) const;
+  /// Where the first of these inputs that a source set was set (a nominal field counts as set
+  /// where the plant field it follows was), or the last source read.
+  [[nodiscard]] std::string input_origin(std::span<const std::string_view> inputs) const;
+
   Scenario scenario_;
   std::map<std::string, std::string, std::less<>> origins_;  ///< path -> where it was set
   std::string last_source_ = "the built-in defaults";
