@@ -1,12 +1,15 @@
 #include "scenario_options.hpp"
 
+#include "seaforce/config/config_file.hpp"
 #include "seaforce/config/scenario_builder.hpp"
 
 namespace seaforce::cli {
 
 void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
-  command.add_option("-c,--config", options.config,
-                     "Scenario file (YAML, docs/configuration.md); default: built-in defaults");
+  command.add_option(
+      "-c,--config", options.config,
+      "Scenario file (YAML, docs/configuration.md): a regular UTF-8 file of at most " +
+          std::to_string(kMaxConfigFileBytes >> 20) + " MiB; default: built-in defaults");
   command.add_option("--controller", options.controller,
                      "Controller kind (sm, ism, ila, ilar, stw, pid, pd, adaptive): "
                      "same as --set controller.kind=NAME");

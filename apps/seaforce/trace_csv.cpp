@@ -2,17 +2,25 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <stdexcept>
 #include <string>
+
+#include "output_directory.hpp"
 
 namespace seaforce::cli {
 
-void write_trace_csv(std::ostream& out, const Trace& trace) {
+namespace {
+
+// The header line, then one line per row into `line`, handed to `emit` a line at a time.
+template <class Emit>
+void format_trace_csv(const Trace& trace, Emit emit) {
   const auto names = Trace::column_names();
-  for (std::size_t c = 0; c < names.size(); ++c) out << (c == 0 ? "" : ",") << names[c];
-  out << '\n';
   std::string line;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (c > 0) line += ',';
+    line += names[c];
+  }
+  line += '\n';
+  emit(line);
   char buffer[64];
   for (std::size_t row = 0; row < trace.size(); ++row) {
     line.clear();
@@ -24,16 +32,20 @@ void write_trace_csv(std::ostream& out, const Trace& trace) {
       line.append(buffer, result.ptr);
     }
     line += '\n';
-    out << line;
+    emit(line);
   }
 }
 
+}  // namespace
+
+void write_trace_csv(std::ostream& out, const Trace& trace) {
+  format_trace_csv(trace, [&out](const std::string& line) { out << line; });
+}
+
 void write_trace_csv(const std::filesystem::path& file, const Trace& trace) {
-  std::ofstream out(file, std::ios::binary);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write the trace");
-  write_trace_csv(out, trace);
-  out.flush();
-  if (!out) throw std::runtime_error(file.string() + ": error while writing the trace");
+  OutputFile out(file);
+  format_trace_csv(trace, [&out](const std::string& line) { out.write(line); });
+  out.close();
 }
 
 }  // namespace seaforce::cli

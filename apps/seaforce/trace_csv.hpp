@@ -13,7 +13,7 @@
 namespace seaforce::cli {
 
 void write_trace_csv(std::ostream& out, const Trace& trace);
-/// Throws std::runtime_error when the file cannot be written.
+/// Throws std::runtime_error naming the file and the reason (errno text) when it cannot be written.
 void write_trace_csv(const std::filesystem::path& file, const Trace& trace);
 
 }  // namespace seaforce::cli

@@ -1,6 +1,8 @@
 /// ControllerInput, ControllerOutput and ControllerStatus: the plain structs every controller's
 /// update() takes and returns, so that a loop written in Python calls the C++ laws directly.
 
+#include "controller_io.hpp"
+
 #include <pybind11/pybind11.h>
 
 #include <string>
@@ -33,7 +35,33 @@ std::string status_names(ControllerStatus status) {
   return names.empty() ? "ok" : names;
 }
 
+// numpy scalars are not Python floats or ints: recognise them by their dtype kind.
+bool is_numpy_number(py::handle value) {
+  if (!py::hasattr(value, "dtype") || !py::hasattr(value, "shape")) return false;
+  if (py::len(value.attr("shape")) != 0) return false;
+  const auto kind = py::str(value.attr("dtype").attr("kind")).cast<std::string>();
+  return kind == "f" || kind == "i" || kind == "u";
+}
+
 }  // namespace
+
+ControllerOutput controller_output_from_python(py::handle returned, std::string_view method) {
+  if (py::isinstance<ControllerOutput>(returned)) return returned.cast<ControllerOutput>();
+  const bool number =
+      !PyBool_Check(returned.ptr()) &&
+      (PyFloat_Check(returned.ptr()) || PyLong_Check(returned.ptr()) || is_numpy_number(returned));
+  if (number) {
+    ControllerOutput out;
+    out.tau_m = returned.cast<double>();
+    return out;
+  }
+  std::string message = std::string(method) + " returned " +
+                        py::repr(returned).cast<std::string>() + " (" +
+                        py::str(py::type::of(returned).attr("__name__")).cast<std::string>() +
+                        "): expected a seaforce.ControllerOutput or a torque in Nm (float)";
+  if (returned.is_none()) message += "; is a return statement missing?";
+  throw py::type_error(message);
+}
 
 void bind_controller_io(py::module_& m) {
   py::enum_<StatusFlag>(m, "StatusFlag", py::arithmetic(),

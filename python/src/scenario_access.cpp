@@ -77,7 +77,13 @@ py::object field_value(const Scenario& scenario, const FieldInfo& field) {
 
 std::string field_text(const FieldInfo& field, py::handle value) {
   if (value.is_none()) return field.type == FieldType::kNumberOrAuto ? "auto" : "null";
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::str>(value)) {
+    // The YAML loader's rule on quoted values (check_value_form): a str is text, and text is not
+    // a number or a boolean.
+    std::string text = value.cast<std::string>();
+    check_value_form(field, text, ValueForm::kText);
+    return text;
+  }
   const char kind = numpy_kind(value);
   if (PyBool_Check(value.ptr()) || kind == 'b') {
     return PyObject_IsTrue(value.ptr()) == 1 ? "true" : "false";
@@ -86,6 +92,11 @@ std::string field_text(const FieldInfo& field, py::handle value) {
     return py::str(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
   }
   if (PyFloat_Check(value.ptr()) || kind == 'f') {
+    // A float for an integer field is written as YAML would have it ("3.0"), so that it is
+    // rejected as `3.0` is in a file.
+    if (field.type == FieldType::kInteger || field.type == FieldType::kUnsigned) {
+      return py::repr(py::float_(value.cast<double>())).cast<std::string>();
+    }
     return format_number(value.cast<double>());
   }
   throw ConfigError(field.path + " = " + py::repr(value).cast<std::string>() +

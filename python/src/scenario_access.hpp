@@ -26,8 +26,9 @@ struct ScenarioSection {
 /// derived from the nominal model.
 [[nodiscard]] pybind11::object field_value(const Scenario& scenario, const FieldInfo& field);
 /// The text the field table parses for a Python value: numbers in shortest round-trip form,
-/// booleans as true/false, None as "auto" for number-or-auto fields. Throws ConfigError naming
-/// the field for a value of no scalar kind (a list, an object).
+/// booleans as true/false, None as "auto" for number-or-auto fields. A str is text, under the
+/// YAML loader's rule (check_value_form()): "1.5" for a number is an error, as `"1.5"` is in a
+/// file. Throws ConfigError naming the field for that, or for a value of no scalar kind.
 [[nodiscard]] std::string field_text(const FieldInfo& field, pybind11::handle value);
 
 /// (dotted path, value) pairs of a dict whose keys may be nested ({"plant": {"k": 1}}) or dotted

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "controller_io.hpp"
 #include "numpy_convert.hpp"
 #include "scenario_access.hpp"
 #include "seaforce/analysis/metrics.hpp"
@@ -115,18 +116,17 @@ class PythonController {
   struct State {};
 
   explicit PythonController(py::object controller)
-      : update_(controller.attr("update")), controller_(std::move(controller)) {}
+      : update_(controller.attr("update")),
+        method_(py::str(py::type::of(controller).attr("__qualname__")).cast<std::string>() +
+                ".update()"),
+        controller_(std::move(controller)) {}
 
   void configure(const Parameters&, double) {}
   void reset() noexcept {}
   [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept {
     if (error_) return {};
     try {
-      py::object out = update_(in);
-      if (py::isinstance<ControllerOutput>(out)) return out.cast<ControllerOutput>();
-      ControllerOutput result;
-      result.tau_m = out.cast<double>();
-      return result;
+      return controller_output_from_python(update_(in), method_);
     } catch (...) {
       error_ = std::current_exception();
       return {};
@@ -138,6 +138,7 @@ class PythonController {
 
  private:
   py::object update_;
+  std::string method_;  ///< "MyController.update()", for messages
   py::object controller_;
   std::exception_ptr error_;
   State state_;

@@ -194,8 +194,8 @@ TEST(CliSimulate, MissingConfigFileExitsWithTwo) {
       dir.path());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err,
-            "seaforce: error: /nonexistent.yaml: cannot read the configuration: no such "
-            "file\n");
+            "seaforce: error: /nonexistent.yaml: cannot read the configuration: No such file "
+            "or directory\n");
 }
 
 TEST(CliSimulate, MissingOutIsAUsageError) {

@@ -395,15 +395,22 @@ TEST(BadConfigFile, DirectoryIsNotAFile) {
   }
 }
 
-TEST(BadConfigFile, ControllersThatDoNotUseTheSurfaceIgnoreItsDerivedGains) {
-  // PID, PD and the adaptive law have no sliding surface: lambda1 = auto derived from a tiny
-  // motor inertia is out of range, but nothing uses it.
-  for (const char* kind : {"pid", "pd", "adaptive"}) {
+TEST(BadConfigFile, DerivedGainsAreCheckedOnlyForTheControllersThatUseThem) {
+  // lambda1 = auto derived from a tiny motor inertia is out of range. The sliding-mode laws use
+  // it; PID, PD and the adaptive law have no sliding surface, and nothing uses it there.
+  auto builds = [](const std::string& kind) {
     ScenarioBuilder b;
-    b.apply_override(std::string("controller.kind=") + kind);
+    b.apply_override("controller.kind=" + kind);
     b.apply_override("plant.motor_inertia=1e-12");
-    EXPECT_NO_THROW((void)b.build()) << kind;
-  }
+    try {
+      (void)b.build();
+      return true;
+    } catch (const ConfigError&) {
+      return false;
+    }
+  };
+  for (const char* kind : {"sm", "ism", "ila", "ilar", "stw"}) EXPECT_FALSE(builds(kind)) << kind;
+  for (const char* kind : {"pid", "pd", "adaptive"}) EXPECT_TRUE(builds(kind)) << kind;
 }
 
 TEST(BadConfigFile, AQuotedAutoIsAuto) {

@@ -84,6 +84,10 @@ TEST(ConfigFile, TextInAnotherEncodingIsRefusedAtTheByte) {
             latin1.path().string() +
                 ":3: the byte 0xe9 at column 11 is not UTF-8: a binary file, or text in another "
                 "encoding (save it as UTF-8)");
+  // The same text in UTF-8, with characters of two, three and four bytes: cafe-acute, an arrow,
+  // a mechanical arm.
+  latin1.write("name: \"caf\xc3\xa9 \xe2\x86\x92 \xf0\x9f\xa6\xbe\"\n");
+  EXPECT_EQ(load_scenario(latin1.path()).name, "caf\xc3\xa9 \xe2\x86\x92 \xf0\x9f\xa6\xbe");
 }
 
 TEST(ConfigFile, ABinaryFileIsRefusedAtTheFirstNulByte) {
@@ -95,12 +99,6 @@ TEST(ConfigFile, ABinaryFileIsRefusedAtTheFirstNulByte) {
   EXPECT_EQ(
       rejection(binary.path()),
       binary.path().string() + ":2: a NUL byte at column 8: this is a binary file, not YAML text");
-}
-
-TEST(ConfigFile, UnicodeTextIsRead) {
-  const ScratchFile unicode("unicode.yaml");
-  unicode.write("name: \"caf\xc3\xa9 \xe2\x86\x92 \xf0\x9f\xa6\xbe\"\n");  // café → 🦾
-  EXPECT_EQ(load_scenario(unicode.path()).name, "caf\xc3\xa9 \xe2\x86\x92 \xf0\x9f\xa6\xbe");
 }
 
 TEST(ConfigFile, OverlongAndSurrogateEncodingsAreNotUtf8) {

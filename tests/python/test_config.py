@@ -2,6 +2,7 @@
 fields, the same values and the CLI's error messages."""
 
 import copy
+import os
 import pickle
 
 import numpy as np
@@ -180,3 +181,74 @@ def test_field_table_is_exposed_with_units_and_defaults():
     assert (k.type, k.unit, k.default) == ("number", "Nm/rad", 1.04)
     assert fields["controller.kind"].choices == ["sm", "ism", "ila", "ilar", "stw", "pid", "pd", "adaptive"]
     assert "controller.resonator" in seaforce.scenario_sections()
+
+
+def test_a_field_given_twice_nested_and_dotted_is_rejected_in_yaml_and_in_dicts():
+    with pytest.raises(seaforce.ConfigError,
+                       match=r"<string>:2: duplicate field 'plant\.spring_stiffness' \(first set at line 1"):
+        seaforce.Scenario.from_yaml("plant: {spring_stiffness: 1}\nplant.spring_stiffness: 5\n")
+    with pytest.raises(seaforce.ConfigError, match=r"duplicate key 'plant\.spring_stiffness'"):
+        seaforce.Scenario.from_dict({"plant": {"spring_stiffness": 1}, "plant.spring_stiffness": 5})
+
+
+def test_text_for_a_number_is_rejected_the_same_way_in_yaml_and_in_python():
+    core = ("plant.spring_stiffness = '1.5' is text (quoted in YAML, a str in Python): "
+            "expected a number [Nm/rad]; write it without quotes")
+    with pytest.raises(seaforce.ConfigError) as from_yaml:
+        seaforce.Scenario.from_yaml('plant:\n  spring_stiffness: "1.5"\n')
+    with pytest.raises(seaforce.ConfigError) as from_dict:
+        seaforce.Scenario.from_dict({"plant.spring_stiffness": "1.5"})
+    s = seaforce.Scenario()
+    with pytest.raises(seaforce.ConfigError) as by_attribute:
+        s.plant.spring_stiffness = "1.5"
+    assert str(from_yaml.value) == "<string>:2: " + core
+    assert str(from_dict.value) == core
+    assert str(by_attribute.value) == core
+    with pytest.raises(seaforce.ConfigError, match=r"contact\.enabled = 'true' is text"):
+        seaforce.Scenario.from_dict({"contact.enabled": "true"})
+    # A float for an integer field reads as YAML's 3.0 does.
+    with pytest.raises(seaforce.ConfigError, match=r"sim\.plant_substeps = '3\.0' is not an integer"):
+        seaforce.Scenario.from_dict({"sim.plant_substeps": 3.0})
+    with pytest.raises(seaforce.ConfigError, match=r"sim\.plant_substeps = '3\.0' is not an integer"):
+        seaforce.Scenario.from_yaml("sim:\n  plant_substeps: 3.0\n")
+    # auto is text in Python, and accepted as text in both.
+    assert seaforce.Scenario.from_yaml('controller:\n  lambda1: "auto"\n').controller.lambda1 == "auto"
+    assert seaforce.Scenario.from_dict({"controller.lambda1": "auto"}).controller.lambda1 == "auto"
+
+
+def test_a_derived_gain_out_of_range_names_what_it_was_derived_from():
+    with pytest.raises(seaforce.ConfigError) as error:
+        seaforce.Scenario.from_dict({"plant.motor_inertia": 1e-12})
+    message = str(error.value)
+    assert message.startswith("Scenario.from_dict: controller.lambda1 = 2039607.8054371139 is out of range")
+    assert "controller.lambda1 was derived (auto)" in message
+    assert "controller.nominal.motor_inertia = 1.0e-12 (follows plant.motor_inertia, from Scenario.from_dict)" in message
+
+
+@pytest.mark.parametrize("content, says", [
+    (b'name: "caf\xe9"\n', ":1: the byte 0xe9 at column 11 is not UTF-8"),
+    (b"\x7fELF\x02\x01\x01\x00\x00\x00", ":1: a NUL byte at column 8: this is a binary file"),
+])
+def test_a_file_that_is_not_utf8_text_gives_a_config_error(tmp_path, content, says):
+    file = tmp_path / "bad.yaml"
+    file.write_bytes(content)
+    with pytest.raises(seaforce.ConfigError) as error:
+        seaforce.load_config(file)
+    assert str(error.value).startswith(str(file) + says)
+
+
+def test_a_config_path_that_is_no_regular_file_gives_a_config_error(tmp_path):
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)
+    with pytest.raises(seaforce.ConfigError, match="it is a FIFO"):
+        seaforce.load_config(fifo)
+    with pytest.raises(seaforce.ConfigError, match="it is a character device"):
+        seaforce.load_config("/dev/zero")
+
+
+def test_a_message_quoting_bytes_that_are_not_utf8_still_arrives(tmp_path):
+    # A file name in Latin-1: the message names it, with the byte escaped.
+    name = os.fsdecode(b"caf\xe9.yaml")
+    with pytest.raises(seaforce.ConfigError) as error:
+        seaforce.load_config(tmp_path / name)
+    assert "caf\\xe9.yaml: cannot read the configuration: No such file or directory" in str(error.value)

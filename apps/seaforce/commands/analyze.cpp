@@ -12,13 +12,13 @@
 /// the same content as JSON (--json - writes only the JSON, to stdout).
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "command_registry.hpp"
+#include "output_directory.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/core/validation.hpp"
 #include "tools/analysis_report.hpp"
@@ -54,13 +54,10 @@ bool emit_json(const std::string& file, const json& j) {
   if (file.empty()) return false;
   const std::string text = j.dump(2) + "\n";
   if (file == "-") {
-    std::cout << text;
+    write_standard_output(text);
     return true;
   }
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(file + ": cannot write");
+  replace_file(file, text);
   return false;
 }
 

@@ -3,9 +3,8 @@
 
 #include "seaforce/config/config_doc.hpp"
 
-#include <iostream>
-
 #include "command_registry.hpp"
+#include "output_directory.hpp"
 
 namespace seaforce::cli {
 namespace {
@@ -13,7 +12,7 @@ namespace {
 void add_config_doc(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("config-doc",
                                      "Print the reference of every configuration field (Markdown)");
-  cmd->callback([] { std::cout << configuration_markdown(); });
+  cmd->callback([] { write_standard_output(configuration_markdown()); });
 }
 
 const CommandRegistration kConfigDoc("config-doc", &add_config_doc);

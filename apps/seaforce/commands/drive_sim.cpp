@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "output_directory.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/rt/drive_simulator.hpp"
@@ -120,7 +121,7 @@ void run(DriveSimOptions o) {
   realtime.lock_memory = false;
   make_current_thread_realtime(realtime, status);
   if (!o.port_file.empty()) {
-    std::ofstream(o.port_file) << drive.port() << "\n";
+    replace_file(o.port_file, std::to_string(drive.port()) + "\n");
   }
   if (!o.quiet) {
     std::cout << "seaforce drive-sim: " << scenario.name << " listening on " << d.bind.host << ":"
@@ -154,10 +155,7 @@ void run(DriveSimOptions o) {
     nlohmann::json j = to_json(c);
     j["elapsed_s"] = elapsed;
     j["port"] = drive.port();
-    std::ofstream file(o.json);
-    file << j.dump(2) << "\n";
-    file.flush();
-    if (!file) throw std::runtime_error(o.json + ": cannot write the report");
+    replace_file(o.json, j.dump(2) + "\n");
   }
 }
 

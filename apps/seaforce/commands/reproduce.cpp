@@ -15,6 +15,7 @@
 
 #include "command_registry.hpp"
 #include "data_paths.hpp"
+#include "output_directory.hpp"
 #include "reproduce/evaluate.hpp"
 #include "reproduce/plan.hpp"
 #include "reproduce/report.hpp"
@@ -77,7 +78,8 @@ double render_figures(const fs::path& script, const fs::path& out) {
 void run(const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path script = options.no_plots ? fs::path() : plot_script();
-  const fs::path out = options.out;
+  seaforce::cli::OutputDirectory output(options.out, "reproduce");
+  const fs::path& out = output.path();
   fs::create_directories(out / "traces");
 
   seaforce::reproduce::PlanSettings plan_settings;
@@ -131,11 +133,12 @@ void run(const Options& options) {
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   seaforce::reproduce::write_report(out, report, total, plot_seconds);
+  output.commit();
 
   std::size_t yes = 0;
   for (const auto& c : report.claims) yes += c.verdict == seaforce::reproduce::Verdict::kYes;
   std::cout << "claims reproduced: " << yes << " of " << report.claims.size() << "; wrote "
-            << (out / "report.md").string() << " in " << total << " s" << std::endl;
+            << (output.target() / "report.md").string() << " in " << total << " s" << std::endl;
 }
 
 void add_reproduce(CLI::App& app) {
@@ -144,7 +147,9 @@ void add_reproduce(CLI::App& app) {
       "reproduce",
       "Run every experiment of the paper's Section 5 in simulation and write figures, Table 4 "
       "and a report");
-  cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
+  cmd->add_option("--out", options->out,
+                  "Output directory, replaced as a whole at the end of a successful run")
+      ->capture_default_str();
   cmd->add_flag("--quick", options->quick, "Shorter runs and a coarser sweep (CI)");
   cmd->add_option("--jobs", options->jobs, "Simulation threads (default: min(2, cores))");
   cmd->add_option("--configs", options->configs,

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "output_directory.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
@@ -341,10 +342,7 @@ void run(const RunOptions& o) {
 
   print_report(std::cout, report);
   if (!o.json.empty()) {
-    std::ofstream file(o.json);
-    file << to_json(report, supervisor).dump(2) << "\n";
-    file.flush();
-    if (!file) throw std::runtime_error(o.json + ": cannot write the report");
+    replace_file(o.json, to_json(report, supervisor).dump(2) + "\n");
   }
   if (o.fail_on_fault && report.final_state == SupervisorState::kFault) {
     throw std::runtime_error("the run ended in fault: " + to_string(report.latched));

@@ -4,15 +4,16 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 
 #include "command_registry.hpp"
+#include "output_directory.hpp"
 #include "run_metrics.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/field_table.hpp"
+#include "seaforce/config/run_memory.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 #include "trace_csv.hpp"
@@ -26,13 +27,6 @@ struct SimulateOptions {
   bool quiet = false;
 };
 
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(file.string() + ": cannot write");
-}
-
 std::string rounded(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.3g", value);
@@ -41,18 +35,15 @@ std::string rounded(double value) {
 
 void run(const SimulateOptions& options) {
   const Scenario scenario = load_scenario_options(options.scenario);  // ConfigError: exit 2
+  check_memory_for_runs(scenario, 1, "the simulation");
+  OutputDirectory output(options.out, "simulate");
   const std::filesystem::path out(options.out);
-  std::error_code error;
-  std::filesystem::create_directories(out, error);
-  if (error || !std::filesystem::is_directory(out)) {
-    throw std::runtime_error(out.string() + ": cannot create the output directory" +
-                             (error ? ": " + error.message() : std::string()));
-  }
   const SimulationResult result = simulate(scenario);
-  write_trace_csv(out / "trace.csv", result.trace);
+  write_trace_csv(output.path() / "trace.csv", result.trace);
   const nlohmann::json metrics = run_metrics_json(result.scenario, result.trace);
-  write_text(out / "metrics.json", metrics.dump(2) + "\n");
-  write_text(out / "config.yaml", to_yaml(result.scenario));
+  write_text_file(output.path() / "metrics.json", metrics.dump(2) + "\n");
+  write_text_file(output.path() / "config.yaml", to_yaml(result.scenario));
+  output.commit();
   if (!options.quiet) {
     const auto& error_rms = metrics["whole_run"]["error"]["rms"];
     std::cout << "seaforce: " << result.scenario.name << " with "
@@ -68,7 +59,9 @@ void add_simulate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Run one closed-loop simulation; write trace.csv, metrics.json, config.yaml");
   add_scenario_options(*cmd, options->scenario);
-  cmd->add_option("-o,--out", options->out, "Output directory (created if missing)")->required();
+  cmd->add_option("-o,--out", options->out,
+                  "Output directory, replaced as a whole at the end of a successful run")
+      ->required();
   cmd->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
   cmd->callback([options] { run(*options); });
 }

@@ -36,8 +36,10 @@
 #include <stdexcept>
 
 #include "command_registry.hpp"
+#include "output_directory.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/field_table.hpp"
+#include "seaforce/config/run_memory.hpp"
 #include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
@@ -197,13 +199,6 @@ std::vector<PlannedRun> plan_runs(const SweepOptions& o, const ScenarioBuilder& 
 
 std::string csv_number(double v) { return std::isnan(v) ? std::string() : format_number(v); }
 json json_number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(file.string() + ": cannot write");
-}
 
 struct SweepContext {
   const SweepOptions& options;
@@ -571,13 +566,11 @@ void run(const SweepOptions& o) {
   }
   if (x.shown.empty()) throw UsageError("--metric is empty: give a metric name");
 
-  const std::filesystem::path out(o.out);
-  std::error_code error;
-  std::filesystem::create_directories(out, error);
-  if (error || !std::filesystem::is_directory(out)) {
-    throw std::runtime_error(out.string() + ": cannot create the output directory" +
-                             (error ? ": " + error.message() : std::string()));
+  for (const PlannedRun& r : runs) {
+    check_memory_for_runs(r.scenario, std::min<std::size_t>(o.threads, runs.size()), "the sweep");
   }
+  OutputDirectory output(o.out, "sweep");
+  const std::filesystem::path out(o.out);
 
   const auto started = std::chrono::steady_clock::now();
   std::mutex progress_mutex;
@@ -599,9 +592,12 @@ void run(const SweepOptions& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   const std::vector<RunGroup> groups = run_groups(runs);
-  write_text(out / "sweep.csv", sweep_csv(x, runs));
-  write_text(out / "sweep.json", sweep_json(x, runs, groups).dump(2) + "\n");
-  if (x.monte_carlo()) write_text(out / "statistics.csv", statistics_csv(x, runs, groups));
+  write_text_file(output.path() / "sweep.csv", sweep_csv(x, runs));
+  write_text_file(output.path() / "sweep.json", sweep_json(x, runs, groups).dump(2) + "\n");
+  if (x.monte_carlo()) {
+    write_text_file(output.path() / "statistics.csv", statistics_csv(x, runs, groups));
+  }
+  output.commit();
 
   std::size_t diverged = 0;
   for (const PlannedRun& r : runs) diverged += r.summary.diverged ? 1 : 0;
@@ -640,7 +636,9 @@ void add_sweep(CLI::App& app) {
       "-m,--metric", options->metric,
       "Metrics summarised on stdout, comma-separated sweep.csv columns; the first picks "
       "the best point (default whole_run.rms)");
-  cmd->add_option("-o,--out", options->out, "Output directory (created if missing)")->required();
+  cmd->add_option("-o,--out", options->out,
+                  "Output directory, replaced as a whole at the end of a successful run")
+      ->required();
   cmd->add_option("-j,--threads", options->threads, "Simulation threads (default 2)")
       ->check(CLI::Range(1u, 256u));
   cmd->add_option("--monte-carlo", options->monte_carlo,

@@ -1,7 +1,9 @@
 #include "reproduce/report.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -10,7 +12,7 @@ namespace {
 
 std::ofstream open_for_writing(const std::filesystem::path& file) {
   std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  if (!out) throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
   return out;
 }
 
@@ -44,7 +46,9 @@ const char* to_string(Verdict verdict) noexcept {
 void write_trace_csv(const std::filesystem::path& file, const Trace& trace) {
   // fprintf is several times faster than iostreams for tens of thousands of numbers.
   std::FILE* out = std::fopen(file.string().c_str(), "w");
-  if (out == nullptr) throw std::runtime_error("cannot write " + file.string());
+  if (out == nullptr) {
+    throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
+  }
   const auto names = Trace::column_names();
   for (std::size_t c = 0; c < names.size(); ++c) {
     std::fprintf(out, "%s%.*s", c == 0 ? "" : ",", static_cast<int>(names[c].size()),
@@ -58,7 +62,9 @@ void write_trace_csv(const std::filesystem::path& file, const Trace& trace) {
     std::fputc('\n', out);
   }
   const bool failed = std::ferror(out) != 0;
-  if (std::fclose(out) != 0 || failed) throw std::runtime_error("cannot write " + file.string());
+  if (std::fclose(out) != 0 || failed) {
+    throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
+  }
 }
 
 void write_manifest(const std::filesystem::path& directory, const Report& report) {
