@@ -60,10 +60,24 @@ seaforce simulate --config my_run.yaml --set controller.switching_gain=0.2 --out
   `controller.nominal.*` explicitly to simulate model mismatch.
 - **Nothing is silently defaulted or converted.** These are errors, reported with the file, the
   line, the field, the value and what is allowed: an unknown key (with the closest valid name as
-  a suggestion), a duplicate key, a section written as a value or a value written as a section, a
-  quoted number (`"0.5"`), an empty value, NaN or Inf, an unknown enum name (the allowed ones are
-  listed), a value out of range or inconsistent with another field (checked by
-  `Scenario::validate()`), an empty, unreadable or malformed file, more than one YAML document.
+  a suggestion), a duplicate key, a field set twice in one file (`plant: {spring_stiffness: 1}`
+  and `plant.spring_stiffness: 5`: nested and dotted keys name the same field), a section written
+  as a value or a value written as a section, a quoted number or boolean (`"0.5"`, `"true"`), an
+  empty value, NaN or Inf, an unknown enum name (the allowed ones are listed), a value out of
+  range or inconsistent with another field (checked by `Scenario::validate()`), an empty,
+  unreadable or malformed file, more than one YAML document.
+- **Quoted text.** A quoted YAML value and a Python `str` are text, under one rule: text is
+  accepted for a string, an enum and `auto`, and refused for a number, an integer and a boolean
+  (`"0.5"` in a file and `"0.5"` in a Python dict give the same message). A Python float for an
+  integer field reads as YAML's `3.0` does: not an integer.
+- **Files.** A configuration file must be a regular file (not a directory, a FIFO or a device
+  such as `/dev/zero`) of at most 1 MiB, in UTF-8 without NUL bytes; anything else is refused
+  with its kind, its size or the line and column of the first bad byte, before it is parsed.
+- **Derived values.** A surface gain left at `auto` is derived from the nominal model when the
+  controller is configured (`lambda2 = k/J_m`, `lambda1 = 2 sqrt(lambda2)`). When the derived
+  value is out of range the message says so, names the fields it came from with their values and
+  where each was set (or that it follows the plant, or is the default), and starts with the
+  source that set them.
 - **Types.** *number*: a finite decimal (`1`, `-2.5`, `1e-3`). *number or auto*: a number, or
   `auto` to derive the value from the nominal model (see the field). *integer*: no decimal point.
   *boolean*: `true` or `false`. *enum*: one of the listed lowercase names. *string*: any text.
