@@ -516,47 +516,6 @@ std::string unknown_key_message(std::string_view path) {
          " has: " + join(siblings) + ")";
 }
 
-std::string expected_value(const FieldInfo& field) {
-  const std::string unit = field.unit.empty() ? "" : " [" + field.unit + "]";
-  switch (field.type) {
-    case FieldType::kNumber:
-      return "expected a number" + unit;
-    case FieldType::kNumberOrAuto:
-      return "expected a number" + unit + " or auto";
-    case FieldType::kInteger:
-      return "expected an integer";
-    case FieldType::kUnsigned:
-      return "expected a non-negative integer";
-    case FieldType::kBoolean:
-      return "expected true or false";
-    case FieldType::kEnum:
-      return "expected one of " + field.allowed;
-    case FieldType::kString:
-      return "expected text";
-  }
-  return "expected a value";
-}
-
-void check_value_form(const FieldInfo& field, std::string_view value, ValueForm form) {
-  if (form == ValueForm::kPlain) return;
-  switch (field.type) {
-    case FieldType::kString:
-    case FieldType::kEnum:
-      return;
-    case FieldType::kNumberOrAuto:
-      if (value == "auto") return;
-      break;
-    case FieldType::kNumber:
-    case FieldType::kInteger:
-    case FieldType::kUnsigned:
-    case FieldType::kBoolean:
-      break;
-  }
-  throw ConfigError(field.path + " = " + config_detail::quoted(value) +
-                    " is text (quoted in YAML, a str in Python): " + expected_value(field) +
-                    "; write it without quotes");
-}
-
 void set_field(Scenario& scenario, std::string_view path, std::string_view value) {
   const FieldInfo* field = find_field(path);
   if (field == nullptr) {
