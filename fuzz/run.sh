@@ -39,9 +39,14 @@ if [[ ! -x "$build/probe" ]] && ! "$cxx" -fsanitize=fuzzer,address "$probe" -o "
   exit 77
 fi
 
-# The library sources each target needs (no Eigen, no yaml: only the rt pieces under test).
+# The library sources each target needs (no Eigen, no yaml: only the rt pieces under test), and
+# libsodium for the protocol's authentication.
 sources=("$root/src/rt/drive_protocol.cpp" "$root/src/rt/safety_supervisor.cpp"
-         "$root/src/rt/safety_fault.cpp" "$root/src/core/validation.cpp")
+         "$root/src/rt/safety_fault.cpp" "$root/src/core/validation.cpp"
+         "$root/src/rt/packet_authenticator.cpp" "$root/src/rt/session_key.cpp"
+         "$root/src/rt/protocol_key.cpp" "$root/src/rt/drive_session.cpp"
+         "$root/src/rt/controller_session.cpp" "$root/src/rt/udp_socket.cpp")
+libraries=($(pkg-config --libs libsodium))
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
        -fno-sanitize-recover=undefined -I"$root/include" -isystem /usr/include/eigen3)
 
@@ -59,7 +64,7 @@ for source in "$root"/fuzz/*_fuzz.cpp; do
     continue  # up to date
   fi
   echo "fuzz/run.sh: building $name"
-  "$cxx" "${flags[@]}" "$source" "${sources[@]}" -o "$binary"
+  "$cxx" "${flags[@]}" "$source" "${sources[@]}" "${libraries[@]}" -o "$binary"
 done
 [[ $build_only -eq 1 ]] && exit 0
 

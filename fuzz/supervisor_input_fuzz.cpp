@@ -1,7 +1,8 @@
 // libFuzzer target: the safety supervisor's input path, fed from wire bytes.
 //
-// The input is cut into 64-byte frames. Each frame carries a 48-byte feedback datagram (its
-// checksum recomputed, so that it parses and its contents reach the supervisor), then the
+// The input is cut into frames. Each frame carries a feedback datagram (its tag and checksum
+// recomputed with a fixed session key, so that it parses and its contents reach the supervisor),
+// then 16 bytes with the
 // period's read status, timing, lifecycle request and controller output. Every period checks:
 // the supervisor never crashes, its command is finite and within the torque limit, the state is
 // one of the four, and a latched fault is only left through an accepted clear.
@@ -14,7 +15,6 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "seaforce/rt/crc32.hpp"
 #include "seaforce/rt/drive_protocol.hpp"
 #include "seaforce/rt/safety_supervisor.hpp"
 
@@ -23,7 +23,17 @@ namespace {
 using namespace seaforce;
 using namespace seaforce::rt;
 
-constexpr std::size_t kFrame = 64;
+constexpr std::size_t kFrame = kFeedbackPacketSize + 16;
+
+const PacketAuthenticator& session_key() {
+  static const PacketAuthenticator auth = [] {
+    initialize_crypto();
+    std::array<std::uint8_t, 32> key{};
+    key.fill(0x42);
+    return PacketAuthenticator(std::span<const std::uint8_t, 32>(key));
+  }();
+  return auth;
+}
 
 template <class T>
 T read(const std::uint8_t* p) {
@@ -52,18 +62,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint8_t* f = data + offset;
     std::uint8_t datagram[kFeedbackPacketSize];
     std::memcpy(datagram, f, kFeedbackPacketSize);
-    const std::uint32_t crc =
-        crc32(std::span<const std::uint8_t>(datagram, kFeedbackPacketSize - 4));
-    for (int i = 0; i < 4; ++i)
-      datagram[kFeedbackPacketSize - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+    reseal(datagram, session_key());
+    const std::uint32_t session = read<std::uint32_t>(datagram + 8);  // little-endian host
 
     FeedbackPacket packet;
     SensorSample sample;
     ReadStatus status = ReadStatus::kNoSample;
-    if (decode(std::span<const std::uint8_t>(datagram, kFeedbackPacketSize), packet) ==
-        ParseStatus::kOk) {
+    if (decode(std::span<const std::uint8_t>(datagram, kFeedbackPacketSize), session_key(), session,
+               packet) == ParseStatus::kOk) {
       status = ReadStatus::kSample;
-      sample.sequence = packet.sequence;
+      sample.sequence = packet.sample_sequence;
       sample.timestamp_ns = packet.drive_time_ns;
       sample.motor_counts = packet.motor_counts;
       sample.link_counts = packet.link_counts;
@@ -72,10 +80,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       sample.applied_torque = packet.applied_torque;
       sample.drive_status = packet.status;
     }
-    const std::uint8_t control = f[48];
+    const std::uint8_t* tail = f + kFeedbackPacketSize;
+    const std::uint8_t control = tail[0];
     if (control & 0x01) status = ReadStatus::kNoSample;
     CycleTiming timing;
-    timing.lateness_ns = static_cast<std::int64_t>(read<std::uint32_t>(f + 49));
+    timing.lateness_ns = static_cast<std::int64_t>(read<std::uint32_t>(tail + 1));
     timing.overrun = (control & 0x02) != 0;
 
     const SupervisorState before = supervisor.state();
@@ -90,9 +99,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     supervisor.check_input(status, sample, timing);
     ControllerOutput output;
-    output.tau_m = static_cast<double>(read<float>(f + 53)) * ((control & 0x20) ? 1e6 : 1.0);
-    output.w = static_cast<double>(read<float>(f + 57));
-    output.status.flags = (control & 0x40) ? read<std::uint16_t>(f + 61) : 0;
+    output.tau_m = static_cast<double>(read<float>(tail + 5)) * ((control & 0x20) ? 1e6 : 1.0);
+    output.w = static_cast<double>(read<float>(tail + 9));
+    output.status.flags = (control & 0x40) ? read<std::uint16_t>(tail + 13) : 0;
     const SupervisedCommand command = supervisor.check_output(output);
 
     if (!std::isfinite(command.torque) || std::abs(command.torque) > limit) std::abort();

@@ -12,6 +12,8 @@ packages=(
   # The real-time part: clang with libFuzzer for the fuzz tests (fuzz/run.sh, CTest rt.fuzz) and
   # cyclictest for the latency benchmark beside the runner (bench/rt_latency.sh).
   clang libclang-rt-14-dev rt-tests
+  # libsodium: keyed BLAKE2b authentication and random nonces/keys of the UDP drive protocol.
+  libsodium-dev
   clang-format
 )
 

@@ -3,7 +3,11 @@
 file(GLOB SEAFORCE_RT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(seaforce_rt ${SEAFORCE_RT_SOURCES})
 add_library(seaforce::rt ALIAS seaforce_rt)
-target_link_libraries(seaforce_rt PUBLIC seaforce::seaforce Threads::Threads
+# libsodium (Debian's libsodium-dev): keyed BLAKE2b for the drive protocol's authentication and
+# randombytes for nonces and keys. Public: rt/packet_authenticator.hpp holds a hash state.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+target_link_libraries(seaforce_rt PUBLIC seaforce::seaforce Threads::Threads PkgConfig::SODIUM
                                   PRIVATE seaforce_warnings)
 
 if(BUILD_TESTING)

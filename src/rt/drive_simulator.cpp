@@ -10,10 +10,16 @@ namespace seaforce::rt {
 
 namespace {
 const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
+  if (!options.key) {
+    throw ConfigError(
+        "drive.key: the drive needs the shared key of its controllers: give --key-file PATH "
+        "(make one with `seaforce keygen PATH`)");
+  }
   if (auto e = options.feedback_faults.validate("drive.feedback_faults")) throw ConfigError(*e);
   if (auto e = options.command_faults.validate("drive.command_faults")) throw ConfigError(*e);
   Validator("drive")
       .in_range_int("watchdog_periods", options.watchdog_periods, 1, 1'000'000)
+      .in_range_int("max_feedback_lag", options.max_feedback_lag, 1, 1'000'000)
       .in_range_int("max_datagrams_per_service", options.max_datagrams_per_service, 1, 1'000'000)
       .throw_if_invalid();
   return options;
@@ -26,28 +32,29 @@ DriveSimulator::DriveSimulator(const Scenario& scenario, const DriveSimulatorOpt
       socket_(options.bind, options.allow_non_loopback),
       period_ns_(static_cast<std::int64_t>(std::llround(scenario.sim.control_period() * 1e9))),
       feedback_faults_(options.feedback_faults),
-      command_faults_(options.command_faults) {}
+      command_faults_(options.command_faults),
+      session_(*options.key, options.watchdog_periods, options.allow_non_loopback) {}
 
 void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
                                      const sockaddr_in& from) noexcept {
-  ++counters_.link.datagrams;
-  if (socket_.has_peer() ? !same_endpoint(from, socket_.peer())
-                         : (!options_.allow_non_loopback && !is_loopback(from))) {
-    ++counters_.link.foreign;
-    return;
-  }
   CommandPacket packet;
-  const ParseStatus status = decode(bytes, packet);
-  if (status != ParseStatus::kOk) {
-    ++counters_.link.dropped[static_cast<std::size_t>(status)];
-    return;
+  AcceptBytes reply{};
+  switch (session_.handle(bytes, from, packet, reply)) {
+    case DriveDatagram::kReply:
+      // Straight back to the sender: the handshake is not a period of the drive.
+      // Counted as a handshake (counters().session), not among the feedback datagrams sent.
+      if (!socket_.send_to(reply, from)) ++counters_.link.send_errors;
+      break;
+    case DriveDatagram::kFirstCommand:
+      socket_.set_peer(from);
+      [[fallthrough]];
+    case DriveDatagram::kCommand:
+      command_ = packet;
+      fresh_command_ = true;
+      break;
+    case DriveDatagram::kDropped:
+      break;
   }
-  if (!socket_.has_peer()) socket_.set_peer(from);
-  const SequenceVerdict verdict = tracker_.observe(packet.sequence);
-  if (!carries_new_data(verdict)) return;
-  ++counters_.link.accepted;
-  command_ = packet;
-  fresh_command_ = true;
 }
 
 bool DriveSimulator::drain() noexcept {
@@ -63,14 +70,18 @@ bool DriveSimulator::drain() noexcept {
     command_faults_.submit(std::span<const std::uint8_t>(buffer.data(), length),
                            [&](std::span<const std::uint8_t> b) { handle_datagram(b, from); });
   }
+  // A delayed datagram is taken as coming from the session's controller (the injector keeps bytes
+  // only); a delayed hello is lost, and sent again by its controller.
   command_faults_.tick([&](std::span<const std::uint8_t> b) {
     if (socket_.has_peer()) handle_datagram(b, socket_.peer());
   });
-  const SequenceCounters& s = tracker_.counters();
-  counters_.link.lost = s.lost;
-  counters_.link.duplicates = s.duplicates;
-  counters_.link.old = s.old;
-  counters_.link.restarts = s.restarts;
+  const LinkCounters received = session_.link_counters();
+  const std::uint64_t sent = counters_.link.sent;
+  const std::uint64_t send_errors = counters_.link.send_errors;
+  counters_.link = received;
+  counters_.link.sent = sent;
+  counters_.link.send_errors = send_errors;
+  counters_.session = session_.counters();
   counters_.command_faults = command_faults_.counters();
   return fresh_command_;
 }
@@ -81,8 +92,10 @@ void DriveSimulator::step(bool on_command, std::int64_t now_ns) noexcept {
     ++counters_.steps_on_command;
     // A disabled command acknowledges a watchdog trip.
     if (watchdog_tripped_ && !command_.enabled()) watchdog_tripped_ = false;
+    check_feedback_ack();
   } else {
     ++counters_.steps_on_timeout;
+    session_.note_idle_period();
     // Armed only while the power stage is on: a disabled drive applies no torque, so a
     // controller that is slow to start (or has stopped after disabling) is no hazard.
     if (command_.enabled() && ++periods_without_command_ > options_.watchdog_periods &&
@@ -91,23 +104,44 @@ void DriveSimulator::step(bool on_command, std::int64_t now_ns) noexcept {
       ++counters_.watchdog_trips;
     }
   }
-  drive_.set_enabled(command_.enabled() && !watchdog_tripped_);
-  drive_.set_status_bits(watchdog_tripped_ ? (kFeedbackWatchdog | kFeedbackFault) : 0);
+  drive_.set_enabled(command_.enabled() && !watchdog_tripped_ && !ack_lag_tripped_);
+  drive_.set_status_bits(
+      static_cast<std::uint16_t>((watchdog_tripped_ ? (kFeedbackWatchdog | kFeedbackFault) : 0) |
+                                 (ack_lag_tripped_ ? (kFeedbackAckLag | kFeedbackFault) : 0)));
   drive_.step(command_.mode, static_cast<double>(command_.setpoint));
   ++counters_.steps;
   last_step_ns_ = now_ns;
   last_step_on_command_ = on_command;
   stepped_once_ = true;
-  send_feedback();
+  // Feedback answers commands only, as process data answers the master's frame on a fieldbus: a
+  // controller that stalls finds one answer waiting, not a backlog of self-clocked periods.
+  send_feedback(on_command);
+  if (on_command && command_.closes()) session_.close();
 }
 
-void DriveSimulator::send_feedback() noexcept {
+void DriveSimulator::check_feedback_ack() noexcept {
+  // An acknowledgement of feedback never sent cannot come from a sound controller: as bad as none.
+  const std::uint32_t sent = session_.feedback_sequence();
+  const std::uint32_t ack = command_.feedback_ack;
+  const std::uint64_t lag = ack <= sent ? sent - ack : UINT64_MAX;
+  const bool within = lag <= static_cast<std::uint64_t>(options_.max_feedback_lag);
+  if (!within && command_.enabled() && !ack_lag_tripped_) {
+    ack_lag_tripped_ = true;
+    ++counters_.ack_lag_trips;
+  } else if (ack_lag_tripped_ && within && !command_.enabled()) {
+    ack_lag_tripped_ = false;
+  }
+}
+
+void DriveSimulator::send_feedback(bool answer) noexcept {
   SensorSample s;
-  if (!drive_.sample(s)) {
+  if (!answer) {
+    // Nothing to send; delayed packets still leave on time.
+  } else if (!drive_.sample(s)) {
     ++counters_.feedback_dropped;
-  } else if (socket_.has_peer()) {
+  } else if (session_.active()) {
     FeedbackPacket packet;
-    packet.sequence = s.sequence;
+    packet.sample_sequence = s.sequence;
     packet.status = s.drive_status;
     packet.drive_time_ns = s.timestamp_ns;
     packet.motor_counts = s.motor_counts;
@@ -116,7 +150,7 @@ void DriveSimulator::send_feedback() noexcept {
     packet.link_velocity = static_cast<float>(s.link_velocity);
     packet.applied_torque = static_cast<float>(s.applied_torque);
     packet.command_ack = command_.sequence;
-    const FeedbackBytes bytes = encode(packet);
+    const FeedbackBytes bytes = session_.seal(packet);
     ++counters_.feedback_sent;
     feedback_faults_.submit(bytes, [&](std::span<const std::uint8_t> b) {
       if (socket_.send(b))
@@ -139,9 +173,9 @@ bool DriveSimulator::service(std::int64_t now_ns) noexcept {
     step(true, now_ns);
     return true;
   }
-  // No new command: the plant goes on in real time. Before the first command there is nobody to
-  // answer and nothing to simulate.
-  if (socket_.has_peer() && stepped_once_ && now_ns >= next_self_step_ns()) {
+  // No new command: the plant goes on in real time. Without a session there is nobody to answer
+  // and nothing to simulate.
+  if (session_.active() && stepped_once_ && now_ns >= next_self_step_ns()) {
     step(false, now_ns);
     return true;
   }

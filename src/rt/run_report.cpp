@@ -38,15 +38,13 @@ void print_report(std::ostream& out, const RunReport& r) {
       << r.supervisor.lost << ", spikes rejected " << r.supervisor.spikes_rejected << "\n";
   if (r.link.sent + r.link.datagrams > 0) {
     out << "  link: sent " << r.link.sent << ", received " << r.link.datagrams << ", accepted "
-        << r.link.accepted << ", dropped " << r.link.dropped_total() << " (size "
-        << r.link.dropped_by(ParseStatus::kWrongSize) << ", magic "
-        << r.link.dropped_by(ParseStatus::kBadMagic) << ", version "
-        << r.link.dropped_by(ParseStatus::kWrongVersion) << ", type "
-        << r.link.dropped_by(ParseStatus::kWrongType) << ", checksum "
-        << r.link.dropped_by(ParseStatus::kBadChecksum) << ", field "
-        << r.link.dropped_by(ParseStatus::kInvalidField) << "), foreign " << r.link.foreign
-        << ", lost " << r.link.lost << ", duplicates " << r.link.duplicates << ", old "
-        << r.link.old << ", restarts " << r.link.restarts << "\n";
+        << r.link.accepted << ", dropped " << r.link.dropped_total() << " (";
+    for (std::size_t i = 1; i < kParseStatusCount; ++i) {
+      const auto reason = static_cast<ParseStatus>(i);
+      out << (i > 1 ? ", " : "") << to_string(reason) << " " << r.link.dropped_by(reason);
+    }
+    out << "), foreign " << r.link.foreign << ", lost " << r.link.lost << ", duplicates "
+        << r.link.duplicates << ", old " << r.link.old << ", sessions " << r.link.sessions << "\n";
   }
   out << "  tracking while active (" << r.active_cycles << " cycles): RMS error "
       << r.rms_error * 1e3 << " mNm, max " << r.max_abs_error * 1e3 << " mNm\n";

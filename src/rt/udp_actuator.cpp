@@ -1,37 +1,108 @@
 #include "seaforce/rt/udp_actuator.hpp"
 
 #include <array>
+#include <stdexcept>
+#include <string>
 
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
 #include "seaforce/rt/periodic_timer.hpp"
 
 namespace seaforce::rt {
 
+namespace {
+const UdpActuatorOptions& validated(const UdpActuatorOptions& options) {
+  if (!options.key) {
+    throw ConfigError(
+        "udp.key: the udp backend needs the drive's shared key: give --key-file PATH (make one "
+        "with `seaforce keygen PATH`)");
+  }
+  Validator("udp")
+      .in_range("handshake_timeout", options.handshake_timeout, 0.001, 600.0)
+      .in_range_int("max_datagrams_per_read", options.max_datagrams_per_read, 1, 1'000'000)
+      .throw_if_invalid();
+  return options;
+}
+}  // namespace
+
 UdpActuator::UdpActuator(const UdpActuatorOptions& options)
-    : options_(options),
+    : options_(validated(options)),
       socket_(options.local, options.allow_non_loopback),
       drive_address_(resolve_endpoint(options.drive, options.allow_non_loopback, "drive address")),
-      tracker_(options.sequence_bits) {
+      session_(*options.key) {
   socket_.set_peer(drive_address_);
 }
 
-void UdpActuator::start() { send_command(0.0); }
+void UdpActuator::send_hello() noexcept {
+  // Not counted in `sent`, which counts commands; a lost hello is simply sent again.
+  (void)socket_.send(session_.hello());
+}
+
+bool UdpActuator::poll_handshake() noexcept {
+  std::array<std::uint8_t, kMaxPacketSize + 1> buffer{};
+  for (int i = 0; i < options_.max_datagrams_per_read && !session_.established(); ++i) {
+    sockaddr_in from{};
+    const long n = socket_.receive(buffer, from);
+    if (n < 0) break;
+    // The drive's accept is counted as a session, not among the feedback datagrams.
+    if (!same_endpoint(from, drive_address_)) {
+      ++counters_.datagrams;
+      ++counters_.foreign;
+      continue;
+    }
+    const std::size_t length =
+        static_cast<std::size_t>(n) > buffer.size() ? buffer.size() : static_cast<std::size_t>(n);
+    const ParseStatus status =
+        session_.accept(std::span<const std::uint8_t>(buffer.data(), length));
+    if (status == ParseStatus::kOk) {
+      ++counters_.sessions;
+    } else {
+      ++counters_.datagrams;
+      ++counters_.dropped[static_cast<std::size_t>(status)];
+    }
+  }
+  return session_.established();
+}
+
+void UdpActuator::start() {
+  if (!session_.established()) {
+    constexpr std::int64_t kRetryNs = 20'000'000;  // a hello or its accept may be lost
+    const std::int64_t deadline =
+        monotonic_now_ns() + static_cast<std::int64_t>(options_.handshake_timeout * 1e9);
+    while (!session_.established() && monotonic_now_ns() < deadline) {
+      send_hello();
+      const std::int64_t retry = monotonic_now_ns() + kRetryNs;
+      while (!poll_handshake() && monotonic_now_ns() < retry) {
+        socket_.wait_readable(retry - monotonic_now_ns());
+      }
+    }
+    if (!session_.established()) {
+      throw std::runtime_error(
+          "udp: no authenticated answer from the drive at " + options_.drive.host + ":" +
+          std::to_string(options_.drive.port) + " within " +
+          std::to_string(options_.handshake_timeout) +
+          " s: is it running, with the same key file, and not held by another live session?");
+    }
+  }
+}
 
 void UdpActuator::stop() noexcept {
   enabled_ = false;
   constexpr int kGoodbyeCommands = 3;
-  for (int i = 0; i < kGoodbyeCommands; ++i) send_command(0.0);
+  for (int i = 0; i < kGoodbyeCommands; ++i) {
+    send_command(0.0, i + 1 == kGoodbyeCommands ? kCommandClose : 0);
+  }
 }
 
-void UdpActuator::send_command(double setpoint) noexcept {
+void UdpActuator::send_command(double setpoint, std::uint16_t extra_flags) noexcept {
   CommandPacket packet;
-  packet.sequence = sequence_++;
-  packet.flags = enabled_ ? kCommandEnable : 0;
+  packet.flags = static_cast<std::uint16_t>((enabled_ ? kCommandEnable : 0) | extra_flags);
   packet.host_time_ns = static_cast<std::uint64_t>(monotonic_now_ns());
   packet.setpoint = static_cast<float>(enabled_ ? setpoint : 0.0);
   packet.mode = options_.mode;
-  packet.feedback_ack = tracker_.newest();
-  const CommandBytes bytes = encode(packet);
-  if (socket_.send(bytes)) {
+  packet.feedback_ack = session_.window().newest();
+  CommandBytes bytes;
+  if (session_.seal(packet, bytes) && socket_.send(bytes)) {
     ++counters_.sent;
   } else {
     ++counters_.send_errors;
@@ -60,32 +131,27 @@ ReadStatus UdpActuator::read(SensorSample& out) noexcept {
       continue;
     }
     FeedbackPacket packet;
+    ReplayVerdict verdict = ReplayVerdict::kTooOld;
     const std::size_t length =
         static_cast<std::size_t>(n) > buffer.size() ? buffer.size() : static_cast<std::size_t>(n);
-    const ParseStatus status = decode(std::span<const std::uint8_t>(buffer.data(), length), packet);
+    const ParseStatus status =
+        session_.open(std::span<const std::uint8_t>(buffer.data(), length), packet, verdict);
     if (status != ParseStatus::kOk) {
       ++counters_.dropped[static_cast<std::size_t>(status)];
       continue;
     }
-    const SequenceVerdict verdict = tracker_.observe(packet.sequence);
-    if (carries_new_data(verdict)) {
+    if (verdict == ReplayVerdict::kFresh) {
       chosen = packet;
       have_new = true;
       have_any = true;
-      ++counters_.accepted;
     } else if (!have_new) {
       chosen = packet;
       have_any = true;
     }
   }
-  const SequenceCounters& s = tracker_.counters();
-  counters_.lost = s.lost;
-  counters_.duplicates = s.duplicates;
-  counters_.old = s.old;
-  counters_.restarts = s.restarts;
   if (!have_any) return ReadStatus::kNoSample;
 
-  out.sequence = chosen.sequence;
+  out.sequence = chosen.sample_sequence;
   out.timestamp_ns = chosen.drive_time_ns;
   out.motor_counts = chosen.motor_counts;
   out.link_counts = chosen.link_counts;
@@ -96,6 +162,14 @@ ReadStatus UdpActuator::read(SensorSample& out) noexcept {
   return ReadStatus::kSample;
 }
 
-LinkCounters UdpActuator::link_counters() const noexcept { return counters_; }
+LinkCounters UdpActuator::link_counters() const noexcept {
+  LinkCounters c = counters_;
+  const ReplayCounters& w = session_.window().counters();
+  c.accepted = w.accepted;
+  c.lost = w.lost;
+  c.duplicates = w.duplicates;
+  c.old = w.old;
+  return c;
+}
 
 }  // namespace seaforce::rt

@@ -113,9 +113,14 @@ void UdpSocket::set_peer(const sockaddr_in& peer) noexcept {
 }
 
 bool UdpSocket::send(std::span<const std::uint8_t> bytes) noexcept {
-  if (!has_peer_ || fd_ < 0) return false;
+  if (!has_peer_) return false;
+  return send_to(bytes, peer_);
+}
+
+bool UdpSocket::send_to(std::span<const std::uint8_t> bytes, const sockaddr_in& to) noexcept {
+  if (fd_ < 0 || (!allow_non_loopback_ && !is_loopback(to))) return false;
   const ssize_t sent = ::sendto(fd_, bytes.data(), bytes.size(), MSG_DONTWAIT,
-                                reinterpret_cast<const sockaddr*>(&peer_), sizeof(peer_));
+                                reinterpret_cast<const sockaddr*>(&to), sizeof(to));
   return sent == static_cast<ssize_t>(bytes.size());
 }
 

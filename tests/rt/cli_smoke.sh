@@ -30,15 +30,18 @@ rows=$(($(wc -l < "$work/trace.csv") - 1))
 [[ "$rows" -gt 1000 ]] || fail "trace has $rows rows"
 grep -q "wake-up latency" "$work/sim.txt" || fail "no latency table printed"
 
-# 2. udp backend against drive-sim with packet faults in both directions.
-"$seaforce" drive-sim --bind 127.0.0.1:0 --port-file "$work/port" --duration 8 \
+# 2. udp backend against drive-sim with packet faults in both directions, in a session keyed
+# with a key made here.
+"$seaforce" keygen "$work/key" > /dev/null
+[[ $(stat -c %a "$work/key") == 600 ]] || fail "keygen wrote mode $(stat -c %a "$work/key")"
+"$seaforce" drive-sim --key-file "$work/key" --bind 127.0.0.1:0 --port-file "$work/port" --duration 8 \
   --loss 0.02 --duplicate 0.02 --corrupt 0.02 --command-corrupt 0.02 --seed 11 \
   --json "$work/drive.json" > "$work/drive.txt" &
 drive_pid=$!
 for _ in $(seq 100); do [[ -s "$work/port" ]] && break; sleep 0.05; done
 [[ -s "$work/port" ]] || fail "drive-sim did not start"
 "$seaforce" run --hardware udp --drive "127.0.0.1:$(cat "$work/port")" --duration 1 \
-  --json "$work/udp.json" --supervisor watchdog_timeout=1 --supervisor missing_limit=1000 \
+  --key-file "$work/key" --json "$work/udp.json" --supervisor watchdog_timeout=1 --supervisor missing_limit=1000 \
   --supervisor repeat_limit=1000 --supervisor max_sequence_gap=1000 > "$work/udp.txt"
 kill -TERM "$drive_pid"
 for _ in $(seq 100); do kill -0 "$drive_pid" 2>/dev/null || break; sleep 0.05; done
@@ -49,6 +52,8 @@ check "$work/udp.json" 'j["link"]["dropped"]["bad_checksum"]+j["link"]["dropped"
 check "$work/udp.json" 'j["link"]["duplicates"]>0 and j["link"]["lost"]>0'
 check "$work/drive.json" 'j["feedback_faults"]["corrupted"]>0 and j["commands"]["dropped_total"]==j["command_faults"]["corrupted"]>0'
 check "$work/drive.json" 'j["commands"]["accepted"]>0'
+check "$work/udp.json" 'j["link"]["sessions"]==1 and j["link"]["dropped"]["bad_tag"]==0'
+check "$work/drive.json" 'j["handshakes"]["sessions"]==1 and j["handshakes"]["closes"]==1'
 
 # 3. A sensor fault through the CLI trips its fault; --fail-on-fault makes it exit 1.
 set +e
@@ -77,8 +82,20 @@ expect_usage() {
   grep -q "^seaforce: error:" "$work/err" || fail "'$*' printed no error line"
 }
 expect_usage run --hardware ethercat --duration 0.1
-expect_usage run --hardware udp --drive 10.0.0.1:47300 --duration 0.1
+expect_usage run --hardware udp --drive 10.0.0.1:47300 --duration 0.1 --key-file "$work/key"
 expect_usage run --hardware sim --duration 0.1 --supervisor missing_limt=3
 expect_usage run --hardware sim --duration 0.1 --inject spike@1
-expect_usage drive-sim --loss 2 --duration 0.1
+expect_usage drive-sim --loss 2 --duration 0.1 --key-file "$work/key"
+# Key files: required for udp, refused when missing, short or readable by others; never
+# overwritten.
+expect_usage run --hardware udp --duration 0.1
+expect_usage run --hardware sim --duration 0.1 --key-file "$work/key"
+expect_usage drive-sim --duration 0.1
+expect_usage drive-sim --duration 0.1 --key-file "$work/missing.key"
+printf '0123\n' > "$work/short.key"; chmod 600 "$work/short.key"
+expect_usage drive-sim --duration 0.1 --key-file "$work/short.key"
+cp "$work/key" "$work/open.key"; chmod 644 "$work/open.key"
+expect_usage run --hardware udp --duration 0.1 --key-file "$work/open.key"
+grep -q "group or others" "$work/err" || fail "a world-readable key file was not refused as such"
+expect_usage keygen "$work/key"
 echo "cli_smoke: 5 passed, 0 failed"

@@ -72,7 +72,7 @@ TEST_P(CounterWrap, SequenceNumbersWrappingAreNeitherLostNorRepeated) {
   EXPECT_EQ(c.repeated, 0u);
   EXPECT_EQ(c.accepted, backend == Backend::kSim ? 1000u : 999u);
   if (backend == Backend::kUdp) {
-    EXPECT_EQ(rig.hardware().link_counters().restarts, 0u);
+    EXPECT_EQ(rig.hardware().link_counters().sessions, 1u);
     EXPECT_EQ(rig.hardware().link_counters().lost, 0u);
   }
 }

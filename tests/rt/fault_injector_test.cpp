@@ -10,13 +10,22 @@
 namespace seaforce::rt {
 namespace {
 
+// The injector acts on bytes: any sealed datagram will do.
+const PacketAuthenticator& auth() {
+  static const PacketAuthenticator a = [] {
+    initialize_crypto();
+    return PacketAuthenticator(ProtocolKey::generate().bytes());
+  }();
+  return a;
+}
+
 std::vector<std::vector<std::uint8_t>> pass(LinkFaultInjector& injector, int packets) {
   std::vector<std::vector<std::uint8_t>> out;
   const auto sink = [&](std::span<const std::uint8_t> b) { out.emplace_back(b.begin(), b.end()); };
   for (int i = 0; i < packets; ++i) {
     FeedbackPacket p;
     p.sequence = static_cast<std::uint32_t>(i);
-    injector.submit(encode(p), sink);
+    injector.submit(encode(p, auth()), sink);
     injector.tick(sink);
   }
   for (int i = 0; i < 10; ++i) injector.tick(sink);
@@ -45,7 +54,7 @@ TEST(LinkFaultInjector, RatesMatchTheProbabilities) {
 TEST(LinkFaultInjector, CorruptionFlipsExactlyOneBit) {
   LinkFaultInjector injector({.corrupt = 1.0, .seed = 3});
   FeedbackPacket p;
-  const FeedbackBytes original = encode(p);
+  const FeedbackBytes original = encode(p, auth());
   std::vector<std::uint8_t> got;
   injector.submit(original,
                   [&](std::span<const std::uint8_t> b) { got.assign(b.begin(), b.end()); });
@@ -61,7 +70,7 @@ TEST(LinkFaultInjector, DelayedPacketsLeaveAfterTheirDelayInOrder) {
   int tick = 0;
   const auto sink = [&](std::span<const std::uint8_t>) { arrivals.push_back(tick); };
   FeedbackPacket p;
-  injector.submit(encode(p), sink);
+  injector.submit(encode(p, auth()), sink);
   for (tick = 1; tick <= 5; ++tick) injector.tick(sink);
   ASSERT_EQ(arrivals.size(), 1u);
   EXPECT_EQ(arrivals[0], 3);

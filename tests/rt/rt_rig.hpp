@@ -53,20 +53,23 @@ class Rig {
     if (backend == Backend::kSim) {
       hardware_ = std::make_unique<SimActuator>(scenario, options.drive);
     } else {
+      const ProtocolKey key = ProtocolKey::generate();
       DriveSimulatorOptions d;
       d.bind = {"127.0.0.1", 0};
+      d.key = key;
       d.drive = options.drive;
       d.feedback_faults = options.feedback_faults;
       d.command_faults = options.command_faults;
       drive_ = std::make_unique<DriveSimulator>(scenario, d);
       UdpActuatorOptions u;
       u.drive = {"127.0.0.1", drive_->port()};
+      u.key = key;
       u.encoders = drive_->encoders();
       u.mode = options.mode;
-      u.sequence_bits = options.drive.sequence_bits;
       auto udp = std::make_unique<UdpActuator>(u);
       udp_ = udp.get();
       hardware_ = std::move(udp);
+      handshake();
     }
     SupervisorConfig config = supervisor_config_for(scenario, hardware_->encoders());
     config.clean_samples = 30;  // activate after 10 ms, so short tests reach kActive
@@ -77,8 +80,8 @@ class Rig {
         ControllerSlot<C>{scenario.controller, factory(scenario.controller), 0});
     cycle_ = std::make_unique<ControlCycle<C>>(*hardware_, supervisor_, *controllers_, scenario,
                                                options.mode);
-    // udp: start() sends a first, disabled command; the drive answers the first period's
-    // command, so period k reads sample k in both backends (udp misses only period 0's).
+    // udp: the session is open; the drive answers the first period's command, so period k reads
+    // sample k in both backends (udp misses only period 0's).
     hardware_->start();
   }
 
@@ -121,6 +124,18 @@ class Rig {
   Backend backend() const { return backend_; }
 
  private:
+  // The handshake that UdpActuator::start() would block on, with the drive serviced in between.
+  void handshake() {
+    for (int attempt = 0; attempt < 10 && !udp_->established(); ++attempt) {
+      udp_->send_hello();
+      drive_->socket().wait_readable(kWaitNs);
+      (void)drive_->service(monotonic_now_ns());
+      udp_->socket().wait_readable(kWaitNs);
+      (void)udp_->poll_handshake();
+    }
+    ASSERT_TRUE(udp_->established()) << "no session with the drive";
+  }
+
   void wait_and_step_drive() {
     drive_->socket().wait_readable(kWaitNs);
     const std::uint64_t sent = drive_->counters().link.sent;

@@ -163,8 +163,10 @@ TEST(Runner, PerPeriodWorkDoesNotAllocate) {
 
 TEST(Runner, DrivesTheUdpBackendAgainstADriveSimulatorThread) {
   const Scenario s;
+  const ProtocolKey key = ProtocolKey::generate();
   DriveSimulatorOptions d;
   d.bind = {"127.0.0.1", 0};
+  d.key = key;
   d.watchdog_periods = 3000;  // a stalled VM must not trip the drive here (tested elsewhere)
   DriveSimulator drive(s, d);
   std::atomic<bool> stop{false};
@@ -178,6 +180,7 @@ TEST(Runner, DrivesTheUdpBackendAgainstADriveSimulatorThread) {
 
   UdpActuatorOptions u;
   u.drive = {"127.0.0.1", drive.port()};
+  u.key = key;
   u.encoders = drive.encoders();
   UdpActuator hardware(u);
   RunnerOptions options;
@@ -193,7 +196,7 @@ TEST(Runner, DrivesTheUdpBackendAgainstADriveSimulatorThread) {
   print_report(std::cout, r);
 
   EXPECT_EQ(r.cycles + r.skipped_periods, 3000u);
-  EXPECT_EQ(r.link.sent, 1 + r.cycles + 1 + 3) << "start, one per period, finish, three at stop";
+  EXPECT_EQ(r.link.sent, r.cycles + 1 + 3) << "one per period, finish, three at stop";
   EXPECT_GT(r.link.accepted, r.cycles / 2);
   EXPECT_EQ(r.link.dropped_total(), 0u);
   EXPECT_GT(r.active_cycles, 0u);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "protocol_test_support.hpp"
 #include "rt_rig.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/rt/drive_protocol.hpp"
@@ -110,9 +111,12 @@ TEST(UdpLink, CorruptedCommandsAreCountedByTheDrive) {
 TEST(UdpLink, MalformedPacketsAreDroppedUnderTheirReason) {
   Rig<> rig(Backend::kUdp, testing::rig_scenario(), {});
   rig.run(5);  // the drive now knows the controller's address
+  // Sealed with a key the controller does not share: everything before the tag is checked first.
+  const PacketAuthenticator stranger(ProtocolKey::generate().bytes());
   FeedbackPacket p;
+  p.session = rig.drive()->session();
   p.sequence = 1000;
-  FeedbackBytes good = encode(p);
+  FeedbackBytes good = encode(p, stranger);
   auto send = [&](std::span<const std::uint8_t> b) { ASSERT_TRUE(rig.drive()->socket().send(b)); };
   FeedbackBytes wrong_version = good;
   wrong_version[2] = 9;
@@ -127,7 +131,11 @@ TEST(UdpLink, MalformedPacketsAreDroppedUnderTheirReason) {
   FeedbackBytes bad_magic = good;
   bad_magic[1] = 'X';
   send(bad_magic);
-  send(encode(CommandPacket{}));  // a command where feedback belongs
+  send(encode(CommandPacket{}, stranger));  // a command where feedback belongs
+  send(good);                               // forged: the right session, another key
+  FeedbackPacket other_session = p;
+  other_session.session = p.session + 1;
+  send(encode(other_session, stranger));
   rig.run(3);
   const LinkCounters c = rig.hardware().link_counters();
   EXPECT_EQ(c.dropped_by(ParseStatus::kWrongVersion), 1u);
@@ -135,7 +143,10 @@ TEST(UdpLink, MalformedPacketsAreDroppedUnderTheirReason) {
   EXPECT_EQ(c.dropped_by(ParseStatus::kBadChecksum), 1u);
   EXPECT_EQ(c.dropped_by(ParseStatus::kBadMagic), 1u);
   EXPECT_EQ(c.dropped_by(ParseStatus::kWrongType), 1u);
-  EXPECT_EQ(c.dropped_total(), 6u);
+  EXPECT_EQ(c.dropped_by(ParseStatus::kBadTag), 1u);
+  EXPECT_EQ(c.dropped_by(ParseStatus::kWrongSession), 1u);
+  EXPECT_EQ(c.dropped_total(), 8u);
+  EXPECT_EQ(rig.supervisor().counters().lost, 0u) << "no forged sequence number was seen";
 }
 
 TEST(UdpLink, DatagramsFromAnotherAddressAreIgnored) {
@@ -146,7 +157,7 @@ TEST(UdpLink, DatagramsFromAnotherAddressAreIgnored) {
       UdpEndpoint{"127.0.0.1", static_cast<UdpActuator&>(rig.hardware()).local_port()});
   FeedbackPacket p;
   p.sequence = 5000;
-  ASSERT_TRUE(intruder.send(encode(p)));
+  ASSERT_TRUE(intruder.send(encode(p, PacketAuthenticator(ProtocolKey::generate().bytes()))));
   rig.run(3);
   EXPECT_EQ(rig.hardware().link_counters().foreign, 1u);
   EXPECT_EQ(rig.supervisor().counters().lost, 0u) << "the forged sequence number was never seen";
@@ -213,49 +224,162 @@ TEST(UdpLink, CurrentModeDrivesThePlantLikeTorqueMode) {
   EXPECT_GT(std::abs(current_rig.drive()->drive().sea().delivered_motor_torque()), 0.0);
 }
 
+/// A DriveSimulator and a UdpActuator in one thread, the drive serviced by hand with a
+/// simulated clock: for tests of the drive's own safety reactions.
+class HandClockedLink {
+ public:
+  static constexpr std::int64_t kPeriodNs = 333'333;
+
+  explicit HandClockedLink(int watchdog_periods = 10, int max_feedback_lag = 30) {
+    const ProtocolKey key = ProtocolKey::generate();
+    DriveSimulatorOptions o;
+    o.bind = {"127.0.0.1", 0};
+    o.key = key;
+    o.watchdog_periods = watchdog_periods;
+    o.max_feedback_lag = max_feedback_lag;
+    drive_ = std::make_unique<DriveSimulator>(testing::rig_scenario(), o);
+    UdpActuatorOptions u;
+    u.drive = {"127.0.0.1", drive_->port()};
+    u.key = key;
+    u.encoders = drive_->encoders();
+    controller_ = std::make_unique<UdpActuator>(u);
+    controller_->send_hello();
+    EXPECT_FALSE(service());  // answers the hello; no period runs
+    EXPECT_TRUE(controller_->socket().wait_readable(50'000'000));
+    EXPECT_TRUE(controller_->poll_handshake());
+    controller_->start();    // established already: returns at once
+    controller_->write({});  // the first, disabled command completes the handshake
+    EXPECT_TRUE(service());
+  }
+
+  /// Services the drive once, `periods` periods after the previous call.
+  bool service(double periods = 1.0) {
+    (void)drive_->socket().wait_readable(periods > 0 ? 50'000'000 : 0);
+    now_ += static_cast<std::int64_t>(periods * kPeriodNs);
+    return drive_->service(now_);
+  }
+  /// One controller period: read (unless the feedback direction is cut), write, drive period.
+  void period(double torque, bool feedback_reaches_controller = true) {
+    if (feedback_reaches_controller) {
+      (void)controller_->socket().wait_readable(50'000'000);
+      SensorSample s;
+      (void)controller_->read(s);
+    }
+    controller_->write({CommandMode::kTorque, torque});
+    EXPECT_TRUE(service());
+  }
+
+  DriveSimulator& drive() { return *drive_; }
+  UdpActuator& controller() { return *controller_; }
+
+ private:
+  std::unique_ptr<DriveSimulator> drive_;
+  std::unique_ptr<UdpActuator> controller_;
+  std::int64_t now_ = 1'000'000'000;
+};
+
 TEST(DriveSimulator, WatchdogCutsTorqueWhenCommandsStopUntilADisabledCommand) {
-  DriveSimulatorOptions o;
-  o.bind = {"127.0.0.1", 0};
-  o.watchdog_periods = 10;
-  DriveSimulator drive(testing::rig_scenario(), o);
-  UdpSocket controller({"127.0.0.1", 0});
-  controller.set_peer(UdpEndpoint{"127.0.0.1", drive.port()});
-  CommandPacket c;
-  c.flags = kCommandEnable;
-  c.setpoint = 0.5f;
-  c.sequence = 1;
-  ASSERT_TRUE(controller.send(encode(c)));
-  ASSERT_TRUE(drive.socket().wait_readable(50'000'000));
-  std::int64_t now = 1'000'000'000;
-  EXPECT_TRUE(drive.service(now));
-  EXPECT_TRUE(drive.drive().enabled());
-  const std::int64_t period = 333'333;
-  EXPECT_FALSE(drive.service(now + period)) << "waits 1.5 periods for a late command";
+  HandClockedLink link(10);
+  link.controller().enable();
+  link.period(0.5);
+  EXPECT_TRUE(link.drive().drive().enabled());
+  EXPECT_FALSE(link.service(1.0)) << "waits 1.5 periods for a late command";
   int steps = 0;
   for (int i = 0; i < 40; ++i) {
-    now += period * 2;
-    if (drive.service(now)) ++steps;
+    if (link.service(2.0)) ++steps;
   }
   EXPECT_EQ(steps, 40) << "without commands the drive keeps its own clock";
-  EXPECT_TRUE(drive.watchdog_tripped());
-  EXPECT_FALSE(drive.drive().enabled());
-  EXPECT_EQ(drive.counters().watchdog_trips, 1u);
+  EXPECT_TRUE(link.drive().watchdog_tripped());
+  EXPECT_FALSE(link.drive().drive().enabled());
+  EXPECT_EQ(link.drive().counters().watchdog_trips, 1u);
   SensorSample s;
-  ASSERT_TRUE(drive.drive().sample(s));
+  ASSERT_TRUE(link.drive().drive().sample(s));
   EXPECT_TRUE(s.drive_status & kFeedbackWatchdog);
   EXPECT_TRUE(s.drive_status & kFeedbackFault);
 
-  c.sequence = 2;  // still enabled: the trip stays
-  ASSERT_TRUE(controller.send(encode(c)));
-  ASSERT_TRUE(drive.socket().wait_readable(50'000'000));
-  drive.service(now += period);
-  EXPECT_TRUE(drive.watchdog_tripped());
-  c.sequence = 3;
-  c.flags = 0;  // disabled: acknowledged
-  ASSERT_TRUE(controller.send(encode(c)));
-  ASSERT_TRUE(drive.socket().wait_readable(50'000'000));
-  drive.service(now += period);
-  EXPECT_FALSE(drive.watchdog_tripped());
+  link.period(0.5);  // still enabled: the trip stays
+  EXPECT_TRUE(link.drive().watchdog_tripped());
+  link.controller().disable();  // disabled: acknowledged
+  link.period(0.0);
+  EXPECT_FALSE(link.drive().watchdog_tripped());
+}
+
+TEST(DriveSimulator, AOneWayFeedbackFailureEndsInZeroTorqueWithinTheStatedBound) {
+  // Worst case (drive_simulator.hpp): when feedback stops reaching the controller while its
+  // commands still reach the drive, the drive applies at most max_feedback_lag more commands,
+  // each within its torque limit, i.e. at most max_feedback_lag periods, then zero torque with
+  // the stage off. Before, such a link ran on for ever: the watchdog saw commands arriving.
+  constexpr int kLag = 30;
+  constexpr double kTorque = 0.4;  // the controller insists on a torque computed from old data
+  HandClockedLink link(10, kLag);
+  link.controller().enable();
+  for (int i = 0; i < 100; ++i) link.period(kTorque);
+  ASSERT_TRUE(link.drive().drive().enabled());
+  ASSERT_EQ(link.drive().counters().ack_lag_trips, 0u) << "a sound link never trips";
+
+  const double limit = testing::rig_scenario().plant.motor_torque_limit;
+  int enabled_periods = 0;
+  for (int i = 0; i < 3000; ++i) {
+    link.period(kTorque, /*feedback_reaches_controller=*/false);
+    const SimulatedSea& sea = link.drive().drive().sea();
+    if (link.drive().drive().enabled()) {
+      ++enabled_periods;
+      EXPECT_LE(std::abs(sea.delivered_motor_torque()), limit);
+    }
+  }
+  EXPECT_EQ(enabled_periods, kLag);
+  EXPECT_TRUE(link.drive().ack_lag_tripped());
+  EXPECT_EQ(link.drive().counters().ack_lag_trips, 1u);
+  EXPECT_EQ(link.drive().counters().watchdog_trips, 0u) << "commands kept arriving";
+  EXPECT_EQ(link.drive().drive().sea().delivered_motor_torque(), 0.0);
+  SensorSample s;
+  ASSERT_TRUE(link.drive().drive().sample(s));
+  EXPECT_TRUE(s.drive_status & kFeedbackAckLag);
+  EXPECT_TRUE(s.drive_status & kFeedbackFault);
+  EXPECT_FALSE(s.drive_status & kFeedbackEnabled);
+
+  // Feedback back, an enabled command: still off. Disabled commands clear the trip once the
+  // controller has drained the backlog (64 datagrams a period) and acknowledges fresh feedback.
+  link.period(kTorque);
+  EXPECT_TRUE(link.drive().ack_lag_tripped());
+  link.controller().disable();
+  int periods_to_clear = 0;
+  while (link.drive().ack_lag_tripped() && periods_to_clear < 100) {
+    link.period(0.0);
+    ++periods_to_clear;
+  }
+  EXPECT_FALSE(link.drive().ack_lag_tripped());
+  EXPECT_LE(periods_to_clear, 3000 / 64 + 2);
+}
+
+TEST(DriveSimulator, ASecondProcessCanNeitherCommandNorTakeOverTheDrive) {
+  // Before: the first local process to send a valid command owned drive-sim. Now an intruder,
+  // with its own socket and no key (or even with the key), is counted and ignored, and the
+  // runner's session goes on.
+  HandClockedLink link;
+  link.controller().enable();
+  UdpSocket intruder({"127.0.0.1", 0});
+  intruder.set_peer(UdpEndpoint{"127.0.0.1", link.drive().port()});
+  ControllerSession stranger(ProtocolKey::generate());
+  const std::uint32_t session = link.drive().session();
+  for (int i = 0; i < 50; ++i) {
+    ASSERT_TRUE(intruder.send(stranger.hello()));
+    CommandPacket forged;
+    forged.session = session;
+    forged.sequence = 1'000'000u + static_cast<std::uint32_t>(i);
+    forged.flags = kCommandEnable;
+    forged.setpoint = 5.0f;
+    ASSERT_TRUE(
+        intruder.send(encode(forged, PacketAuthenticator(ProtocolKey::generate().bytes()))));
+    link.period(0.1);
+  }
+  const DriveCounters& c = link.drive().counters();
+  EXPECT_EQ(c.link.dropped_by(ParseStatus::kBadTag), 50u) << "hellos without the key";
+  EXPECT_EQ(c.link.foreign, 50u) << "commands from another address";
+  EXPECT_EQ(link.drive().session(), session);
+  EXPECT_EQ(c.link.sessions, 1u);
+  EXPECT_EQ(c.steps_on_command, 51u);  // the first command, then one per period
+  EXPECT_LE(std::abs(link.drive().drive().sea().delivered_motor_torque()), 0.1 + 1e-6);
 }
 
 }  // namespace

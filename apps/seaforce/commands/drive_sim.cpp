@@ -1,6 +1,8 @@
-/// seaforce drive-sim --config FILE.yaml [--bind 127.0.0.1:47300] [--duration S] [faults]
+/// seaforce drive-sim --config FILE.yaml --key-file KEY [--bind 127.0.0.1:47300] [--duration S]
+///                    [faults]
 /// Plays drive + SEA + human (SimulatedSea) on the other side of the drive protocol, for
-/// `seaforce run --hardware udp`. Loopback only unless --allow-network. Injectable, seeded
+/// `seaforce run --hardware udp` with the same key file (`seaforce keygen KEY` makes one).
+/// Loopback only unless --allow-network. Injectable, seeded
 /// faults: packet loss, duplication, corruption and delay in either direction, and scheduled
 /// sensor faults (--inject). docs/realtime.md describes the protocol and the clocking.
 
@@ -21,6 +23,7 @@
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/rt/drive_simulator.hpp"
 #include "seaforce/rt/periodic_timer.hpp"
+#include "seaforce/rt/protocol_key.hpp"
 #include "seaforce/rt/realtime_thread.hpp"
 #include "seaforce/rt/sample_fault_injector.hpp"
 
@@ -33,6 +36,7 @@ struct DriveSimOptions {
   ScenarioOptions scenario;
   std::string bind = "127.0.0.1:" + std::to_string(kDefaultDrivePort);
   bool allow_network = false;
+  std::string key_file;
   double duration = 0.0;
   std::string port_file;
   std::string json;
@@ -46,6 +50,7 @@ struct DriveSimOptions {
   int sequence_bits = 32;
   std::uint32_t sequence_offset = 0;
   int watchdog_periods = 30;
+  int max_feedback_lag = 30;
   int priority = 79;
   int cpu = -2;
   bool quiet = false;
@@ -70,6 +75,12 @@ nlohmann::json to_json(const DriveCounters& c) {
           {"feedback_sent", c.feedback_sent},
           {"feedback_dropped_by_sensor_fault", c.feedback_dropped},
           {"watchdog_trips", c.watchdog_trips},
+          {"ack_lag_trips", c.ack_lag_trips},
+          {"handshakes",
+           {{"hellos", c.session.hellos},
+            {"refused", c.session.handshakes_refused},
+            {"sessions", c.link.sessions},
+            {"closes", c.session.closes}}},
           {"commands",
            {{"received", c.link.datagrams},
             {"accepted", c.link.accepted},
@@ -78,8 +89,7 @@ nlohmann::json to_json(const DriveCounters& c) {
             {"foreign", c.link.foreign},
             {"lost", c.link.lost},
             {"duplicates", c.link.duplicates},
-            {"old", c.link.old},
-            {"restarts", c.link.restarts}}},
+            {"old", c.link.old}}},
           {"datagrams_sent", c.link.sent},
           {"send_errors", c.link.send_errors},
           {"feedback_faults", to_json(c.feedback_faults)},
@@ -91,7 +101,9 @@ void run(DriveSimOptions o) {
   DriveSimulatorOptions d;
   d.bind = parse_endpoint(o.bind, "--bind");
   d.allow_non_loopback = o.allow_network;
+  d.key = read_key_file(o.key_file, "--key-file");
   d.watchdog_periods = o.watchdog_periods;
+  d.max_feedback_lag = o.max_feedback_lag;
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.sim.seed;
   o.feedback.seed = seed;
   o.command.seed = seed ^ 0x5EAF0C3Eull;  // an independent stream for the other direction
@@ -147,8 +159,11 @@ void run(DriveSimOptions o) {
               << c.link.dropped_total() << ", lost " << c.link.lost << "; feedback sent "
               << c.feedback_sent << " (lost " << c.feedback_faults.lost << ", duplicated "
               << c.feedback_faults.duplicated << ", corrupted " << c.feedback_faults.corrupted
-              << ", delayed " << c.feedback_faults.delayed << "); watchdog trips "
-              << c.watchdog_trips << std::endl;
+              << ", delayed " << c.feedback_faults.delayed << "); sessions " << c.link.sessions
+              << ", handshakes refused " << c.session.handshakes_refused << ", foreign "
+              << c.link.foreign << ", forged " << c.link.dropped_by(ParseStatus::kBadTag)
+              << "; watchdog trips " << c.watchdog_trips << ", feedback-ack trips "
+              << c.ack_lag_trips << std::endl;
   }
   if (!o.json.empty()) {
     nlohmann::json j = to_json(c);
@@ -168,6 +183,9 @@ void add_drive_sim(CLI::App& app) {
   add_scenario_options(*cmd, o->scenario);
   cmd->add_option("--bind", o->bind, "Listen on HOST:PORT (numeric; port 0 = any free port)");
   cmd->add_flag("--allow-network", o->allow_network, "Permit addresses outside 127.0.0.0/8");
+  cmd->add_option("--key-file", o->key_file,
+                  "The protocol's shared key (mode 0600; `seaforce keygen PATH` makes one)")
+      ->required();
   cmd->add_option("--duration", o->duration, "Run time [s]; 0 = until SIGINT/SIGTERM");
   cmd->add_option("--port-file", o->port_file, "Write the bound port to this file");
   cmd->add_option("--json", o->json, "Write the counters as JSON to this file at the end");
@@ -194,6 +212,9 @@ void add_drive_sim(CLI::App& app) {
   cmd->add_option("--sequence-offset", o->sequence_offset, "First sample's sequence number");
   cmd->add_option("--watchdog-periods", o->watchdog_periods,
                   "Periods without a command before torque off");
+  cmd->add_option("--max-feedback-lag", o->max_feedback_lag,
+                  "Largest lag of a command's feedback acknowledgement before torque off "
+                  "[datagrams]");
   cmd->add_option("--priority", o->priority, "SCHED_FIFO priority, 0 = normal scheduling");
   cmd->add_option("--cpu", o->cpu, "CPU to pin to; -1 = the last CPU; -2 = no pinning");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing");

@@ -29,6 +29,7 @@
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/rt/protocol_key.hpp"
 #include "seaforce/rt/runner.hpp"
 #include "seaforce/rt/sample_fault_injector.hpp"
 #include "seaforce/rt/sim_actuator.hpp"
@@ -50,6 +51,7 @@ struct RunOptions {
   std::string drive = "127.0.0.1:" + std::to_string(kDefaultDrivePort);
   std::string bind = "127.0.0.1:0";
   bool allow_network = false;
+  std::string key_file;
   // encoders and protocol
   int counter_bits = 32;
   std::uint32_t counter_offset = 0;
@@ -102,7 +104,7 @@ nlohmann::json to_json(const LinkCounters& c) {
           {"lost", c.lost},
           {"duplicates", c.duplicates},
           {"old", c.old},
-          {"restarts", c.restarts}};
+          {"sessions", c.sessions}};
 }
 
 nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
@@ -168,6 +170,7 @@ nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
 
 std::unique_ptr<ActuatorInterface> make_hardware(const RunOptions& o, const Scenario& scenario) {
   if (o.hardware == "sim") {
+    if (!o.key_file.empty()) throw UsageError("--key-file is for --hardware udp, not sim");
     SimulatedDriveOptions d;
     d.counter_bits = o.counter_bits;
     d.counter_offset = o.counter_offset;
@@ -188,9 +191,12 @@ std::unique_ptr<ActuatorInterface> make_hardware(const RunOptions& o, const Scen
     u.local = parse_endpoint(o.bind, "--bind");
     u.drive = parse_endpoint(o.drive, "--drive");
     u.allow_non_loopback = o.allow_network;
+    if (o.key_file.empty()) {
+      throw UsageError("--hardware udp needs --key-file PATH, the drive's shared key");
+    }
+    u.key = read_key_file(o.key_file, "--key-file");
     u.encoders = encoder_spec_for(scenario, o.counter_bits, o.counter_offset);
     u.mode = parse_mode(o.mode);
-    u.sequence_bits = o.sequence_bits;
     return std::make_unique<UdpActuator>(u);
   }
   throw ConfigError("--hardware = '" + o.hardware + "' is not a backend (allowed: sim, udp)");
@@ -367,6 +373,8 @@ void add_run(CLI::App& app) {
                   "udp: the drive's address HOST:PORT (numeric, loopback unless --allow-network)");
   cmd->add_option("--bind", o->bind, "udp: the local address HOST:PORT (port 0 = any)");
   cmd->add_flag("--allow-network", o->allow_network, "udp: permit addresses outside 127.0.0.0/8");
+  cmd->add_option("--key-file", o->key_file,
+                  "udp: the drive protocol's shared key (mode 0600; `seaforce keygen PATH`)");
   cmd->add_option("--counter-bits", o->counter_bits,
                   "Encoder counter width [bits] (must match the drive)");
   cmd->add_option("--counter-offset", o->counter_offset,

@@ -58,7 +58,7 @@ struct LinkCounters {
   std::uint64_t lost = 0;                         ///< sequence numbers skipped
   std::uint64_t duplicates = 0;
   std::uint64_t old = 0;       ///< arrived after a newer packet
-  std::uint64_t restarts = 0;  ///< the peer's sequence restarted
+  std::uint64_t sessions = 0;  ///< protocol sessions started (handshakes completed)
 
   [[nodiscard]] std::uint64_t dropped_total() const noexcept {
     std::uint64_t total = 0;

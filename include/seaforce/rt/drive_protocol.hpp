@@ -1,38 +1,30 @@
 #pragma once
-/// The seaforce drive protocol: fixed-size binary datagrams between a controller and a drive
-/// (the `udp` backend and `seaforce drive-sim`). Every field is little-endian; floats are IEEE 754
-/// binary32; the last four bytes are the CRC-32 (crc32.hpp) of all the bytes before them. The
-/// byte layout is tabulated in docs/realtime.md.
+/// The seaforce drive protocol, version 2: fixed-size binary datagrams between a controller and a
+/// drive (the `udp` backend and `seaforce drive-sim`), in authenticated sessions. Every field is
+/// little-endian; floats are IEEE 754 binary32. docs/realtime.md tabulates the layout and the
+/// handshake; this header is its single source in code.
 ///
-///   header (12 bytes), both directions
+///   header (16 bytes), every type
 ///     0  u16 magic     0x4653, the bytes 'S' 'F'
 ///     2  u8  version   kProtocolVersion
-///     3  u8  type      1 = command (controller -> drive), 2 = feedback (drive -> controller)
-///     4  u16 size      the whole packet [bytes]: 36 for a command, 48 for feedback
-///     6  u16 flags     command: kCommandEnable; feedback: kFeedback* status bits
-///     8  u32 sequence  +1 per packet sent by that side, wraps at 2^32
-///   command payload
-///    12  u64 host_time_ns   the controller's CLOCK_MONOTONIC when it sent the command [ns]
-///    20  f32 setpoint       [Nm] in torque mode, [A] in current mode
-///    24  u8  mode           1 = torque, 2 = current
-///    25  u8  reserved[3]    zero
-///    28  u32 feedback_ack   sequence of the newest feedback the controller accepted
-///    32  u32 crc32
-///   feedback payload
-///    12  u64 drive_time_ns  the drive's clock when it latched the encoders [ns]
-///    20  u32 motor_counts   encoder E1, free-running (wraps at 2^encoder bits)
-///    24  u32 link_counts    encoder E2, free-running
-///    28  f32 motor_velocity [rad/s], from encoder pulse timing
-///    32  f32 link_velocity  [rad/s]
-///    36  f32 applied_torque the torque the drive applies now [Nm]
-///    40  u32 command_ack    sequence of the command being applied
-///    44  u32 crc32
+///     3  u8  type      1 command, 2 feedback, 3 hello, 4 accept
+///     4  u16 size      the whole datagram [bytes]: kCommandPacketSize, ...
+///     6  u16 flags     command: kCommand* bits; feedback: kFeedback* bits; hello, accept: 0
+///     8  u32 session   the session number; 0 in a hello
+///    12  u32 sequence  1, 2, 3, ... per datagram sent in the session by that side; 0 in a hello
+///                      and an accept
+///   trailer (20 bytes), every type
+///   n-20 u8[16] tag    keyed BLAKE2b-128 of bytes [0, n-20): the session key for commands and
+///                      feedback, the long-term key for hello and accept (packet_authenticator.hpp)
+///   n-4  u32 crc32     CRC-32 of bytes [0, n-4) (crc32.hpp): tells corruption in transit apart
+///                      from forgery
 ///
-/// Decoding checks, in order: length, magic, version, type, size, checksum, then fields (mode,
-/// reserved bytes, unknown flag bits). Any failure drops the packet with a ParseStatus that the
-/// receiver counts; decoding never reads outside the given span and never throws. Float fields
-/// are not checked for NaN/Inf here: a drive may legitimately report a failed sensor that way,
-/// and the safety supervisor owns that decision.
+/// Decoding checks, in order: length, magic, version, type, size, checksum, session, tag, then
+/// fields. Any failure drops the datagram with a ParseStatus that the receiver counts; decoding
+/// never reads outside the given span and never throws. Float fields are not checked for NaN/Inf
+/// here: a drive may legitimately report a failed sensor that way, and the safety supervisor owns
+/// that decision. The replay window (replay_window.hpp) runs after decoding, on authentic
+/// datagrams only.
 
 #include <array>
 #include <cstddef>
@@ -40,17 +32,23 @@
 #include <span>
 #include <string_view>
 
+#include "seaforce/rt/packet_authenticator.hpp"
+#include "seaforce/rt/session_key.hpp"
+
 namespace seaforce::rt {
 
 inline constexpr std::uint16_t kProtocolMagic = 0x4653;  // 'S' 'F' in little-endian order
-inline constexpr std::uint8_t kProtocolVersion = 1;
-inline constexpr std::size_t kHeaderSize = 12;
-inline constexpr std::size_t kCommandPacketSize = 36;
-inline constexpr std::size_t kFeedbackPacketSize = 48;
+inline constexpr std::uint8_t kProtocolVersion = 2;
+inline constexpr std::size_t kHeaderSize = 16;
+inline constexpr std::size_t kTrailerSize = kTagSize + 4;
+inline constexpr std::size_t kCommandPacketSize = kHeaderSize + 24 + kTrailerSize;   // 60
+inline constexpr std::size_t kFeedbackPacketSize = kHeaderSize + 40 + kTrailerSize;  // 76
+inline constexpr std::size_t kHelloPacketSize = kHeaderSize + kNonceSize + kTrailerSize;
+inline constexpr std::size_t kAcceptPacketSize = kHeaderSize + 2 * kNonceSize + kTrailerSize;
 /// The largest datagram either side accepts; anything longer is dropped as kWrongSize.
 inline constexpr std::size_t kMaxPacketSize = kFeedbackPacketSize;
 
-enum class PacketType : std::uint8_t { kCommand = 1, kFeedback = 2 };
+enum class PacketType : std::uint8_t { kCommand = 1, kFeedback = 2, kHello = 3, kAccept = 4 };
 
 enum class CommandMode : std::uint8_t {
   kTorque = 1,   ///< setpoint is a motor torque [Nm]
@@ -59,35 +57,55 @@ enum class CommandMode : std::uint8_t {
 
 /// Command flag bits.
 inline constexpr std::uint16_t kCommandEnable = 1u << 0;  ///< power stage on; off = torque off
-inline constexpr std::uint16_t kCommandFlagsMask = kCommandEnable;
+inline constexpr std::uint16_t kCommandClose = 1u << 1;   ///< ends the session after this command
+inline constexpr std::uint16_t kCommandFlagsMask = kCommandEnable | kCommandClose;
 
 /// Feedback status bits.
 inline constexpr std::uint16_t kFeedbackEnabled = 1u << 0;    ///< power stage on
 inline constexpr std::uint16_t kFeedbackFault = 1u << 1;      ///< the drive has latched a fault
 inline constexpr std::uint16_t kFeedbackSaturated = 1u << 2;  ///< setpoint beyond the drive limit
 inline constexpr std::uint16_t kFeedbackWatchdog = 1u << 3;   ///< no valid command in time
-inline constexpr std::uint16_t kFeedbackFlagsMask = 0x000F;
+inline constexpr std::uint16_t kFeedbackAckLag = 1u << 4;     ///< feedback not acknowledged in time
+inline constexpr std::uint16_t kFeedbackFlagsMask = 0x001F;
 
 struct CommandPacket {
+  std::uint32_t session = 0;
   std::uint32_t sequence = 0;
   std::uint16_t flags = 0;         ///< kCommand* bits
-  std::uint64_t host_time_ns = 0;  ///< [ns]
+  std::uint64_t host_time_ns = 0;  ///< the controller's CLOCK_MONOTONIC when sent [ns]
   float setpoint = 0.0f;           ///< [Nm] or [A], per mode
   CommandMode mode = CommandMode::kTorque;
+  /// The sequence (header field) of the newest feedback datagram this command was computed
+  /// from; 0 before the first. The drive stops when it lags (drive_simulator.hpp).
   std::uint32_t feedback_ack = 0;
   [[nodiscard]] constexpr bool enabled() const noexcept { return (flags & kCommandEnable) != 0; }
+  [[nodiscard]] constexpr bool closes() const noexcept { return (flags & kCommandClose) != 0; }
 };
 
 struct FeedbackPacket {
-  std::uint32_t sequence = 0;
-  std::uint16_t status = 0;         ///< kFeedback* bits
-  std::uint64_t drive_time_ns = 0;  ///< [ns]
-  std::uint32_t motor_counts = 0;   ///< [counts]
-  std::uint32_t link_counts = 0;    ///< [counts]
-  float motor_velocity = 0.0f;      ///< [rad/s]
-  float link_velocity = 0.0f;       ///< [rad/s]
-  float applied_torque = 0.0f;      ///< [Nm]
-  std::uint32_t command_ack = 0;
+  std::uint32_t session = 0;
+  std::uint32_t sequence = 0;         ///< datagram number in the session
+  std::uint16_t status = 0;           ///< kFeedback* bits
+  std::uint64_t drive_time_ns = 0;    ///< the drive's clock when it latched the encoders [ns]
+  std::uint32_t sample_sequence = 0;  ///< the drive's sample counter (wraps at its width)
+  std::uint32_t motor_counts = 0;     ///< encoder E1, free-running [counts]
+  std::uint32_t link_counts = 0;      ///< encoder E2, free-running [counts]
+  float motor_velocity = 0.0f;        ///< [rad/s], from encoder pulse timing
+  float link_velocity = 0.0f;         ///< [rad/s]
+  float applied_torque = 0.0f;        ///< the torque the drive applies now [Nm]
+  std::uint32_t command_ack = 0;      ///< sequence of the command being applied
+};
+
+/// Controller -> drive: opens a session.
+struct HelloPacket {
+  Nonce client_nonce{};
+};
+
+/// Drive -> controller: the answer to a hello.
+struct AcceptPacket {
+  std::uint32_t session = 0;  ///< the new session's number, never 0
+  Nonce client_nonce{};       ///< echoed from the hello
+  Nonce drive_nonce{};
 };
 
 /// Why a datagram was dropped (or kOk).
@@ -96,23 +114,49 @@ enum class ParseStatus : std::uint8_t {
   kWrongSize,     ///< datagram length or the size field do not match the type
   kBadMagic,      ///< not a seaforce packet
   kWrongVersion,  ///< another protocol version
-  kWrongType,     ///< a command where feedback was expected, or an unknown type
+  kWrongType,     ///< another type than expected here, or an unknown type
   kBadChecksum,   ///< CRC-32 mismatch: corrupted in transit
+  kWrongSession,  ///< not of the session in progress (an old or foreign session)
+  kBadTag,        ///< valid checksum, wrong tag: forged, or made with another key
   kInvalidField,  ///< unknown mode, non-zero reserved bytes or unknown flag bits
 };
-inline constexpr std::size_t kParseStatusCount = 7;
+inline constexpr std::size_t kParseStatusCount = 9;
 
 [[nodiscard]] std::string_view to_string(ParseStatus status) noexcept;
 
 using CommandBytes = std::array<std::uint8_t, kCommandPacketSize>;
 using FeedbackBytes = std::array<std::uint8_t, kFeedbackPacketSize>;
+using HelloBytes = std::array<std::uint8_t, kHelloPacketSize>;
+using AcceptBytes = std::array<std::uint8_t, kAcceptPacketSize>;
 
-/// Serialises a packet, checksum included.
-[[nodiscard]] CommandBytes encode(const CommandPacket& packet) noexcept;
-[[nodiscard]] FeedbackBytes encode(const FeedbackPacket& packet) noexcept;
+/// The type byte of a datagram that has a seaforce header of this version, else 0.
+[[nodiscard]] std::uint8_t peek_type(std::span<const std::uint8_t> bytes) noexcept;
 
-/// Parses a datagram; `out` is written only when the result is kOk.
-[[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes, CommandPacket& out) noexcept;
-[[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes, FeedbackPacket& out) noexcept;
+/// Serialises a packet, tag and checksum included. Commands and feedback take the session's
+/// authenticator, hello and accept the long-term key's.
+[[nodiscard]] CommandBytes encode(const CommandPacket& packet,
+                                  const PacketAuthenticator& auth) noexcept;
+[[nodiscard]] FeedbackBytes encode(const FeedbackPacket& packet,
+                                   const PacketAuthenticator& auth) noexcept;
+[[nodiscard]] HelloBytes encode(const HelloPacket& packet,
+                                const PacketAuthenticator& auth) noexcept;
+[[nodiscard]] AcceptBytes encode(const AcceptPacket& packet,
+                                 const PacketAuthenticator& auth) noexcept;
+
+/// Parses and authenticates a datagram of the given session; `out` is written only for kOk.
+[[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes,
+                                 const PacketAuthenticator& auth, std::uint32_t session,
+                                 CommandPacket& out) noexcept;
+[[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes,
+                                 const PacketAuthenticator& auth, std::uint32_t session,
+                                 FeedbackPacket& out) noexcept;
+[[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes,
+                                 const PacketAuthenticator& auth, HelloPacket& out) noexcept;
+[[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes,
+                                 const PacketAuthenticator& auth, AcceptPacket& out) noexcept;
+
+/// Recomputes tag and checksum of a datagram in place (no checks): how tests and fuzz targets
+/// reach the field checks behind the tag. Does nothing to a datagram shorter than a trailer.
+void reseal(std::span<std::uint8_t> bytes, const PacketAuthenticator& auth) noexcept;
 
 }  // namespace seaforce::rt

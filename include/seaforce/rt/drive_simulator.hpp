@@ -2,26 +2,41 @@
 /// The drive's side of the drive protocol with a simulated SEA and human behind it: the engine
 /// of `seaforce drive-sim`, and of the udp tests (in process, over real loopback sockets).
 ///
+/// Sessions: only an authenticated session commands the drive (drive_session.hpp): hellos are
+/// answered, commands of the session are applied once each, everything else is counted and
+/// dropped. Feedback goes to the session's controller only, sealed with the session's key.
+///
 /// Clocking: like an EtherCAT slave clocked by the master's cyclic frame, the drive runs one
 /// period when a new valid command arrives: it applies the command, steps the plant, latches the
 /// encoders and answers with a feedback packet at once, so the controller finds it at its next
 /// wake-up. When commands stop (1.5 periods without one), service() steps on its own every
-/// period (the plant does not wait for the controller) with the last command held, and, while
-/// the power stage is enabled, after watchdog_periods such periods
-/// turns the power stage off and reports kFeedbackWatchdog | kFeedbackFault until the controller
-/// sends a disabled command (its acknowledgement of the fault).
+/// period (the plant does not wait for the controller) with the last command held, and sends
+/// nothing: feedback answers commands.
+///
+/// Both directions are watched, while the power stage is enabled:
+///  - commands: after watchdog_periods self-clocked periods the power stage goes off and the drive
+///    reports kFeedbackWatchdog | kFeedbackFault;
+///  - feedback: each command acknowledges the newest feedback it was computed from. When a
+///    command arrives whose acknowledgement lags the newest feedback sent by more than
+///    max_feedback_lag datagrams (feedback no longer reaches the controller, or the controller
+///    no longer reads it), the power stage goes off and the drive reports kFeedbackAckLag |
+///    kFeedbackFault. Worst case of a feedback-only link failure: max_feedback_lag more commands
+///    applied (each within the drive's torque limit), i.e. max_feedback_lag periods, then zero
+///    torque.
+/// Either trip holds until the controller sends a disabled command (with an acknowledgement
+/// within the bound, for the second): its acknowledgement of the fault.
 ///
 /// Faults for tests: packet faults on both directions (link_fault_injector.hpp), sensor faults
-/// on the samples (sample_fault_injector.hpp). The peer is the sender of the first valid
-/// command (loopback only unless allowed); datagrams from anyone else are counted and ignored.
+/// on the samples (sample_fault_injector.hpp).
 
 #include <atomic>
 #include <cstdint>
 #include <optional>
 
 #include "seaforce/rt/actuator_interface.hpp"
+#include "seaforce/rt/drive_session.hpp"
 #include "seaforce/rt/link_fault_injector.hpp"
-#include "seaforce/rt/sequence_tracker.hpp"
+#include "seaforce/rt/protocol_key.hpp"
 #include "seaforce/rt/simulated_drive.hpp"
 #include "seaforce/rt/udp_actuator.hpp"
 #include "seaforce/rt/udp_socket.hpp"
@@ -31,7 +46,10 @@ namespace seaforce::rt {
 struct DriveSimulatorOptions {
   UdpEndpoint bind{"127.0.0.1", kDefaultDrivePort};  ///< where the drive listens
   bool allow_non_loopback = false;
-  int watchdog_periods = 30;  ///< periods without a valid command before torque off [periods]
+  std::optional<ProtocolKey> key;  ///< the shared key (read_key_file()); required
+  int watchdog_periods = 30;       ///< periods without a valid command before torque off [periods]
+  /// Largest accepted lag of a command's feedback acknowledgement [feedback datagrams].
+  int max_feedback_lag = 30;
   LinkFaultOptions feedback_faults;  ///< on drive -> controller packets
   LinkFaultOptions command_faults;   ///< on controller -> drive packets
   SimulatedDriveOptions drive;
@@ -39,13 +57,15 @@ struct DriveSimulatorOptions {
 };
 
 struct DriveCounters {
-  LinkCounters link;        ///< commands received, dropped by reason, sequence counters
-  std::uint64_t steps = 0;  ///< plant periods run
+  LinkCounters link;             ///< commands received, dropped by reason, replay window, sessions
+  DriveSessionCounters session;  ///< hellos, refused handshakes, closes
+  std::uint64_t steps = 0;       ///< plant periods run
   std::uint64_t steps_on_command = 0;
   std::uint64_t steps_on_timeout = 0;
   std::uint64_t feedback_sent = 0;     ///< feedback packets handed to the link (before faults)
   std::uint64_t feedback_dropped = 0;  ///< samples dropped by a scheduled sensor fault
   std::uint64_t watchdog_trips = 0;
+  std::uint64_t ack_lag_trips = 0;  ///< stops because feedback was not acknowledged in time
   LinkFaultCounters feedback_faults;
   LinkFaultCounters command_faults;
 };
@@ -69,8 +89,10 @@ class DriveSimulator {
   [[nodiscard]] const DriveCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] const SimulatedDrive& drive() const noexcept { return drive_; }
   [[nodiscard]] const EncoderSpec& encoders() const noexcept { return drive_.encoders(); }
-  [[nodiscard]] bool has_peer() const noexcept { return socket_.has_peer(); }
+  [[nodiscard]] bool has_session() const noexcept { return session_.active(); }
+  [[nodiscard]] std::uint32_t session() const noexcept { return session_.session(); }
   [[nodiscard]] bool watchdog_tripped() const noexcept { return watchdog_tripped_; }
+  [[nodiscard]] bool ack_lag_tripped() const noexcept { return ack_lag_tripped_; }
   [[nodiscard]] UdpSocket& socket() noexcept { return socket_; }
 
  private:
@@ -78,7 +100,8 @@ class DriveSimulator {
   bool drain() noexcept;
   void handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from) noexcept;
   void step(bool on_command, std::int64_t now_ns) noexcept;
-  void send_feedback() noexcept;
+  void check_feedback_ack() noexcept;
+  void send_feedback(bool answer) noexcept;
   [[nodiscard]] std::int64_t next_self_step_ns() const noexcept;
 
   DriveSimulatorOptions options_;
@@ -87,13 +110,14 @@ class DriveSimulator {
   std::int64_t period_ns_;
   LinkFaultInjector feedback_faults_;
   LinkFaultInjector command_faults_;
-  SequenceTracker tracker_;
+  DriveSession session_;
   DriveCounters counters_;
 
   CommandPacket command_;       // the command being applied
   bool fresh_command_ = false;  // a new command arrived since the last step
   int periods_without_command_ = 0;
   bool watchdog_tripped_ = false;
+  bool ack_lag_tripped_ = false;
   std::int64_t last_step_ns_ = 0;
   bool last_step_on_command_ = false;
   bool stepped_once_ = false;

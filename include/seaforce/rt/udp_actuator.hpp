@@ -2,18 +2,24 @@
 /// The `udp` backend: the controller's side of the drive protocol (drive_protocol.hpp) over a
 /// loopback UDP socket, talking to `seaforce drive-sim` or to any drive that speaks it.
 ///
-/// write() sends one command datagram per period (sequence +1, enable bit, setpoint, the newest
-/// accepted feedback sequence as an acknowledgement). read() drains every queued datagram
-/// (bounded per call), drops and counts those from another address or of the wrong size,
-/// magic, version, type, checksum or fields, tracks sequence numbers (lost, duplicate, old,
-/// restart) and returns the newest valid feedback; when only duplicates or old packets arrived
-/// it returns the last of them, so that the supervisor sees the repetition. Never throws, never
-/// allocates after start().
+/// start() opens an authenticated session (controller_session.hpp): a hello, resent until the
+/// drive's accept arrives or handshake_timeout passes. The first command, written by the loop,
+/// completes the handshake on the drive's side, so the drive runs no period before the loop does.
+/// write() sends one command per period (sequence
+/// +1, enable bit, setpoint, and as acknowledgement the sequence of the newest feedback accepted,
+/// i.e. the one the command was computed from). read() drains every queued datagram (bounded per
+/// call), drops and counts those from another address, of the wrong size, magic, version, type,
+/// checksum, session, tag or fields, passes the rest through the session's replay window, and
+/// returns the newest fresh feedback; when only duplicates or late packets arrived it returns the
+/// last of them, so that the supervisor sees the repetition. stop() sends disabled commands, the
+/// last one closing the session. Never throws, never allocates after start().
 
 #include <cstdint>
+#include <optional>
 
 #include "seaforce/rt/actuator_interface.hpp"
-#include "seaforce/rt/sequence_tracker.hpp"
+#include "seaforce/rt/controller_session.hpp"
+#include "seaforce/rt/protocol_key.hpp"
 #include "seaforce/rt/udp_socket.hpp"
 
 namespace seaforce::rt {
@@ -25,24 +31,33 @@ struct UdpActuatorOptions {
   UdpEndpoint local{"127.0.0.1", 0};                  ///< where the controller listens
   UdpEndpoint drive{"127.0.0.1", kDefaultDrivePort};  ///< where the drive listens
   bool allow_non_loopback = false;                    ///< permit addresses outside 127.0.0.0/8
-  EncoderSpec encoders;  ///< must match the drive's (counts/rev, width, zero)
+  std::optional<ProtocolKey> key;  ///< the shared key (read_key_file()); required
+  double handshake_timeout = 2.0;  ///< how long start() waits for the drive's accept [s]
+  EncoderSpec encoders;            ///< must match the drive's (counts/rev, width, zero)
   CommandMode mode = CommandMode::kTorque;
-  int sequence_bits = 32;           ///< width of the drive's sample counter [bits]
   int max_datagrams_per_read = 64;  ///< bound on the work of one read() [datagrams]
 };
 
 class UdpActuator final : public ActuatorInterface {
  public:
-  /// Binds the socket (throws ConfigError or std::system_error).
+  /// Validates and binds the socket (throws ConfigError, e.g. without a key, or
+  /// std::system_error).
   explicit UdpActuator(const UdpActuatorOptions& options);
 
   [[nodiscard]] std::string_view name() const noexcept override { return "udp"; }
   [[nodiscard]] EncoderSpec encoders() const noexcept override { return options_.encoders; }
 
-  /// Sends a first (disabled) command so that the drive learns where to answer.
+  /// Opens the session unless one is open already (std::runtime_error when the drive does not
+  /// answer in time).
   void start() override;
-  /// Sends a few disabled zero-torque commands.
+  /// Sends three disabled zero-torque commands; the last closes the session.
   void stop() noexcept override;
+
+  /// The two halves of the handshake that start() runs, for a caller that services the drive in
+  /// the same thread (lock-step tests): send a hello, then take a queued accept.
+  void send_hello() noexcept;
+  bool poll_handshake() noexcept;
+  [[nodiscard]] bool established() const noexcept { return session_.established(); }
 
   ReadStatus read(SensorSample& out) noexcept override;
   void write(const ActuatorCommand& command) noexcept override;
@@ -55,14 +70,13 @@ class UdpActuator final : public ActuatorInterface {
   [[nodiscard]] UdpSocket& socket() noexcept { return socket_; }
 
  private:
-  void send_command(double setpoint) noexcept;
+  void send_command(double setpoint, std::uint16_t extra_flags = 0) noexcept;
 
   UdpActuatorOptions options_;
   UdpSocket socket_;
   sockaddr_in drive_address_{};
-  SequenceTracker tracker_;
+  ControllerSession session_;
   LinkCounters counters_;
-  std::uint32_t sequence_ = 0;
   bool enabled_ = false;
 };
 

@@ -52,6 +52,9 @@ class UdpSocket {
 
   /// Sends one datagram to the peer; false when there is none or the kernel refused.
   bool send(std::span<const std::uint8_t> bytes) noexcept;
+  /// Sends one datagram to `to` (e.g. the answer to a handshake from a new peer); loopback only
+  /// unless allow_non_loopback.
+  bool send_to(std::span<const std::uint8_t> bytes, const sockaddr_in& to) noexcept;
 
   /// Receives one datagram if any is queued. Returns its real length (which may exceed
   /// buffer.size(): the excess is discarded, and the caller sees the true size), or -1 when
