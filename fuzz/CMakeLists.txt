@@ -1,6 +1,7 @@
-# libFuzzer targets for the drive-protocol parser and the supervisor's input path. Included from
-# src/rt/CMakeLists.txt (when BUILD_TESTING). The project compiler may be GCC, so the targets are
-# built by fuzz/run.sh with Debian's clang++ as a custom command of the `all` target, and run by
+# libFuzzer targets for the drive-protocol parsers, the drive's session logic and the supervisor's
+# input path. Included from src/rt/CMakeLists.txt (when BUILD_TESTING). The project compiler may
+# be GCC, so the targets are built by fuzz/run.sh with Debian's clang++ as a custom command of
+# the `all` target, and run by
 # CTest (test rt.fuzz, a bounded number of inputs and seconds per target). Without clang++ and
 # libFuzzer (libclang-rt-14-dev) nothing is added.
 find_program(SEAFORCE_FUZZ_CXX NAMES clang++-14 clang++)

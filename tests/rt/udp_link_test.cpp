@@ -12,6 +12,7 @@
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/rt/drive_protocol.hpp"
 #include "seaforce/rt/udp_socket.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace seaforce::rt {
 namespace {
@@ -350,6 +351,16 @@ TEST(DriveSimulator, AOneWayFeedbackFailureEndsInZeroTorqueWithinTheStatedBound)
   }
   EXPECT_FALSE(link.drive().ack_lag_tripped());
   EXPECT_LE(periods_to_clear, 3000 / 64 + 2);
+}
+
+TEST(DriveSimulator, AuthenticatedPeriodsAllocateNothingOnEitherSide) {
+  HandClockedLink link;
+  link.controller().enable();
+  for (int i = 0; i < 10; ++i) link.period(0.1);
+  seaforce::testing::AllocationCounter counter;
+  for (int i = 0; i < 500; ++i) link.period(0.1);
+  EXPECT_EQ(counter.allocations(), 0u) << "seal, verify, replay window, acknowledgement check";
+  EXPECT_EQ(link.drive().counters().link.accepted, 511u);
 }
 
 TEST(DriveSimulator, ASecondProcessCanNeitherCommandNorTakeOverTheDrive) {
