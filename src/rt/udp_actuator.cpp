@@ -1,6 +1,7 @@
 #include "seaforce/rt/udp_actuator.hpp"
 
 #include <array>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -77,10 +78,11 @@ void UdpActuator::start() {
       }
     }
     if (!session_.established()) {
+      char timeout[32];
+      std::snprintf(timeout, sizeof(timeout), "%g", options_.handshake_timeout);
       throw std::runtime_error(
           "udp: no authenticated answer from the drive at " + options_.drive.host + ":" +
-          std::to_string(options_.drive.port) + " within " +
-          std::to_string(options_.handshake_timeout) +
+          std::to_string(options_.drive.port) + " within " + timeout +
           " s: is it running, with the same key file, and not held by another live session?");
     }
   }
