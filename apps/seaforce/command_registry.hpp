@@ -13,9 +13,10 @@
 ///   }  // namespace
 ///
 /// main() builds the CLI::App, calls every registered `add` in name order, parses and runs the
-/// chosen verb's callback. Exit codes (main.cpp): 0 ok; 2 configuration or usage error, i.e.
-/// seaforce::ConfigError, seaforce::cli::UsageError or a CLI11 parse error; 1 any other exception
-/// (a runtime failure). Errors are printed as one line "seaforce: error: <message>" on stderr.
+/// chosen verb's callback. Exit codes (exit_codes.hpp): 2 for seaforce::ConfigError,
+/// seaforce::cli::UsageError or a CLI11 parse error; the code an ExitFailure carries; 1 for any
+/// other exception (a runtime failure). Errors are printed as one line
+/// "seaforce: error: <message>" on stderr.
 
 #include <CLI/CLI.hpp>
 #include <stdexcept>

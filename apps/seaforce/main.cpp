@@ -1,6 +1,6 @@
 /// `seaforce`: one executable, verbs registered by the files in commands/ and reproduce/
-/// (command_registry.hpp). Exit codes: 0 ok, 2 configuration or usage error, 1 runtime failure;
-/// errors are one line "seaforce: error: <message>" on stderr.
+/// (command_registry.hpp). Exit codes: exit_codes.hpp; errors are one line
+/// "seaforce: error: <message>" on stderr.
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command_registry.hpp"
+#include "exit_codes.hpp"
 #include "seaforce/core/config_error.hpp"
 
 #ifndef SEAFORCE_VERSION
@@ -16,8 +17,8 @@
 
 namespace {
 
-constexpr int kExitUsage = 2;
-constexpr int kExitRuntime = 1;
+using seaforce::cli::kExitRuntime;
+using seaforce::cli::kExitUsage;
 
 int report(const std::string& message, int code) {
   std::string line = message;
@@ -58,8 +59,10 @@ int main(int argc, char** argv) {
     return report(e.what(), kExitUsage);
   } catch (const seaforce::cli::UsageError& e) {
     return report(e.what(), kExitUsage);
+  } catch (const seaforce::cli::ExitFailure& e) {
+    return report(e.what(), e.code());
   } catch (const std::exception& e) {
     return report(e.what(), kExitRuntime);
   }
-  return 0;
+  return seaforce::cli::kExitOk;
 }

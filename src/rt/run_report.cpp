@@ -48,6 +48,10 @@ void print_report(std::ostream& out, const RunReport& r) {
         << ", lost " << r.link.lost << ", duplicates " << r.link.duplicates << ", old "
         << r.link.old << ", restarts " << r.link.restarts << "\n";
   }
+  if (r.fault_periods > 0) {
+    out << "  safe reaction: " << r.fault_periods << " periods in fault, " << r.fault_torque_periods
+        << " with torque, max |torque| " << r.fault_max_abs_torque << " Nm\n";
+  }
   out << "  tracking while active (" << r.active_cycles << " cycles): RMS error "
       << r.rms_error * 1e3 << " mNm, max " << r.max_abs_error * 1e3 << " mNm\n";
 }

@@ -34,6 +34,8 @@ std::string_view to_string(SafetyFault fault) noexcept {
       return "slew_saturation";
     case SafetyFault::kDriveFault:
       return "drive_fault";
+    case SafetyFault::kOscillation:
+      return "oscillation";
   }
   return "unknown";
 }

@@ -48,8 +48,14 @@ std::optional<std::string> SupervisorConfig::validate(const std::string& prefix)
       .in_range_int("sequence_bits", sequence_bits, 8, 32)
       .positive("torque_limit", torque_limit, 1e3, "Nm")
       .positive("slew_limit", slew_limit, 1e9, "Nm/s")
+      .in_range("saturation_level", saturation_level, 0.5, 1.0)
       .in_range_int("saturation_limit", saturation_limit, 0, kMaxSamples)
       .in_range_int("slew_saturation_limit", slew_saturation_limit, 0, kMaxSamples)
+      .in_range_int("oscillation_window", oscillation_window, 1, OscillationDetector::kMaxWindow)
+      .in_range("oscillation_duty", oscillation_duty, 0.01, 1.0)
+      .in_range_int("oscillation_reversals", oscillation_reversals, 1, oscillation_window)
+      .in_range_int("growth_half_cycles", growth_half_cycles, 0, 1000)
+      .positive("growth_floor", growth_floor, 1e3, "Nm")
       .in_range_int("missing_limit", missing_limit, 0, kMaxSamples)
       .in_range_int("repeat_limit", repeat_limit, 0, kMaxSamples)
       .in_range_int("stale_limit", stale_limit, 0, kMaxSamples)
@@ -66,6 +72,7 @@ std::optional<std::string> SupervisorConfig::validate(const std::string& prefix)
       .in_range_int("drive_enable_timeout", drive_enable_timeout, 0, kMaxSamples)
       .in_range("reaction_damping", reaction_damping, 0.0, 1e3, "Nm s/rad")
       .in_range("reaction_torque_cap", reaction_torque_cap, 0.0, torque_limit, "Nm")
+      .in_range("reaction_damping_time", reaction_damping_time, 0.0, 60.0, "s")
       .in_range_int("clean_samples", clean_samples, 1, kMaxSamples);
   return v.error();
 }
@@ -75,6 +82,7 @@ SupervisorConfig supervisor_config_for(const Scenario& scenario, const EncoderSp
   c.encoders = encoders;
   c.torque_limit = scenario.controller.torque_limit;
   c.reaction_torque_cap = std::min(c.reaction_torque_cap, c.torque_limit);
+  c.growth_floor = 0.1 * c.torque_limit;
   const double k = scenario.controller.nominal.spring_stiffness;
   if (is_finite(k) && k > 0.0) c.max_deflection = 1.5 * c.torque_limit / k;
   if (is_finite(scenario.controller.reset_threshold) && scenario.controller.reset_threshold > 0.0) {
@@ -90,6 +98,11 @@ void SafetySupervisor::configure(const SupervisorConfig& config, double period) 
   period_ = period;
   rad_per_count_ = 2.0 * kPi / config.encoders.counts_per_revolution;
   watchdog_ns_ = static_cast<std::int64_t>(std::llround(config.watchdog_timeout * 1e9));
+  damping_periods_ =
+      static_cast<std::uint64_t>(std::llround(config.reaction_damping_time / period));
+  oscillation_.configure({config.torque_limit, config.saturation_level, config.oscillation_window,
+                          config.oscillation_duty, config.oscillation_reversals,
+                          config.growth_half_cycles, config.growth_floor});
   reset();
 }
 
@@ -109,6 +122,8 @@ void SafetySupervisor::reset() noexcept {
   periods_since_accept_ = 0;
   missing_run_ = repeat_run_ = stale_run_ = spike_run_ = overrun_run_ = 0;
   not_enabled_run_ = anomaly_run_ = saturation_run_ = slew_run_ = 0;
+  oscillation_.reset();
+  fault_periods_ = 0;
   clean_run_ = enabling_clean_ = 0;
   last_torque_ = 0.0;
   counters_ = {};
@@ -149,6 +164,7 @@ void SafetySupervisor::latch_conditions() noexcept {
   if (conditions_.empty()) return;
   if (state_ == SupervisorState::kEnabling || state_ == SupervisorState::kActive) {
     state_ = SupervisorState::kFault;
+    fault_periods_ = 0;
     first_fault_ = conditions_.first();
     ++counters_.fault_trips;
     latched_ |= conditions_;
@@ -226,6 +242,7 @@ const SupervisedMeasurement& SafetySupervisor::check_input(ReadStatus status,
   just_activated_ = false;
   measurement_.fresh = false;
   ++counters_.cycles;
+  if (state_ == SupervisorState::kFault) ++fault_periods_;
 
   // Watchdog on the loop itself.
   if (timing.lateness_ns > watchdog_ns_) flag(SafetyFault::kDeadlineMissed);
@@ -278,20 +295,26 @@ const SupervisedMeasurement& SafetySupervisor::check_input(ReadStatus status,
       state_ = SupervisorState::kActive;
       just_activated_ = true;
       anomaly_run_ = saturation_run_ = slew_run_ = 0;
+      oscillation_.reset();
     }
   }
   return measurement_;
 }
 
 SupervisedCommand SafetySupervisor::reaction() const noexcept {
-  if (config_.reaction == SafeReaction::kZeroTorque) return {0.0, false};
-  const double omega = measurement_.valid ? measurement_.omega_m : 0.0;
-  const double torque =
-      clamp_symmetric(-config_.reaction_damping * omega, config_.reaction_torque_cap);
+  if (config_.reaction == SafeReaction::kZeroTorque || fault_periods_ >= damping_periods_) {
+    return {0.0, false};
+  }
+  // A held velocity is not a measurement: damping on it would push with a constant torque for
+  // as long as the feedback is gone.
+  if (!measurement_.fresh) return {0.0, true};
+  const double torque = clamp_symmetric(-config_.reaction_damping * measurement_.omega_m,
+                                        config_.reaction_torque_cap);
   return {torque, true};
 }
 
-SupervisedCommand SafetySupervisor::check_output(const ControllerOutput& output) noexcept {
+SupervisedCommand SafetySupervisor::check_output(const ControllerOutput& output,
+                                                 double tracking_error) noexcept {
   SupervisedCommand command;
   switch (state_) {
     case SupervisorState::kDisabled:
@@ -301,6 +324,13 @@ SupervisedCommand SafetySupervisor::check_output(const ControllerOutput& output)
       command = {0.0, true};
       break;
     case SupervisorState::kActive: {
+      if (!measurement_.fresh) {
+        // No new sample this period: the output was not computed from a measurement (the loop
+        // does not run the controller on held data), so the drive gets zero torque, at once and
+        // without the slew limit. The run counters of the output checks are held.
+        command = {0.0, true};
+        break;
+      }
       const FaultSet before = conditions_;
       if ((output.status.flags & config_.anomaly_flags) != 0) {
         flag(SafetyFault::kControllerAnomaly);
@@ -319,6 +349,10 @@ SupervisedCommand SafetySupervisor::check_output(const ControllerOutput& output)
       if (std::abs(torque) > config_.torque_limit) {
         ++counters_.torque_clamped;
         torque = clamp_symmetric(torque, config_.torque_limit);
+      }
+      // At the limit, whoever clamped it: a controller that saturates its own output is as
+      // saturated as one the supervisor clamps.
+      if (std::abs(torque) >= config_.saturation_level * config_.torque_limit) {
         if (++saturation_run_ > config_.saturation_limit) flag(SafetyFault::kTorqueSaturation);
       } else {
         saturation_run_ = 0;
@@ -332,6 +366,7 @@ SupervisedCommand SafetySupervisor::check_output(const ControllerOutput& output)
         slew_run_ = 0;
       }
       command = {clamp_symmetric(torque, config_.torque_limit), true};
+      if (oscillation_.update(command.torque, tracking_error)) flag(SafetyFault::kOscillation);
       if (!(conditions_ == before)) {
         clean_run_ = 0;
         latch_conditions();

@@ -1,6 +1,10 @@
 // Every SafetyFault is tripped through both hardware backends (the in-process plant and the UDP
-// drive protocol against a DriveSimulator), with a real controller in the loop, and each trip
-// latches, names the right first fault and applies the safe reaction.
+// drive protocol against a DriveSimulator), with a real controller in the loop, under both safe
+// reactions, and each trip latches, names the right first fault and keeps the reaction's stated
+// worst case (docs/realtime.md): zero torque, stage off (zero_torque); |tau| <= cap on a fresh
+// velocity only, zero on a held one, for at most reaction_damping_time (damping). Before the trip
+// no command is computed from a measurement that is not fresh. A long outage and a drive killed
+// mid-run never push the link.
 
 #include <gtest/gtest.h>
 
@@ -21,6 +25,7 @@ using testing::RigOptions;
 
 constexpr int kFaultAt = 200;      // sample index of the injected fault (supervisor active by then)
 constexpr int kMaxPeriods = 1200;  // every case trips well before this
+constexpr double kDampingTime = 0.05;  // [s]: 150 periods, so that the tests see it end
 
 /// A controller whose output turns NaN from a given update on: real controllers never do that
 /// (they finalise their output), but the supervisor wraps *any* controller.
@@ -45,6 +50,8 @@ struct FaultCase {
   std::function<void(RigOptions&)> setup;
   /// Timing injected at each period (the watchdog case); default on time.
   std::function<CycleTiming(int)> timing;
+  /// Edits the scenario (the unstable-loop case).
+  std::function<void(Scenario&)> scenario = nullptr;
 };
 
 FaultCase sample_fault(SafetyFault fault, SampleFaultKind kind, std::uint64_t length,
@@ -108,12 +115,38 @@ FaultCase case_for(SafetyFault fault) {
       });
     case SafetyFault::kOutputNotFinite:
       return {fault, nullptr, nullptr};  // NanAfter controller, below
+    case SafetyFault::kOscillation:
+      // A PID with a P gain 100 times too high bangs between the limits.
+      return {fault, nullptr, nullptr, [](Scenario& s) {
+                s.controller.kind = ControllerKind::kPid;
+                s.controller.pid.p_gain = 1000.0;
+              }};
   }
   return {fault, nullptr, nullptr};
 }
 
 class FaultThroughBackend
     : public ::testing::TestWithParam<std::tuple<SafetyFault, Backend, SafeReaction>> {};
+
+/// The reaction's stated worst case, checked on one period in fault.
+void expect_reaction_bounds(const TraceRecord& r, const SafetySupervisor& supervisor,
+                            bool stage_enabled) {
+  const SupervisorConfig& cfg = supervisor.config();
+  ASSERT_TRUE(std::isfinite(r.tau_command));
+  const auto damping_periods =
+      static_cast<std::uint64_t>(std::llround(cfg.reaction_damping_time * 3000.0));
+  if (cfg.reaction == SafeReaction::kZeroTorque ||
+      supervisor.periods_in_fault() >= damping_periods) {
+    EXPECT_EQ(r.tau_command, 0.0);
+    EXPECT_FALSE(stage_enabled) << "safe torque off";
+  } else if (r.fresh == 0) {
+    EXPECT_EQ(r.tau_command, 0.0) << "damping on a held velocity";
+  } else {
+    EXPECT_LE(std::abs(r.tau_command), cfg.reaction_torque_cap);
+    EXPECT_EQ(r.tau_command,
+              clamp_symmetric(-cfg.reaction_damping * r.omega_m, cfg.reaction_torque_cap));
+  }
+}
 
 TEST_P(FaultThroughBackend, TripsLatchesAndReacts) {
   const auto [fault, backend, reaction] = GetParam();
@@ -123,9 +156,11 @@ TEST_P(FaultThroughBackend, TripsLatchesAndReacts) {
   auto edit = options.supervisor;
   options.supervisor = [edit, reaction = reaction](SupervisorConfig& s) {
     s.reaction = reaction;
+    s.reaction_damping_time = kDampingTime;
     if (edit) edit(s);
   };
-  const Scenario scenario = testing::rig_scenario();
+  Scenario scenario = testing::rig_scenario();
+  if (c.scenario) c.scenario(scenario);
 
   auto run_case = [&](auto& rig) {
     rig.supervisor().request_enable();
@@ -134,7 +169,13 @@ TEST_P(FaultThroughBackend, TripsLatchesAndReacts) {
     const int periods = rig.run_until(
         [&](const TraceRecord& r) {
           last = r;
-          was_active = was_active || r.state == static_cast<std::uint8_t>(SupervisorState::kActive);
+          if (r.state == static_cast<std::uint8_t>(SupervisorState::kActive)) {
+            was_active = true;
+            // Before the trip: a period without a fresh sample commands nothing.
+            if (r.fresh == 0) {
+              EXPECT_EQ(r.tau_command, 0.0) << "cycle " << r.cycle;
+            }
+          }
           return r.state == static_cast<std::uint8_t>(SupervisorState::kFault);
         },
         kMaxPeriods, c.timing);
@@ -147,22 +188,23 @@ TEST_P(FaultThroughBackend, TripsLatchesAndReacts) {
         << "first " << to_string(*rig.supervisor().first_fault());
     EXPECT_GE(rig.supervisor().counters().condition_cycles[static_cast<std::size_t>(fault)], 1u);
 
-    // The reaction holds on the following periods and the output stays finite and capped.
-    for (int i = 0; i < 30; ++i) last = rig.step();
+    // The reaction, from the tripping period until well after the damping time, the fault's own
+    // samples (held, dropped, not finite) included.
+    const bool enabled_at_trip = rig.hardware().enabled();
+    if (reaction == SafeReaction::kDamping && last.fresh == 1) {
+      EXPECT_TRUE(enabled_at_trip);
+    }
+    expect_reaction_bounds(last, rig.supervisor(), enabled_at_trip);
+    int torque_periods = last.tau_command != 0.0 ? 1 : 0;
+    for (int i = 0; i < 250; ++i) {
+      last = rig.step(c.timing ? c.timing(periods + i) : CycleTiming{});
+      expect_reaction_bounds(last, rig.supervisor(), rig.hardware().enabled());
+      if (last.tau_command != 0.0) ++torque_periods;
+    }
     EXPECT_EQ(rig.supervisor().state(), SupervisorState::kFault) << "faults latch";
-    const SupervisorConfig& cfg = rig.supervisor().config();
-    EXPECT_TRUE(std::isfinite(last.tau_command));
+    EXPECT_LE(torque_periods, static_cast<int>(std::llround(kDampingTime * 3000.0)));
     if (reaction == SafeReaction::kZeroTorque) {
-      EXPECT_EQ(last.tau_command, 0.0);
-      EXPECT_FALSE(rig.hardware().enabled());
-    } else {
-      EXPECT_LE(std::abs(last.tau_command), cfg.reaction_torque_cap + 1e-12);
-      EXPECT_NEAR(
-          last.tau_command,
-          std::isfinite(last.omega_m)
-              ? clamp_symmetric(-cfg.reaction_damping * last.omega_m, cfg.reaction_torque_cap)
-              : 0.0,
-          1e-12);
+      EXPECT_EQ(torque_periods, 0);
     }
   };
 
@@ -188,17 +230,66 @@ std::string case_name(
 INSTANTIATE_TEST_SUITE_P(EveryFault, FaultThroughBackend,
                          ::testing::Combine(::testing::ValuesIn(kAllSafetyFaults),
                                             ::testing::Values(Backend::kSim, Backend::kUdp),
-                                            ::testing::Values(SafeReaction::kDamping)),
+                                            ::testing::Values(SafeReaction::kDamping,
+                                                              SafeReaction::kZeroTorque)),
                          case_name);
 
-// The zero-torque reaction, checked on a representative subset.
-INSTANTIATE_TEST_SUITE_P(ZeroTorqueReaction, FaultThroughBackend,
-                         ::testing::Combine(::testing::Values(SafetyFault::kSampleMissing,
-                                                              SafetyFault::kEncoderSpike,
-                                                              SafetyFault::kDriveFault),
-                                            ::testing::Values(Backend::kSim, Backend::kUdp),
-                                            ::testing::Values(SafeReaction::kZeroTorque)),
-                         case_name);
+/// The true state of the sim backend's plant.
+SeaState true_state(Rig<>& rig) {
+  return static_cast<const SimActuator&>(rig.hardware()).drive().sea().true_state();
+}
+
+// The case: the default scenario, released at 1.4 s, loses its feedback from sample 4400
+// for 3000 samples (1 s) under the default damping reaction. The held velocity used to be damped
+// for the whole second, +0.3 Nm, and the link turned 81 rad and left the outage at 137 rad/s;
+// now nothing is commanded while the feedback is gone, and the frame, moving at about 39 rad/s
+// when the feedback went, coasts to rest.
+TEST(LongOutage, NothingIsCommandedWithoutFeedbackAndTheLinkCoastsToRest) {
+  RigOptions options;
+  options.drive.faults.add({SampleFaultKind::kDrop, 4400, 3000, 0.0});
+  options.supervisor = [](SupervisorConfig& s) { s.clean_samples = 300; };  // the CLI's
+  Rig<> rig(Backend::kSim, testing::rig_scenario(), options);
+  rig.supervisor().request_enable();
+  rig.run(4400);
+  ASSERT_EQ(rig.supervisor().state(), SupervisorState::kActive);
+  const SeaState at_loss = true_state(rig);
+  ASSERT_GT(std::abs(at_loss.omega_h), 10.0) << "the frame must be moving for this test";
+  double peak_torque = 0.0;
+  double late_speed = 0.0;  // max |omega_h| over the outage's last 0.1 s
+  for (int i = 0; i < 3000; ++i) {
+    peak_torque = std::max(peak_torque, std::abs(rig.step().tau_command));
+    if (i >= 2700) late_speed = std::max(late_speed, std::abs(true_state(rig).omega_h));
+  }
+  EXPECT_EQ(rig.supervisor().first_fault(), SafetyFault::kSampleMissing);
+  EXPECT_EQ(peak_torque, 0.0);
+  EXPECT_LT(std::abs(true_state(rig).theta_h - at_loss.theta_h), 2.0 * kPi) << "under a turn";
+  EXPECT_LT(late_speed, 0.2 * std::abs(at_loss.omega_h));
+}
+
+// udp: the drive process dies mid-run. The loop sees no sample any more and must not push with
+// the last velocity it had.
+TEST(DriveKilled, TheLoopCommandsNothingAfterTheFeedbackStops) {
+  Rig<> rig(Backend::kUdp, testing::rig_scenario(), {});
+  rig.supervisor().request_enable();
+  rig.run(500);
+  ASSERT_EQ(rig.supervisor().state(), SupervisorState::kActive);
+  rig.kill_drive();
+  // A feedback packet already in flight may still arrive once; after it, nothing is fresh.
+  int fresh = 0;
+  double peak_without_feedback = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    const TraceRecord r = rig.step();
+    fresh += r.fresh;
+    if (r.fresh == 0) {
+      peak_without_feedback = std::max(peak_without_feedback, std::abs(r.tau_command));
+    }
+  }
+  EXPECT_LE(fresh, 1);
+  EXPECT_EQ(rig.supervisor().state(), SupervisorState::kFault);
+  EXPECT_EQ(rig.supervisor().first_fault(), SafetyFault::kSampleMissing);
+  EXPECT_EQ(peak_without_feedback, 0.0);
+  EXPECT_FALSE(rig.hardware().enabled()) << "the damping time is over: safe torque off";
+}
 
 }  // namespace
 }  // namespace seaforce::rt

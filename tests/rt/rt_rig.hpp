@@ -113,6 +113,12 @@ class Rig {
     feedback_pending_ = false;
   }
 
+  /// udp: the drive process dies (its socket closes); the loop goes on alone.
+  void kill_drive() {
+    drive_.reset();
+    feedback_pending_ = false;
+  }
+
   SafetySupervisor& supervisor() { return supervisor_; }
   ActuatorInterface& hardware() { return *hardware_; }
   DriveSimulator* drive() { return drive_.get(); }

@@ -4,7 +4,8 @@
 /// supervisor, and reports wake-up latency, period jitter, overruns and update() time
 /// (docs/realtime.md). Parameters can be changed while it runs: --watch reloads the config file
 /// when it changes, --commands reads `set controller.KEY=VALUE`, `enable`, `disable`, `clear`,
-/// `status` and `stop` lines from standard input.
+/// `status` and `stop` lines from standard input. A run that ends with the supervisor in fault
+/// exits with kExitFault (exit_codes.hpp) unless --allow-fault-exit-zero.
 
 #ifdef SEAFORCE_RT_AVAILABLE
 
@@ -19,13 +20,16 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "command_registry.hpp"
+#include "exit_codes.hpp"
 #include "scenario_options.hpp"
+#include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/core/config_error.hpp"
@@ -43,7 +47,7 @@ using namespace seaforce::rt;
 struct RunOptions {
   ScenarioOptions scenario;
   std::string hardware;
-  double duration = -1.0;  // < 0: the scenario's sim.duration
+  std::optional<double> duration;  // not given: the scenario's sim.duration
   std::string out;
   std::string json;
   // udp
@@ -69,7 +73,7 @@ struct RunOptions {
   // live changes
   bool watch = false;
   bool commands = false;
-  bool fail_on_fault = false;
+  bool allow_fault_exit_zero = false;
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -159,7 +163,20 @@ nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
       {"tracking",
        {{"active_cycles", r.active_cycles},
         {"rms_error_nm", r.rms_error},
-        {"max_abs_error_nm", r.max_abs_error}}},
+        {"max_abs_error_nm", r.max_abs_error},
+        {"stale_zero_periods", r.stale_zero_periods}}},
+      {"reaction",
+       {{"fault_periods", r.fault_periods},
+        {"torque_periods", r.fault_torque_periods},
+        {"max_abs_torque_nm", r.fault_max_abs_torque}}},
+      {"final_controller",
+       {{"kind", std::string(to_string(r.final_controller.kind))},
+        {"parameter_version", r.final_parameter_version},
+        {"nominal",
+         {{"spring_stiffness", r.final_controller.nominal.spring_stiffness},
+          {"motor_inertia", r.final_controller.nominal.motor_inertia},
+          {"link_inertia", r.final_controller.nominal.link_inertia},
+          {"torque_constant", r.final_controller.nominal.torque_constant}}}}},
       {"trace", {{"records", r.trace_records}, {"dropped", r.trace_dropped}}},
       {"parameter_updates", r.parameter_updates},
       {"requests_rejected", r.requests_rejected},
@@ -187,6 +204,10 @@ std::unique_ptr<ActuatorInterface> make_hardware(const RunOptions& o, const Scen
     UdpActuatorOptions u;
     u.local = parse_endpoint(o.bind, "--bind");
     u.drive = parse_endpoint(o.drive, "--drive");
+    if (u.drive.port == 0) {
+      throw ConfigError("--drive = '" + o.drive +
+                        "': port 0 names no drive (allowed: a port in 1..65535)");
+    }
     u.allow_non_loopback = o.allow_network;
     u.encoders = encoder_spec_for(scenario, o.counter_bits, o.counter_offset);
     u.mode = parse_mode(o.mode);
@@ -236,11 +257,63 @@ bool handle_command(const std::string& line, Runner<AnyController>& runner, Scen
   return true;
 }
 
+/// Refuses two of --config, --out and --json naming the same file: one would overwrite the other.
+void check_distinct_files(const RunOptions& o) {
+  const std::pair<const char*, const std::string*> files[] = {
+      {"--config", &o.scenario.config}, {"--out", &o.out}, {"--json", &o.json}};
+  for (std::size_t i = 0; i < std::size(files); ++i) {
+    for (std::size_t j = i + 1; j < std::size(files); ++j) {
+      if (files[i].second->empty() || files[j].second->empty()) continue;
+      std::error_code error;
+      const auto a = std::filesystem::weakly_canonical(*files[i].second, error);
+      const auto b = std::filesystem::weakly_canonical(*files[j].second, error);
+      if (!error && a == b) {
+        throw UsageError(std::string(files[i].first) + " and " + files[j].first +
+                         " name the same file '" + *files[j].second + "'");
+      }
+    }
+  }
+}
+
+/// What --watch takes from a changed file: its controller: section (with --controller and every
+/// --set applied again), over the running scenario. Every field of `live` counts as set, so a
+/// controller.nominal.* field that the file leaves out keeps its running value instead of
+/// following an edited plant. nullopt when the controller did not change. ConfigError when the
+/// new controller is invalid (checked against the running plant and settings).
+std::optional<Scenario> reload_controller(const RunOptions& o, const Scenario& live) {
+  ScenarioBuilder builder(live);
+  builder.merge_file(o.scenario.config);
+  if (!o.scenario.controller.empty()) {
+    builder.set("controller.kind", o.scenario.controller,
+                "--controller '" + o.scenario.controller + "'");
+  }
+  for (const std::string& assignment : o.scenario.overrides) builder.apply_override(assignment);
+  const Scenario edited = builder.resolve();
+
+  Scenario others = edited;
+  others.controller = live.controller;
+  if (to_yaml(others) != to_yaml(live)) {
+    std::cerr << "seaforce run: " << o.scenario.config
+              << ": only the controller: section is applied while running; the changes to the "
+                 "other sections are ignored"
+              << std::endl;
+  }
+  Scenario next = live;
+  next.controller = edited.controller;
+  if (to_yaml(next) == to_yaml(live)) return std::nullopt;
+  if (auto problem = next.validate()) throw ConfigError(o.scenario.config + ": " + *problem);
+  return next;
+}
+
 void run(const RunOptions& o) {
   Scenario scenario = load_scenario_options(o.scenario);  // ConfigError: exit 2
   if (o.trace_every < 1)
     throw ConfigError("--trace-every = " + std::to_string(o.trace_every) +
                       " is out of range: allowed [1, 1000000]");
+  check_distinct_files(o);
+  if (o.watch && o.scenario.config.empty()) {
+    throw UsageError("--watch needs --config: there is no file to watch");
+  }
   std::unique_ptr<ActuatorInterface> hardware = make_hardware(o, scenario);
 
   SupervisorConfig supervisor = supervisor_config_for(scenario, hardware->encoders());
@@ -249,7 +322,7 @@ void run(const RunOptions& o) {
   for (const std::string& s : o.supervisor) set_supervisor_field(supervisor, s);
 
   RunnerOptions options;
-  options.duration = o.duration < 0.0 ? scenario.sim.duration : o.duration;
+  options.duration = o.duration.value_or(scenario.sim.duration);
   options.realtime.priority = o.priority;
   options.realtime.cpu = o.cpu;
   options.realtime.lock_memory = !o.no_mlock;
@@ -290,7 +363,7 @@ void run(const RunOptions& o) {
   // for it.
   Scenario live = scenario;
   std::filesystem::file_time_type stamp{};
-  const bool watching = o.watch && !o.scenario.config.empty();
+  const bool watching = o.watch;
   if (watching) stamp = std::filesystem::last_write_time(o.scenario.config);
   bool stdin_open = o.commands;
   std::string pending;
@@ -323,11 +396,15 @@ void run(const RunOptions& o) {
       if (!error && now_stamp != stamp) {
         stamp = now_stamp;
         try {
-          const Scenario next = load_scenario_options(o.scenario);
-          runner.set_controller_config(next.controller);
-          live = next;
-          std::cout << "seaforce run: reloaded the controller from " << o.scenario.config
-                    << std::endl;
+          if (const std::optional<Scenario> next = reload_controller(o, live)) {
+            runner.set_controller_config(next->controller);
+            live = *next;
+            std::cout << "seaforce run: reloaded the controller from " << o.scenario.config
+                      << std::endl;
+          } else {
+            std::cout << "seaforce run: " << o.scenario.config << " changed, the controller did not"
+                      << std::endl;
+          }
         } catch (const ConfigError& e) {
           std::cerr << "seaforce run: reload rejected: " << e.what() << std::endl;
         }
@@ -346,8 +423,13 @@ void run(const RunOptions& o) {
     file.flush();
     if (!file) throw std::runtime_error(o.json + ": cannot write the report");
   }
-  if (o.fail_on_fault && report.final_state == SupervisorState::kFault) {
-    throw std::runtime_error("the run ended in fault: " + to_string(report.latched));
+  if (report.final_state == SupervisorState::kFault && !o.allow_fault_exit_zero) {
+    throw ExitFailure("the run ended in fault: first " +
+                          std::string(report.first_fault ? to_string(*report.first_fault)
+                                                         : std::string_view("unknown")) +
+                          ", latched " + to_string(report.latched) +
+                          " (--allow-fault-exit-zero exits 0 after a fault)",
+                      kExitFault);
   }
 }
 
@@ -360,7 +442,7 @@ void add_run(CLI::App& app) {
                   "Backend: sim (in-process plant) or udp (drive protocol)")
       ->required();
   cmd->add_option("--duration", o->duration,
-                  "Run time [s]; 0 = until stopped (default: sim.duration)");
+                  "Run time [s], 0..1e7; 0 = until stopped (default: sim.duration)");
   cmd->add_option("-o,--out", o->out, "Write the trace as CSV to this file");
   cmd->add_option("--json", o->json, "Write the report as JSON to this file");
   cmd->add_option("--drive", o->drive,
@@ -379,15 +461,17 @@ void add_run(CLI::App& app) {
   cmd->add_option("--supervisor", o->supervisor,
                   "A supervisor limit KEY=VALUE (repeatable; see docs/realtime.md)");
   cmd->add_option("--reaction", o->reaction, "Safe reaction on a fault: damping or zero_torque");
-  cmd->add_option("--priority", o->priority, "SCHED_FIFO priority, 0 = normal scheduling");
-  cmd->add_option("--cpu", o->cpu, "CPU to pin the loop to; -1 = the last CPU; -2 = no pinning");
+  cmd->add_option("--priority", o->priority, "SCHED_FIFO priority 1..99, 0 = normal scheduling");
+  cmd->add_option("--cpu", o->cpu,
+                  "Online CPU to pin the loop to; -1 = the last CPU; -2 = no pinning");
   cmd->add_flag("--no-mlock", o->no_mlock, "Do not lock memory");
   cmd->add_option("--trace-every", o->trace_every, "Trace every n-th period");
   cmd->add_flag("--no-enable", o->no_enable, "Start disabled (enable with --commands)");
   cmd->add_flag("--watch", o->watch, "Reload the controller when the config file changes");
   cmd->add_flag("--commands", o->commands,
                 "Read commands from standard input (see docs/realtime.md)");
-  cmd->add_flag("--fail-on-fault", o->fail_on_fault, "Exit 1 when the run ends in fault");
+  cmd->add_flag("--allow-fault-exit-zero", o->allow_fault_exit_zero,
+                "Exit 0 even when the run ends in fault (default: exit 3)");
   cmd->callback([o] { run(*o); });
 }
 

@@ -6,8 +6,13 @@
 ///   1. take a newly published controller, if any (TripleBuffer::fetch: the period boundary)
 ///   2. hardware read()            -> SafetySupervisor::check_input()
 ///   3. reference tau_d(t), link acceleration estimate (filtered finite difference)
-///   4. controller update(), only while the supervisor is active (reset on activation)
+///   4. controller update(), only while the supervisor is active and the sample is fresh (reset
+///      on activation): a controller is never run on a held measurement
 ///   5. SafetySupervisor::check_output() -> enable/disable -> hardware write()
+///
+/// The spring torque tau_s, the tracking error and the current-mode conversion use the nominal
+/// model of the controller in use (its slot's configuration), so that a retune of
+/// controller.nominal.* moves them with it.
 ///
 /// step() is noexcept and allocation-free: the controller lives in the triple buffer's front
 /// slot and is used in place.
@@ -48,10 +53,14 @@ struct ControllerSlot {
 /// Tracking and activity figures accumulated by the cycle.
 struct CycleCounters {
   std::uint64_t cycles = 0;
-  std::uint64_t active_cycles = 0;      ///< periods in which the controller ran
-  std::uint64_t parameter_updates = 0;  ///< controllers taken from the hand-over
-  double sum_squared_error = 0.0;       ///< sum of (tau_s - tau_d)^2 while active [Nm^2]
-  double max_abs_error = 0.0;           ///< max |tau_s - tau_d| while active [Nm]
+  std::uint64_t active_cycles = 0;         ///< periods in which the controller ran
+  std::uint64_t parameter_updates = 0;     ///< controllers taken from the hand-over
+  double sum_squared_error = 0.0;          ///< sum of (tau_s - tau_d)^2 while active [Nm^2]
+  double max_abs_error = 0.0;              ///< max |tau_s - tau_d| while active [Nm]
+  std::uint64_t stale_zero_periods = 0;    ///< active periods without a fresh sample: zero torque
+  std::uint64_t fault_periods = 0;         ///< periods in kFault
+  std::uint64_t fault_torque_periods = 0;  ///< of those, periods with a non-zero torque command
+  double fault_max_abs_torque = 0.0;       ///< max |torque command| in kFault [Nm]
 };
 
 template <RealtimeController C>
@@ -67,8 +76,6 @@ class ControlCycle {
         reference_(scenario.reference, scenario.sim.duration),
         acceleration_(scenario.sensors.acceleration_cutoff, scenario.sim.control_period()),
         period_(scenario.sim.control_period()),
-        nominal_stiffness_(scenario.controller.nominal.spring_stiffness),
-        torque_constant_(scenario.controller.nominal.torque_constant),
         mode_(mode) {}
 
   TraceRecord step(const CycleTiming& timing) noexcept {
@@ -90,17 +97,20 @@ class ControlCycle {
     const ControllerInput input{r.tau_d,   r.tau_d_dot, r.tau_d_ddot, m.theta_m,
                                 m.theta_h, m.omega_m,   m.omega_h,    alpha_h};
 
+    const double nominal_stiffness = slot.config.nominal.spring_stiffness;
+    const double tau_s = nominal_stiffness * (m.theta_m - m.theta_h);
     ControllerOutput output;
     output.tau_m = 0.0;
     std::int64_t update_ns = -1;
-    if (supervisor_.controller_active()) {
-      if (supervisor_.just_activated()) slot.controller.reset();
+    if (supervisor_.just_activated()) slot.controller.reset();
+    if (supervisor_.controller_active() && m.fresh) {
       const std::int64_t begin = monotonic_now_ns();
       output = slot.controller.update(input);
       update_ns = monotonic_now_ns() - begin;
     }
 
-    const SupervisedCommand command = supervisor_.check_output(output);
+    const SupervisedCommand command =
+        supervisor_.check_output(output, update_ns >= 0 ? tau_s - r.tau_d : kNaN);
     if (command.enable != hardware_.enabled()) {
       if (command.enable) {
         hardware_.enable();
@@ -108,11 +118,20 @@ class ControlCycle {
         hardware_.disable();
       }
     }
-    const double setpoint =
-        mode_ == CommandMode::kCurrent ? command.torque / torque_constant_ : command.torque;
+    const double setpoint = mode_ == CommandMode::kCurrent
+                                ? command.torque / slot.config.nominal.torque_constant
+                                : command.torque;
     hardware_.write({mode_, setpoint});
 
-    const double tau_s = nominal_stiffness_ * (m.theta_m - m.theta_h);
+    if (supervisor_.state() == SupervisorState::kFault) {
+      ++counters_.fault_periods;
+      if (command.torque != 0.0) ++counters_.fault_torque_periods;
+      if (std::abs(command.torque) > counters_.fault_max_abs_torque) {
+        counters_.fault_max_abs_torque = std::abs(command.torque);
+      }
+    } else if (supervisor_.controller_active() && !m.fresh) {
+      ++counters_.stale_zero_periods;
+    }
     if (update_ns >= 0) {
       const double error = tau_s - r.tau_d;
       ++counters_.active_cycles;
@@ -160,8 +179,6 @@ class ControlCycle {
   ReferenceGenerator reference_;
   LinkAccelerationEstimator acceleration_;
   double period_;
-  double nominal_stiffness_;
-  double torque_constant_;
   CommandMode mode_;
   CycleCounters counters_;
 };

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "seaforce/control/controller_config.hpp"
 #include "seaforce/rt/actuator_interface.hpp"
 #include "seaforce/rt/latency_histogram.hpp"
 #include "seaforce/rt/realtime_thread.hpp"
@@ -41,8 +42,17 @@ struct RunReport {
   LinkCounters link;
 
   std::uint64_t active_cycles = 0;
-  double rms_error = 0.0;      ///< RMS of tau_s - tau_d while active [Nm]
-  double max_abs_error = 0.0;  ///< [Nm]
+  double rms_error = 0.0;                ///< RMS of tau_s - tau_d while active [Nm]
+  double max_abs_error = 0.0;            ///< [Nm]
+  std::uint64_t stale_zero_periods = 0;  ///< active periods without a fresh sample (zero torque)
+
+  // What the safe reaction did (docs/realtime.md states its worst case).
+  std::uint64_t fault_periods = 0;         ///< periods in kFault
+  std::uint64_t fault_torque_periods = 0;  ///< of those, with a non-zero torque command
+  double fault_max_abs_torque = 0.0;       ///< [Nm]
+
+  ControllerConfig final_controller;          ///< the configuration in use at the end
+  std::uint64_t final_parameter_version = 0;  ///< its version (0: the initial one)
 
   std::uint64_t trace_records = 0;  ///< records taken by the logging thread
   std::uint64_t trace_dropped = 0;  ///< records lost to a full ring

@@ -20,6 +20,8 @@
 ///
 /// Safety limits (SupervisorConfig) are fixed for a run; only the controller can be retuned.
 
+#include <sched.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -31,6 +33,7 @@
 #include <thread>
 #include <utility>
 
+#include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 #include "seaforce/rt/actuator_interface.hpp"
 #include "seaforce/rt/control_cycle.hpp"
@@ -47,13 +50,26 @@
 namespace seaforce::rt {
 
 struct RunnerOptions {
-  double duration = 3.0;  ///< [s]; 0 = until request_stop()
+  double duration = 3.0;  ///< [s], 0..1e7; 0 = until request_stop()
   RealtimeOptions realtime;
   std::size_t trace_capacity = 1u << 15;  ///< records the ring holds (~11 s at 3 kHz) [records]
   int trace_decimation = 1;               ///< trace every n-th period [periods]
   std::string trace_csv;                  ///< CSV trace file; empty = none
   bool auto_enable = true;                ///< request enable before the first period
   CommandMode mode = CommandMode::kTorque;
+
+  /// The first value that makes no sense, naming "<prefix>.<field>": a negative or non-finite
+  /// duration, a priority outside 0..max SCHED_FIFO priority, a CPU that is not online (-1 and
+  /// -2 are the documented specials), a decimation below 1, an empty ring. Nothing is clamped.
+  [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "run") const {
+    Validator v(prefix);
+    v.in_range("duration", duration, 0.0, 1e7, "s")
+        .in_range_int("realtime.priority", realtime.priority, 0, sched_get_priority_max(SCHED_FIFO))
+        .in_range_int("realtime.cpu", realtime.cpu, -2, online_cpus() - 1)
+        .in_range_int("trace_decimation", trace_decimation, 1, 1'000'000)
+        .in_range_int("trace_capacity", static_cast<long long>(trace_capacity), 2, 1LL << 24);
+    return v.error();
+  }
 };
 
 template <RealtimeController C>
@@ -72,10 +88,7 @@ class Runner {
         controllers_(ControllerSlot<C>{scenario.controller, factory_(scenario.controller), 0}),
         ring_(options_.trace_capacity),
         cycle_(hardware, supervisor_, controllers_, scenario, options_.mode) {
-    Validator("run")
-        .in_range("duration", options_.duration, 0.0, 1e7, "s")
-        .in_range_int("trace_decimation", options_.trace_decimation, 1, 1'000'000)
-        .throw_if_invalid();
+    if (auto error = options_.validate()) throw ConfigError(*error);
   }
 
   /// Runs to the end (duration or request_stop()). Call once.
@@ -119,6 +132,12 @@ class Runner {
                            : std::sqrt(cycle_.counters().sum_squared_error /
                                        static_cast<double>(report.active_cycles));
     report.max_abs_error = cycle_.counters().max_abs_error;
+    report.stale_zero_periods = cycle_.counters().stale_zero_periods;
+    report.fault_periods = cycle_.counters().fault_periods;
+    report.fault_torque_periods = cycle_.counters().fault_torque_periods;
+    report.fault_max_abs_torque = cycle_.counters().fault_max_abs_torque;
+    report.final_controller = controllers_.front().config;  // the loop has ended: no race
+    report.final_parameter_version = controllers_.front().version;
     report.trace_records = logger.records();
     report.trace_dropped = trace_dropped_;
     report.parameter_updates = cycle_.counters().parameter_updates;

@@ -23,11 +23,12 @@ enum class SafetyFault : std::uint8_t {
   kDeadlineMissed,     ///< watchdog: a wake-up later than watchdog_timeout, or overruns in a row
   kControllerAnomaly,  ///< |w| far past its threshold for too long, or alarming status flags
   kOutputNotFinite,    ///< the controller returned NaN or Inf torque
-  kTorqueSaturation,   ///< command clamped to torque_limit for more than saturation_limit samples
+  kTorqueSaturation,   ///< command at the torque limit for more than saturation_limit samples
   kSlewSaturation,     ///< command rate-limited for more than slew_saturation_limit samples
   kDriveFault,         ///< the drive reports a fault or watchdog, or did not enable in time
+  kOscillation,        ///< bang-bang saturation or a growing error oscillation (unstable loop)
 };
-inline constexpr std::size_t kSafetyFaultCount = 15;
+inline constexpr std::size_t kSafetyFaultCount = 16;
 
 /// Every fault, in declaration order (for tables, loops and tests).
 inline constexpr std::array<SafetyFault, kSafetyFaultCount> kAllSafetyFaults = {
@@ -36,6 +37,7 @@ inline constexpr std::array<SafetyFault, kSafetyFaultCount> kAllSafetyFaults = {
     SafetyFault::kMotorVelocity,    SafetyFault::kLinkVelocity,      SafetyFault::kSpringDeflection,
     SafetyFault::kDeadlineMissed,   SafetyFault::kControllerAnomaly, SafetyFault::kOutputNotFinite,
     SafetyFault::kTorqueSaturation, SafetyFault::kSlewSaturation,    SafetyFault::kDriveFault,
+    SafetyFault::kOscillation,
 };
 
 /// "sample_missing", "encoder_spike", ...

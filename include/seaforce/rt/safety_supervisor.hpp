@@ -18,7 +18,13 @@
 ///   fault --request_clear, accepted after clean_samples clean--> disabled
 ///   disabled, enabling, active --request_disable--> disabled
 /// Faults seen while disabled do not latch but hold back enabling. Safe reaction: zero torque
-/// with the power stage off, or damping -b omega_m capped at reaction_torque_cap.
+/// with the power stage off, or damping -b omega_m capped at reaction_torque_cap for at most
+/// reaction_damping_time, then zero torque with the stage off.
+///
+/// Fresh data only: a command is never computed from a measurement that was not accepted in the
+/// same period. While active, a period without a fresh sample commands zero torque (the
+/// controller is not run on held data); the damping reaction commands zero torque in a period
+/// without a fresh velocity.
 ///
 /// Real-time safe: every call after configure() is noexcept, allocation- and lock-free, and the
 /// returned torque is finite and within torque_limit whatever the input.
@@ -30,6 +36,7 @@
 
 #include "seaforce/control/controller.hpp"
 #include "seaforce/rt/actuator_interface.hpp"
+#include "seaforce/rt/oscillation_detector.hpp"
 #include "seaforce/rt/safety_fault.hpp"
 #include "seaforce/rt/sequence_tracker.hpp"
 #include "seaforce/rt/wrapping_counter.hpp"
@@ -45,7 +52,9 @@ enum class SupervisorState : std::uint8_t { kDisabled, kEnabling, kActive, kFaul
 
 enum class SafeReaction : std::uint8_t {
   kZeroTorque,  ///< zero torque, power stage off (safe torque off)
-  kDamping,     ///< tau = -reaction_damping omega_m, |tau| <= reaction_torque_cap, stage on
+  /// tau = -reaction_damping omega_m, |tau| <= reaction_torque_cap, stage on, only on a fresh
+  /// velocity and for at most reaction_damping_time; then as kZeroTorque.
+  kDamping,
 };
 [[nodiscard]] std::string_view to_string(SafeReaction reaction) noexcept;
 [[nodiscard]] std::optional<SafeReaction> parse_safe_reaction(std::string_view name) noexcept;
@@ -56,8 +65,16 @@ struct SupervisorConfig {
 
   double torque_limit = 2.0;         ///< |tau| sent to the drive [Nm]
   double slew_limit = 5000.0;        ///< |d tau / dt| [Nm/s]; SM's switching needs ~3200
-  int saturation_limit = 1500;       ///< clamped this many samples in a row: fault [samples]
+  double saturation_level = 0.95;    ///< |tau| >= this fraction of torque_limit: saturated [-]
+  int saturation_limit = 1500;       ///< saturated this many samples in a row: fault [samples]
   int slew_saturation_limit = 1500;  ///< rate-limited this many in a row: fault [samples]
+
+  // Oscillation (oscillation_detector.hpp): bang-bang saturation or a growing error oscillation.
+  int oscillation_window = 300;   ///< [samples] (0.1 s at 3 kHz)
+  double oscillation_duty = 0.5;  ///< saturated fraction of the window [-]
+  int oscillation_reversals = 4;  ///< sign changes between saturated samples in the window
+  int growth_half_cycles = 4;     ///< growing error half-cycles in a row; 0 = off
+  double growth_floor = 0.2;      ///< peak |tau_s - tau_d| of a counted half-cycle [Nm]
 
   int missing_limit = 3;  ///< periods in a row without a sample [samples]
   int repeat_limit = 3;   ///< periods in a row with only old/repeated sequence numbers [samples]
@@ -82,16 +99,18 @@ struct SupervisorConfig {
   int drive_enable_timeout = 30;  ///< samples for the drive to report enabled [samples]
 
   SafeReaction reaction = SafeReaction::kDamping;
-  double reaction_damping = 0.01;    ///< b of the damping reaction [Nm s/rad]
-  double reaction_torque_cap = 0.3;  ///< [Nm], at most torque_limit
-  int clean_samples = 300;           ///< clean samples to go active, or to accept a clear [samples]
+  double reaction_damping = 0.01;      ///< b of the damping reaction [Nm s/rad]
+  double reaction_torque_cap = 0.3;    ///< [Nm], at most torque_limit
+  double reaction_damping_time = 0.5;  ///< damping lasts at most this after the trip [s]
+  int clean_samples = 300;  ///< clean samples to go active, or to accept a clear [samples]
 
   /// The first violated constraint, naming "<prefix>.<field>", or nullopt.
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "supervisor") const;
 };
 
 /// Defaults that follow a scenario: the controller's torque limit, 1.5 times its deflection at
-/// the nominal stiffness, w limit at 20 w_th, and the backend's encoders.
+/// the nominal stiffness, w limit at 20 w_th, the growth floor at 0.1 torque_limit, and the
+/// backend's encoders.
 [[nodiscard]] SupervisorConfig supervisor_config_for(const Scenario& scenario,
                                                      const EncoderSpec& encoders);
 
@@ -160,7 +179,9 @@ class SafetySupervisor {
   /// True in the first active period after enabling: reset the controller then (bumpless start).
   [[nodiscard]] bool just_activated() const noexcept { return just_activated_; }
   /// Turns the controller's output (ignored unless active) into the command for the drive.
-  SupervisedCommand check_output(const ControllerOutput& output) noexcept;
+  /// tracking_error = tau_s - tau_d [Nm] feeds the oscillation check (NaN: not known).
+  SupervisedCommand check_output(const ControllerOutput& output,
+                                 double tracking_error = kNaN) noexcept;
 
   // ---- observers --------------------------------------------------------------------------------
   [[nodiscard]] SupervisorState state() const noexcept { return state_; }
@@ -174,6 +195,10 @@ class SafetySupervisor {
   [[nodiscard]] const SupervisorConfig& config() const noexcept { return config_; }
   /// Clean periods in a row so far.
   [[nodiscard]] std::uint64_t clean_run() const noexcept { return clean_run_; }
+  /// The oscillation check's running counts (for tests and diagnostics).
+  [[nodiscard]] const OscillationDetector& oscillation() const noexcept { return oscillation_; }
+  /// Periods since the latest trip into kFault (0 in the tripping period).
+  [[nodiscard]] std::uint64_t periods_in_fault() const noexcept { return fault_periods_; }
 
  private:
   void flag(SafetyFault fault) noexcept;
@@ -210,6 +235,9 @@ class SafetySupervisor {
   int anomaly_run_ = 0;
   int saturation_run_ = 0;
   int slew_run_ = 0;
+  OscillationDetector oscillation_;
+  std::uint64_t damping_periods_ = 0;  // reaction_damping_time in periods
+  std::uint64_t fault_periods_ = 0;
   std::uint64_t clean_run_ = 0;
   std::uint64_t enabling_clean_ = 0;
   double last_torque_ = 0.0;

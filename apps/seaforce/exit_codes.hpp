@@ -1,0 +1,31 @@
+#pragma once
+/// The exit codes of `seaforce`, declared once: main.cpp maps errors to them, docs/cli.md lists
+/// them, and tests/rt/cli_smoke.sh checks them.
+///
+///   0  success
+///   1  a runtime failure (an output cannot be written, a socket error, ...)
+///   2  a configuration or usage error (ConfigError, UsageError, a CLI11 parse error)
+///   3  `seaforce run` ended with the safety supervisor in fault (unless --allow-fault-exit-zero)
+
+#include <stdexcept>
+#include <string>
+
+namespace seaforce::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRuntime = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitFault = 3;
+
+/// A verb that finished but whose result must not pass for a success: main() prints the message
+/// as an error line and exits with `code`.
+class ExitFailure : public std::runtime_error {
+ public:
+  ExitFailure(const std::string& what, int code) : std::runtime_error(what), code_(code) {}
+  [[nodiscard]] int code() const noexcept { return code_; }
+
+ private:
+  int code_;
+};
+
+}  // namespace seaforce::cli
