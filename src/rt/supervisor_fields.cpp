@@ -72,8 +72,14 @@ const std::vector<Field>& fields() {
       integer("sequence_bits", &SupervisorConfig::sequence_bits),
       number("torque_limit", &SupervisorConfig::torque_limit),
       number("slew_limit", &SupervisorConfig::slew_limit),
+      number("saturation_level", &SupervisorConfig::saturation_level),
       integer("saturation_limit", &SupervisorConfig::saturation_limit),
       integer("slew_saturation_limit", &SupervisorConfig::slew_saturation_limit),
+      integer("oscillation_window", &SupervisorConfig::oscillation_window),
+      number("oscillation_duty", &SupervisorConfig::oscillation_duty),
+      integer("oscillation_reversals", &SupervisorConfig::oscillation_reversals),
+      integer("growth_half_cycles", &SupervisorConfig::growth_half_cycles),
+      number("growth_floor", &SupervisorConfig::growth_floor),
       integer("missing_limit", &SupervisorConfig::missing_limit),
       integer("repeat_limit", &SupervisorConfig::repeat_limit),
       integer("stale_limit", &SupervisorConfig::stale_limit),
@@ -98,6 +104,7 @@ const std::vector<Field>& fields() {
        [](const SupervisorConfig& c) { return std::string(to_string(c.reaction)); }},
       number("reaction_damping", &SupervisorConfig::reaction_damping),
       number("reaction_torque_cap", &SupervisorConfig::reaction_torque_cap),
+      number("reaction_damping_time", &SupervisorConfig::reaction_damping_time),
       integer("clean_samples", &SupervisorConfig::clean_samples),
   };
   return table;

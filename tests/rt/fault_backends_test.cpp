@@ -266,6 +266,37 @@ TEST(LongOutage, NothingIsCommandedWithoutFeedbackAndTheLinkCoastsToRest) {
   EXPECT_LT(late_speed, 0.2 * std::abs(at_loss.omega_h));
 }
 
+// Damping with the default limits, on the sim backend: zero on held samples (the repeated
+// samples after the trip used to be damped with the last velocity) and over after
+// reaction_damping_time (it used to last as long as the fault).
+TEST(DampingReaction, IsZeroOnHeldSamples) {
+  RigOptions options;
+  options.drive.faults.add({SampleFaultKind::kRepeat, 200, 400, 0.0});
+  Rig<> rig(Backend::kSim, testing::rig_scenario(), options);
+  rig.supervisor().request_enable();
+  rig.run(210);
+  ASSERT_EQ(rig.supervisor().state(), SupervisorState::kFault);
+  double peak = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const TraceRecord r = rig.step();
+    if (r.fresh == 0) peak = std::max(peak, std::abs(r.tau_command));
+  }
+  EXPECT_EQ(peak, 0.0);
+}
+
+TEST(DampingReaction, EndsAfterTheDampingTime) {
+  RigOptions options;
+  options.drive.faults.add({SampleFaultKind::kDriveFault, 200, 1, 0.0});
+  Rig<> rig(Backend::kSim, testing::rig_scenario(), options);
+  rig.supervisor().request_enable();
+  rig.run(200 + 1500 + 10);  // reaction_damping_time = 0.5 s by default
+  ASSERT_EQ(rig.supervisor().state(), SupervisorState::kFault);
+  int torque_periods = 0;
+  for (int i = 0; i < 300; ++i) torque_periods += rig.step().tau_command != 0.0 ? 1 : 0;
+  EXPECT_EQ(torque_periods, 0);
+  EXPECT_FALSE(rig.hardware().enabled()) << "safe torque off";
+}
+
 // udp: the drive process dies mid-run. The loop sees no sample any more and must not push with
 // the last velocity it had.
 TEST(DriveKilled, TheLoopCommandsNothingAfterTheFeedbackStops) {

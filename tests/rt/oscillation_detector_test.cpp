@@ -39,8 +39,8 @@ TEST(OscillationDetector, BangBangBetweenTheLimitsTrips) {
     const double torque = (i / 40) % 2 == 0 ? 2.0 : -2.0;
     if (d.update(torque, kNaN)) tripped_at = i;
   }
-  // Four reversals need 160 samples; half of the 300-sample window saturated needs 150.
-  EXPECT_EQ(tripped_at, 160);
+  // Four reversals need 160 samples; half of the 600-sample window saturated needs 300.
+  EXPECT_EQ(tripped_at, 299);
 }
 
 TEST(OscillationDetector, ALimitHeldWithOneSignDoesNotTrip) {

@@ -200,5 +200,72 @@ TEST(Runner, DrivesTheUdpBackendAgainstADriveSimulatorThread) {
   EXPECT_GT(drive.counters().steps_on_command, r.cycles / 2);
 }
 
+// Options that make no sense are refused, naming the field, instead of being clamped (a
+// priority of 200 used to run at 99) or ignored (a CPU that does not exist used to run unpinned).
+TEST(Runner, RefusesOptionsOutOfRangeInsteadOfClampingThem) {
+  const Scenario s;
+  SimActuator hardware(s, {});
+  const auto refused = [&](const RunnerOptions& options, const std::string& field) {
+    try {
+      Runner<AnyController> runner(hardware, s, lenient(s, hardware.encoders()), factory_for(s),
+                                   options);
+      ADD_FAILURE() << field << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  RunnerOptions o;
+  o.duration = -1.0;
+  refused(o, "run.duration");
+  o = {};
+  o.duration = kNaN;
+  refused(o, "run.duration");
+  o = {};
+  o.realtime.priority = 200;
+  refused(o, "run.realtime.priority");
+  o = {};
+  o.realtime.priority = -1;
+  refused(o, "run.realtime.priority");
+  o = {};
+  o.realtime.cpu = online_cpus();
+  refused(o, "run.realtime.cpu");
+  o = {};
+  o.realtime.cpu = -3;
+  refused(o, "run.realtime.cpu");
+  o = {};
+  o.trace_decimation = 0;
+  refused(o, "run.trace_decimation");
+  // The documented specials are accepted.
+  o = {};
+  o.realtime.priority = 0;
+  o.realtime.cpu = -2;
+  EXPECT_NO_THROW(
+      Runner<AnyController>(hardware, s, lenient(s, hardware.encoders()), factory_for(s), o));
+}
+
+// A run reports what the safe reaction did and the controller configuration it ended with.
+TEST(Runner, ReportsTheReactionAndTheFinalController) {
+  const Scenario s;
+  SimulatedDriveOptions d;
+  d.faults.add({SampleFaultKind::kDrop, 600, 300, 0.0});
+  SimActuator hardware(s, d);
+  RunnerOptions options;
+  options.duration = 0.5;
+  options.realtime.lock_memory = false;
+  Runner<AnyController> runner(hardware, s, lenient(s, hardware.encoders()), factory_for(s),
+                               options);
+  const RunReport r = runner.run();
+  EXPECT_EQ(r.final_state, SupervisorState::kFault);
+  EXPECT_EQ(r.first_fault, SafetyFault::kSampleMissing);
+  EXPECT_GT(r.fault_periods, 0u);
+  // Every period in fault lacked fresh feedback or is within the damping time, capped.
+  EXPECT_LE(r.fault_max_abs_torque, 0.3);
+  EXPECT_LE(r.fault_torque_periods, 1500u);
+  EXPECT_EQ(r.final_parameter_version, 0u);
+  EXPECT_EQ(r.final_controller.kind, s.controller.kind);
+  EXPECT_DOUBLE_EQ(r.final_controller.nominal.spring_stiffness,
+                   s.controller.nominal.spring_stiffness);
+}
+
 }  // namespace
 }  // namespace seaforce::rt

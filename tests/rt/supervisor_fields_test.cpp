@@ -19,6 +19,28 @@ TEST(SupervisorFields, SetsEveryKindOfField) {
   EXPECT_EQ(c.encoders.counter_bits, 16);
 }
 
+TEST(SupervisorFields, TheOscillationAndReactionLimitsAreSettable) {
+  SupervisorConfig c;
+  set_supervisor_field(c, "saturation_level=0.9");
+  set_supervisor_field(c, "oscillation_window=900");
+  set_supervisor_field(c, "oscillation_duty=0.4");
+  set_supervisor_field(c, "oscillation_reversals=6");
+  set_supervisor_field(c, "growth_half_cycles=3");
+  set_supervisor_field(c, "growth_floor=0.3");
+  set_supervisor_field(c, "reaction_damping_time=0.25");
+  EXPECT_DOUBLE_EQ(c.saturation_level, 0.9);
+  EXPECT_EQ(c.oscillation_window, 900);
+  EXPECT_DOUBLE_EQ(c.oscillation_duty, 0.4);
+  EXPECT_EQ(c.oscillation_reversals, 6);
+  EXPECT_EQ(c.growth_half_cycles, 3);
+  EXPECT_DOUBLE_EQ(c.growth_floor, 0.3);
+  EXPECT_DOUBLE_EQ(c.reaction_damping_time, 0.25);
+  EXPECT_FALSE(c.validate().has_value());
+  c.oscillation_window = 100000;
+  ASSERT_TRUE(c.validate().has_value());
+  EXPECT_NE(c.validate()->find("supervisor.oscillation_window"), std::string::npos);
+}
+
 TEST(SupervisorFields, RejectsUnknownKeysAndBadValuesNamingThem) {
   SupervisorConfig c;
   try {

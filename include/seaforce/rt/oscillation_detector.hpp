@@ -16,7 +16,7 @@
 /// on the supervisor's clamp, and a slow instability shows in the error before it saturates.
 ///
 ///   OscillationDetector d;
-///   d.configure({2.0, 0.95, 300, 0.5, 4, 4, 0.2});
+///   d.configure({2.0, 0.95, 600, 0.5, 4, 4, 0.2});
 ///   if (d.update(tau_command, tau_s - tau_d)) { /* trip */ }
 ///
 /// Real-time safe: a fixed ring of per-sample flags, no allocation; update() is noexcept.
@@ -29,7 +29,7 @@ namespace seaforce::rt {
 struct OscillationLimits {
   double torque_limit = 2.0;       ///< [Nm]
   double saturation_level = 0.95;  ///< |tau| >= this fraction of torque_limit is saturated [-]
-  int window = 300;                ///< [samples], at most OscillationDetector::kMaxWindow
+  int window = 600;                ///< [samples], at most OscillationDetector::kMaxWindow
   double duty = 0.5;               ///< saturated fraction of the window [-]
   int reversals = 4;               ///< sign changes between saturated samples within the window
   int growth_half_cycles = 4;      ///< growing error half-cycles in a row; 0 = off

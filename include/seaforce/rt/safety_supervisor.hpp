@@ -70,7 +70,7 @@ struct SupervisorConfig {
   int slew_saturation_limit = 1500;  ///< rate-limited this many in a row: fault [samples]
 
   // Oscillation (oscillation_detector.hpp): bang-bang saturation or a growing error oscillation.
-  int oscillation_window = 300;   ///< [samples] (0.1 s at 3 kHz)
+  int oscillation_window = 600;   ///< [samples] (0.2 s at 3 kHz)
   double oscillation_duty = 0.5;  ///< saturated fraction of the window [-]
   int oscillation_reversals = 4;  ///< sign changes between saturated samples in the window
   int growth_half_cycles = 4;     ///< growing error half-cycles in a row; 0 = off
