@@ -52,7 +52,16 @@ struct FaultCase {
   std::function<CycleTiming(int)> timing;
   /// Edits the scenario (the unstable-loop case).
   std::function<void(Scenario&)> scenario = nullptr;
+  /// Stated detection delay (docs/realtime.md): periods from the injection to the trip; -1 when
+  /// the trip depends on the case's own limits.
+  int max_delay = -1;
 };
+
+/// The same case with its stated detection delay.
+FaultCase within(FaultCase c, int periods) {
+  c.max_delay = periods;
+  return c;
+}
 
 FaultCase sample_fault(SafetyFault fault, SampleFaultKind kind, std::uint64_t length,
                        double magnitude) {
@@ -70,32 +79,34 @@ FaultCase supervisor_fault(SafetyFault fault, std::function<void(SupervisorConfi
 FaultCase case_for(SafetyFault fault) {
   switch (fault) {
     case SafetyFault::kSampleMissing:
-      return sample_fault(fault, SampleFaultKind::kDrop, 20, 0.0);
+      return within(sample_fault(fault, SampleFaultKind::kDrop, 20, 0.0), 3);
     case SafetyFault::kSampleRepeated:
-      return sample_fault(fault, SampleFaultKind::kRepeat, 20, 0.0);
+      return within(sample_fault(fault, SampleFaultKind::kRepeat, 20, 0.0), 3);
     case SafetyFault::kSampleStale:
-      return sample_fault(fault, SampleFaultKind::kFreezeTimestamp, 20, 0.0);
+      return within(sample_fault(fault, SampleFaultKind::kFreezeTimestamp, 20, 0.0), 3);
     case SafetyFault::kSequenceJump:
-      return sample_fault(fault, SampleFaultKind::kSequenceJump, 1, 1000.0);
+      return within(sample_fault(fault, SampleFaultKind::kSequenceJump, 1, 1000.0), 0);
     case SafetyFault::kEncoderSpike:
-      return sample_fault(fault, SampleFaultKind::kEncoderSpike, 20, 100000.0);
+      return within(sample_fault(fault, SampleFaultKind::kEncoderSpike, 20, 100000.0), 3);
     case SafetyFault::kInputNotFinite:
-      return sample_fault(fault, SampleFaultKind::kNotFinite, 1, 0.0);
+      return within(sample_fault(fault, SampleFaultKind::kNotFinite, 1, 0.0), 0);
     case SafetyFault::kMotorVelocity:
-      return sample_fault(fault, SampleFaultKind::kMotorVelocity, 1, 500.0);
+      return within(sample_fault(fault, SampleFaultKind::kMotorVelocity, 1, 500.0), 0);
     case SafetyFault::kLinkVelocity:
-      return sample_fault(fault, SampleFaultKind::kLinkVelocity, 1, -500.0);
+      return within(sample_fault(fault, SampleFaultKind::kLinkVelocity, 1, -500.0), 0);
     case SafetyFault::kSpringDeflection:
       // 50 counts per sample stays under the spike bound; it passes 2.9 rad after ~185 samples.
       return sample_fault(fault, SampleFaultKind::kEncoderDrift, 400, 50.0);
     case SafetyFault::kDriveFault:
-      return sample_fault(fault, SampleFaultKind::kDriveFault, 1, 0.0);
+      return within(sample_fault(fault, SampleFaultKind::kDriveFault, 1, 0.0), 0);
     case SafetyFault::kDeadlineMissed:
-      return {fault, nullptr, [](int i) {
+      return {fault, nullptr,
+              [](int i) {
                 CycleTiming t;
                 if (i == kFaultAt) t.lateness_ns = 20'000'000;  // a 20 ms stall
                 return t;
-              }};
+              },
+              nullptr, 0};
     case SafetyFault::kControllerAnomaly:
       // |w| of ILA tracking a 4 Hz sine is well above 1e-3 Nm/s.
       return supervisor_fault(fault, [](SupervisorConfig& c) {
@@ -180,6 +191,9 @@ TEST_P(FaultThroughBackend, TripsLatchesAndReacts) {
         },
         kMaxPeriods, c.timing);
     EXPECT_LT(periods, kMaxPeriods) << "no trip";
+    if (c.max_delay >= 0) {
+      EXPECT_LE(static_cast<int>(last.cycle) - kFaultAt, c.max_delay) << "detected late";
+    }
     EXPECT_TRUE(was_active) << "the supervisor must have been active before the fault";
     EXPECT_EQ(rig.supervisor().state(), SupervisorState::kFault);
     EXPECT_TRUE(rig.supervisor().latched().has(fault)) << to_string(rig.supervisor().latched());
