@@ -36,7 +36,8 @@ echo "rt_latency.sh: ${seconds} s each, period ${interval_us} us, SCHED_FIFO ${p
 # running (and update() keeps being timed) whatever the latency: this measures, it does not
 # protect anything.
 tolerant=(--supervisor watchdog_timeout=1 --supervisor missing_limit=1000
-          --supervisor repeat_limit=1000 --supervisor max_sequence_gap=1000)
+          --supervisor repeat_limit=1000 --supervisor max_sequence_gap=1000
+          --allow-fault-exit-zero)
 cyclictest -m -p "$priority" -a "$cpu" -t 1 -i "$interval_us" -l "$loops" -q -h 20000 \
   --json="$work/cyclictest.json" > /dev/null
 "$seaforce" run --hardware sim --duration "$seconds" --priority "$priority" --cpu "$cpu" \

@@ -41,7 +41,8 @@ fi
 
 # The library sources each target needs (no Eigen, no yaml: only the rt pieces under test).
 sources=("$root/src/rt/drive_protocol.cpp" "$root/src/rt/safety_supervisor.cpp"
-         "$root/src/rt/safety_fault.cpp" "$root/src/core/validation.cpp")
+         "$root/src/rt/safety_fault.cpp" "$root/src/rt/oscillation_detector.cpp"
+         "$root/src/core/validation.cpp")
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
        -fno-sanitize-recover=undefined -I"$root/include" -isystem /usr/include/eigen3)
 

@@ -93,9 +93,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     output.tau_m = static_cast<double>(read<float>(f + 53)) * ((control & 0x20) ? 1e6 : 1.0);
     output.w = static_cast<double>(read<float>(f + 57));
     output.status.flags = (control & 0x40) ? read<std::uint16_t>(f + 61) : 0;
-    const SupervisedCommand command = supervisor.check_output(output);
+    // The last byte of the frame: a tracking error of +-6.4 Nm in 0.05 Nm steps, enough to drive
+    // the oscillation check's growth signature.
+    const double tracking_error = static_cast<double>(static_cast<std::int8_t>(f[63])) * 0.05;
+    const SupervisedCommand command = supervisor.check_output(output, tracking_error);
 
     if (!std::isfinite(command.torque) || std::abs(command.torque) > limit) std::abort();
+    if (!supervisor.measurement().fresh && command.torque != 0.0) {
+      std::abort();  // a command computed from a measurement that is not fresh
+    }
     if (static_cast<int>(supervisor.state()) > static_cast<int>(SupervisorState::kFault)) {
       std::abort();
     }
