@@ -120,7 +120,8 @@ struct CycleTiming {
   bool overrun = false;          ///< the previous period's work ran past this deadline
 };
 
-/// What the controller gets: the newest accepted measurement (held when this one is rejected).
+/// The newest accepted measurement, held when this period's sample is missing or rejected. Only
+/// a fresh one reaches the controller or the damping reaction; a held one is for the trace.
 struct SupervisedMeasurement {
   double theta_m = 0.0;  ///< [rad]
   double theta_h = 0.0;  ///< [rad]
