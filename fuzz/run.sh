@@ -42,7 +42,8 @@ fi
 # The library sources each target needs (no Eigen, no yaml: only the rt pieces under test), and
 # libsodium for the protocol's authentication.
 sources=("$root/src/rt/drive_protocol.cpp" "$root/src/rt/safety_supervisor.cpp"
-         "$root/src/rt/safety_fault.cpp" "$root/src/core/validation.cpp"
+         "$root/src/rt/safety_fault.cpp" "$root/src/rt/oscillation_detector.cpp"
+         "$root/src/core/validation.cpp"
          "$root/src/rt/packet_authenticator.cpp" "$root/src/rt/session_key.cpp"
          "$root/src/rt/protocol_key.cpp" "$root/src/rt/drive_session.cpp"
          "$root/src/rt/controller_session.cpp" "$root/src/rt/udp_socket.cpp")
