@@ -42,6 +42,12 @@ target_include_directories(seaforce PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(seaforce PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:seaforce_warnings>)
 target_compile_features(seaforce PUBLIC cxx_std_20)
+# No fused multiply-add contraction: GCC and Clang would fuse different a * b + c on targets
+# with FMA, and seeded runs must give the same numbers with either (core/portable_random.hpp).
+target_compile_options(seaforce PRIVATE -ffp-contract=off)
+
+# The version and git revision, for --version and every output's metadata.
+include(cmake/build_info.cmake)
 
 # Configuration files (YAML) for scenarios: used by the CLI and the Python bindings.
 find_package(yaml-cpp REQUIRED)
@@ -84,7 +90,7 @@ endif()
 
 # Installation and package export: find_package(seaforce) gives seaforce::seaforce.
 include(CMakePackageConfigHelpers)
-install(TARGETS seaforce EXPORT seaforceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+install(TARGETS seaforce seaforce_build_info EXPORT seaforceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/seaforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT seaforceTargets NAMESPACE seaforce:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)

@@ -12,6 +12,9 @@ packages=(
   # The real-time part: clang with libFuzzer for the fuzz tests (fuzz/run.sh, CTest rt.fuzz) and
   # cyclictest for the latency benchmark beside the runner (bench/rt_latency.sh).
   clang libclang-rt-14-dev rt-tests
+  # libc++ for the portability check: seeded runs give the same numbers with libstdc++ and libc++
+  # (tests/portable/check_libcxx.sh, run by .ci/run).
+  libc++-14-dev libc++abi-14-dev
   clang-format
 )
 

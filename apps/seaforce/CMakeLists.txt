@@ -12,7 +12,7 @@ file(GLOB SEAFORCE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_executable(seaforce_cli ${SEAFORCE_CLI_SOURCES})
 set_target_properties(seaforce_cli PROPERTIES OUTPUT_NAME seaforce)
 target_include_directories(seaforce_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seaforce_cli PRIVATE seaforce::seaforce seaforce_config
+target_link_libraries(seaforce_cli PRIVATE seaforce::seaforce seaforce::build_info seaforce_config
                                            nlohmann_json::nlohmann_json CLI11::CLI11
                                            Threads::Threads seaforce_warnings)
 foreach(optional_target seaforce_rt seaforce_mujoco)
@@ -27,8 +27,7 @@ endforeach()
 # the installed data directory (data_paths.hpp).
 target_compile_definitions(
   seaforce_cli PRIVATE SEAFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                       SEAFORCE_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/seaforce"
-                       SEAFORCE_VERSION="${PROJECT_VERSION}")
+                       SEAFORCE_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/seaforce")
 
 install(TARGETS seaforce_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/seaforce/configs

@@ -8,11 +8,8 @@
 #include <string>
 
 #include "command_registry.hpp"
+#include "seaforce/core/build_info.hpp"
 #include "seaforce/core/config_error.hpp"
-
-#ifndef SEAFORCE_VERSION
-#error "SEAFORCE_VERSION must be defined by the build (apps/seaforce/CMakeLists.txt)"
-#endif
 
 namespace {
 
@@ -35,7 +32,7 @@ int main(int argc, char** argv) {
       "seaforce: robust force control of series elastic actuators (Calanca, Capisani, "
       "Fiorini). Run `seaforce VERB --help` for a verb's options.",
       "seaforce"};
-  app.set_version_flag("--version", std::string("seaforce ") + SEAFORCE_VERSION);
+  app.set_version_flag("--version", seaforce::build_info_line());
   app.require_subcommand(1);
   app.fallthrough(false);
   for (const seaforce::cli::RegisteredCommand& command : seaforce::cli::registered_commands()) {

@@ -2,11 +2,26 @@
 
 #include <pybind11/pybind11.h>
 
+#include <string>
+
 #include "bindings.hpp"
+#include "seaforce/core/build_info.hpp"
 
 PYBIND11_MODULE(_seaforce, m) {
   m.doc() = "seaforce: robust force control of series elastic actuators (compiled core)";
-  m.attr("__version__") = SEAFORCE_VERSION;
+  const seaforce::BuildInfo build = seaforce::build_info();
+  m.attr("__version__") = std::string(build.version);
+  m.def(
+      "build_info",
+      [build] {
+        pybind11::dict d;
+        d["version"] = std::string(build.version);
+        d["revision"] = std::string(build.revision);
+        d["compiler"] = std::string(build.compiler);
+        d["standard_library"] = std::string(build.standard_library);
+        return d;
+      },
+      "The version, git revision, compiler and C++ standard library this module was built with.");
   seaforce::python::bind_errors(m);
   seaforce::python::bind_config(m);
   seaforce::python::bind_controller_io(m);

@@ -46,8 +46,7 @@ void HumanModel::reset(const SeaState& initial) noexcept {
   for (History& entry : history_) entry = {initial.theta_h, initial.omega_h};
   write_ = 0;
 
-  voluntary_rng_.seed(stream_seed(seed_, RandomStream::kVoluntary));
-  voluntary_normal_.reset();
+  voluntary_noise_.seed(stream_seed(seed_, RandomStream::kVoluntary));
   // Start in the stationary distribution (x0 = L z with P = L L'), so the torque has its RMS
   // from t = 0 instead of growing over the filter's settling time.
   const double p00 = voluntary_covariance_[0];
@@ -57,17 +56,16 @@ void HumanModel::reset(const SeaState& initial) noexcept {
   const double l10 = p01 / l00;
   const double l11 = std::sqrt(std::fmax(p11 - l10 * l10, 0.0));
   if (p_.voluntary == VoluntaryKind::kRandom) {
-    const double z0 = voluntary_normal_(voluntary_rng_);
-    const double z1 = voluntary_normal_(voluntary_rng_);
+    const double z0 = voluntary_noise_.normal();
+    const double z1 = voluntary_noise_.normal();
     voluntary_filter_.set_state(l00 * z0, l10 * z0 + l11 * z1);
   } else {
     voluntary_filter_.reset();
   }
 
-  tremor_rng_.seed(stream_seed(seed_, RandomStream::kTremor));
-  tremor_normal_.reset();
-  tremor_phase_ = 2.0 * kPi * uniform_01(tremor_rng_) - kPi;
-  tremor_deviation_ = kTremorFrequencySpread * tremor_normal_(tremor_rng_);
+  tremor_noise_.seed(stream_seed(seed_, RandomStream::kTremor));
+  tremor_phase_ = 2.0 * kPi * tremor_noise_.uniform() - kPi;
+  tremor_deviation_ = kTremorFrequencySpread * tremor_noise_.normal();
 }
 
 }  // namespace seaforce

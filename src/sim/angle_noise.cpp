@@ -13,9 +13,6 @@ AngleNoise::AngleNoise(double standard_deviation, std::uint64_t seed)
   reset();
 }
 
-void AngleNoise::reset() noexcept {
-  engine_.seed(stream_seed(seed_, RandomStream::kAngleNoise));
-  normal_.reset();
-}
+void AngleNoise::reset() noexcept { normal_.seed(stream_seed(seed_, RandomStream::kAngleNoise)); }
 
 }  // namespace seaforce

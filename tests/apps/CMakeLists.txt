@@ -12,7 +12,8 @@ target_link_libraries(seaforce_cli_tests PRIVATE nlohmann_json::nlohmann_json GT
                                                  seaforce_warnings)
 target_compile_definitions(seaforce_cli_tests PRIVATE
                            SEAFORCE_CLI_PATH="$<TARGET_FILE:seaforce_cli>"
-                           SEAFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                           SEAFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SEAFORCE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(seaforce_cli_tests seaforce_cli)
 gtest_discover_tests(seaforce_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reproduce_tests.cmake)

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/core/validation.hpp"
@@ -50,8 +51,9 @@ double d(const json& v) { return json_double(v); }
 std::string show(const json& v, int digits = 4) { return display(d(v), digits); }
 
 // Writes the JSON to the file, or to stdout for "-"; true when stdout took it (no text then).
-bool emit_json(const std::string& file, const json& j) {
+bool emit_json(const std::string& file, json j) {
   if (file.empty()) return false;
+  j["build"] = build_info_json();
   const std::string text = j.dump(2) + "\n";
   if (file == "-") {
     std::cout << text;

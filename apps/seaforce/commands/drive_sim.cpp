@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/core/config_error.hpp"
@@ -154,6 +155,7 @@ void run(DriveSimOptions o) {
     nlohmann::json j = to_json(c);
     j["elapsed_s"] = elapsed;
     j["port"] = drive.port();
+    j["build"] = build_info_json();
     std::ofstream file(o.json);
     file << j.dump(2) << "\n";
     file.flush();

@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
@@ -342,7 +343,9 @@ void run(const RunOptions& o) {
   print_report(std::cout, report);
   if (!o.json.empty()) {
     std::ofstream file(o.json);
-    file << to_json(report, supervisor).dump(2) << "\n";
+    nlohmann::json j = to_json(report, supervisor);
+    j["build"] = build_info_json();
+    file << j.dump(2) << "\n";
     file.flush();
     if (!file) throw std::runtime_error(o.json + ": cannot write the report");
   }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "run_metrics.hpp"
 #include "scenario_options.hpp"
@@ -50,7 +51,8 @@ void run(const SimulateOptions& options) {
   }
   const SimulationResult result = simulate(scenario);
   write_trace_csv(out / "trace.csv", result.trace);
-  const nlohmann::json metrics = run_metrics_json(result.scenario, result.trace);
+  nlohmann::json metrics = run_metrics_json(result.scenario, result.trace);
+  metrics["build"] = build_info_json();
   write_text(out / "metrics.json", metrics.dump(2) + "\n");
   write_text(out / "config.yaml", to_yaml(result.scenario));
   if (!options.quiet) {

@@ -35,6 +35,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/field_table.hpp"
@@ -335,6 +336,7 @@ json sweep_json(const SweepContext& x, const std::vector<PlannedRun>& runs,
   const SweepOptions& o = x.options;
   json j;
   j["command"] = "sweep";
+  j["build"] = build_info_json();
   j["config"] = o.scenario.config.empty() ? json(nullptr) : json(o.scenario.config);
   j["overrides"] = o.scenario.overrides;
   j["controllers"] = x.controllers;

@@ -1,9 +1,9 @@
 #include <charconv>
 #include <cmath>
-#include <numbers>
 
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/portable_random.hpp"
 #include "tools/perturbation.hpp"
 
 namespace seaforce::cli {
@@ -17,34 +17,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   return s;
-}
-
-// SplitMix64's finaliser: a well-mixed 64-bit function of its input.
-constexpr std::uint64_t mix(std::uint64_t z) noexcept {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ull;
-
-// FNV-1a of the field name: a draw depends on the field, not on its place on the command line.
-std::uint64_t name_hash(std::string_view name) noexcept {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : name) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
-// Uniform in [0, 1) from the top 53 bits of the hash of (seed, sample, field, draw).
-double uniform_draw(std::uint64_t seed, std::size_t sample, std::uint64_t field,
-                    std::uint64_t draw) noexcept {
-  std::uint64_t h = mix(seed + kGolden);
-  h = mix(h ^ (kGolden * (static_cast<std::uint64_t>(sample) + 1)));
-  h = mix(h ^ field);
-  h = mix(h ^ (kGolden * (draw + 1)));
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
 }  // namespace
@@ -94,16 +66,16 @@ Perturbation parse_perturbation(std::string_view spec) {
 
 double perturbation_factor(std::uint64_t seed, std::size_t sample, const Perturbation& p,
                            PerturbationDistribution distribution) noexcept {
-  const std::uint64_t field = name_hash(p.key);
+  // A draw depends on the field's name, not on its place on the command line.
+  const std::uint64_t field = fnv1a_64(p.key);
+  const auto draw = [&](std::uint64_t k) { return keyed_uniform(seed, sample, field, k); };
   if (distribution == PerturbationDistribution::kUniform) {
-    return 1.0 + p.relative * (2.0 * uniform_draw(seed, sample, field, 0) - 1.0);
+    return 1.0 + p.relative * (2.0 * draw(0) - 1.0);
   }
   // Box-Muller on successive pairs of draws; the chance of 64 redraws in a row is nil (0.27 %
   // each), and the bound keeps the loop finite whatever happens.
   for (std::uint64_t pair = 0; pair < 64; ++pair) {
-    const double u1 = 1.0 - uniform_draw(seed, sample, field, 2 * pair);  // (0, 1]
-    const double u2 = uniform_draw(seed, sample, field, 2 * pair + 1);
-    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    const double z = box_muller(1.0 - draw(2 * pair), draw(2 * pair + 1)).first;
     if (std::abs(z) <= kNormalTruncation) return 1.0 + p.relative * z;
   }
   return 1.0;

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "build_info_json.hpp"
+
 namespace seaforce::reproduce {
 namespace {
 
@@ -64,6 +66,7 @@ void write_trace_csv(const std::filesystem::path& file, const Trace& trace) {
 void write_manifest(const std::filesystem::path& directory, const Report& report) {
   nlohmann::json manifest;
   manifest["version"] = 1;
+  manifest["build"] = cli::build_info_json();
   manifest["dpi"] = report.quick ? 80 : 100;
   manifest["figures"] = report.figures;
   open_for_writing(directory / "manifest.json") << manifest.dump(1) << '\n';
@@ -158,6 +161,7 @@ void write_report(const std::filesystem::path& directory, const Report& report,
 
   nlohmann::json summary;
   summary["version"] = 1;
+  summary["build"] = cli::build_info_json();
   summary["quick"] = report.quick;
   summary["threads"] = report.threads;
   summary["simulated_seconds"] = report.simulated_seconds;

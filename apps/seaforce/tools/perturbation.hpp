@@ -7,7 +7,8 @@
 /// Factors (r = REL / 100):
 ///   uniform: 1 + r (2u - 1), u uniform in [0, 1)          -> within [1 - r, 1 + r)
 ///   normal:  1 + r z, z standard normal truncated to |z| <= 3 (redrawn beyond)
-/// Each draw is a counter-based hash of (seed, sample, the field's name, draw number), so the
+/// Each draw is keyed_uniform(seed, sample, FNV-1a of the field's name, draw number) and the
+/// normal is Box-Muller (core/portable_random.hpp: the same on every standard library), so the
 /// value a sample gets for a field depends on nothing else: not on the thread that runs it, the
 /// controllers listed, the other --perturb options or their order. Sample k therefore gives every
 /// controller (and every grid point) the same perturbed plant, which makes their comparison

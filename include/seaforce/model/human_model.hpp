@@ -25,10 +25,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "seaforce/core/numeric.hpp"
+#include "seaforce/core/portable_random.hpp"
 #include "seaforce/model/human_parameters.hpp"
 #include "seaforce/model/link_load.hpp"
 #include "seaforce/model/plant_engine.hpp"
@@ -155,12 +155,12 @@ class HumanModel final : public LinkLoadSource {
   }
   void advance_random() noexcept {
     if (p_.voluntary == VoluntaryKind::kRandom) {
-      voluntary_filter_.update(voluntary_normal_(voluntary_rng_));
+      voluntary_filter_.update(voluntary_noise_.normal());
     }
     if (p_.tremor_amplitude != 0.0) {
       tremor_phase_ += tremor_phase_rate_ * tremor_deviation_;
       tremor_deviation_ =
-          tremor_decay_ * tremor_deviation_ + tremor_innovation_ * tremor_normal_(tremor_rng_);
+          tremor_decay_ * tremor_deviation_ + tremor_innovation_ * tremor_noise_.normal();
       // Keep the phase small so that sin() stays exact over hour-long runs.
       if (tremor_phase_ > kPi) tremor_phase_ -= 2.0 * kPi;
       if (tremor_phase_ < -kPi) tremor_phase_ += 2.0 * kPi;
@@ -182,8 +182,7 @@ class HumanModel final : public LinkLoadSource {
   SecondOrderLowPass voluntary_filter_;
   double voluntary_gain_ = 0.0;
   std::array<double, 3> voluntary_covariance_{};
-  std::mt19937_64 voluntary_rng_;
-  std::normal_distribution<double> voluntary_normal_;
+  NormalStream voluntary_noise_;
 
   double tremor_omega_;
   double tremor_phase_rate_;  // 2 pi h: phase change per sub-step per Hz of deviation
@@ -191,8 +190,7 @@ class HumanModel final : public LinkLoadSource {
   double tremor_innovation_;  // spread sqrt(1 - decay^2): keeps the deviation stationary
   double tremor_phase_ = 0.0;
   double tremor_deviation_ = 0.0;  // df [Hz]
-  std::mt19937_64 tremor_rng_;
-  std::normal_distribution<double> tremor_normal_;
+  NormalStream tremor_noise_;
 };
 
 }  // namespace seaforce

@@ -15,6 +15,7 @@
 #include <span>
 #include <string>
 
+#include "seaforce/core/portable_random.hpp"
 #include "seaforce/rt/drive_protocol.hpp"
 
 namespace seaforce::rt {
@@ -40,23 +41,6 @@ struct LinkFaultCounters {
   std::uint64_t corrupted = 0;
   std::uint64_t delayed = 0;
   std::uint64_t queue_full = 0;  ///< delayed packets sent at once because the queue was full
-};
-
-/// SplitMix64: a tiny, well-mixed, seedable generator (no allocation, no global state).
-class SplitMix64 {
- public:
-  explicit constexpr SplitMix64(std::uint64_t seed) noexcept : state_(seed) {}
-  constexpr std::uint64_t next() noexcept {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1).
-  constexpr double uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t state_;
 };
 
 class LinkFaultInjector {

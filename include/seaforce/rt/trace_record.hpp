@@ -31,7 +31,8 @@ struct TraceRecord {
 
 /// The CSV header line (with newline) matching write_csv_row().
 [[nodiscard]] const char* trace_csv_header() noexcept;
-/// Writes one record as a CSV line; false on an I/O error. For the logging thread only.
+/// Writes one record as a CSV line, each double in the shortest text that reads back to the same
+/// value (std::to_chars; NaN as "nan"); false on an I/O error. For the logging thread only.
 bool write_csv_row(std::FILE* file, const TraceRecord& record) noexcept;
 
 }  // namespace seaforce::rt

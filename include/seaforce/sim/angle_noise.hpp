@@ -1,11 +1,11 @@
 #pragma once
 /// White Gaussian noise on the encoder readings, std sensors.angle_noise, from its own seeded
-/// std::mt19937_64 stream (stream_seed(sim.seed, kAngleNoise)). The draws come from
-/// std::normal_distribution, whose algorithm is the standard library's (libstdc++: Marsaglia's
-/// polar method), so bit-identical runs need the same standard library, not only the same seed.
+/// stream (stream_seed(sim.seed, kAngleNoise)) of portable normals (core/portable_random.hpp):
+/// the same seed gives the same draws with any C++ standard library.
 
 #include <cstdint>
-#include <random>
+
+#include "seaforce/core/portable_random.hpp"
 
 namespace seaforce {
 
@@ -19,15 +19,14 @@ class AngleNoise {
   /// One draw [rad]; exactly 0 (and no draw) when the std is 0.
   double sample() noexcept {
     if (standard_deviation_ == 0.0) return 0.0;
-    return standard_deviation_ * normal_(engine_);
+    return standard_deviation_ * normal_.normal();
   }
   [[nodiscard]] double standard_deviation() const noexcept { return standard_deviation_; }
 
  private:
   double standard_deviation_;
   std::uint64_t seed_;
-  std::mt19937_64 engine_;
-  std::normal_distribution<double> normal_;
+  NormalStream normal_;
 };
 
 }  // namespace seaforce
