@@ -18,6 +18,9 @@ packages=(
   clang libclang-rt-14-dev rt-tests
   # libsodium: keyed BLAKE2b authentication and random nonces/keys of the UDP drive protocol.
   libsodium-dev
+  # libc++ for the portability check: seeded runs give the same numbers with libstdc++ and libc++
+  # (tests/portable/check_libcxx.sh, run by .ci/run).
+  libc++-14-dev libc++abi-14-dev
   clang-format
 )
 

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "output_directory.hpp"
 #include "scenario_options.hpp"
@@ -170,6 +171,7 @@ void run(DriveSimOptions o) {
     nlohmann::json j = to_json(c);
     j["elapsed_s"] = elapsed;
     j["port"] = drive.port();
+    j["build"] = build_info_json();
     replace_file(o.json, j.dump(2) + "\n");
   }
 }

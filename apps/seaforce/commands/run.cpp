@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "exit_codes.hpp"
 #include "output_directory.hpp"
@@ -425,7 +426,9 @@ void run(const RunOptions& o) {
 
   print_report(std::cout, report);
   if (!o.json.empty()) {
-    replace_file(o.json, to_json(report, supervisor).dump(2) + "\n");
+    nlohmann::json j = to_json(report, supervisor);
+    j["build"] = build_info_json();
+    replace_file(o.json, j.dump(2) + "\n");
   }
   if (report.final_state == SupervisorState::kFault && !o.allow_fault_exit_zero) {
     throw ExitFailure("the run ended in fault: first " +

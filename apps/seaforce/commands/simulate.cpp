@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "output_directory.hpp"
 #include "run_metrics.hpp"
@@ -41,7 +42,8 @@ void run(const SimulateOptions& options) {
   const std::filesystem::path out(options.out);
   const SimulationResult result = simulate(scenario);
   write_trace_csv(output.path() / "trace.csv", result.trace);
-  const nlohmann::json metrics = run_metrics_json(result.scenario, result.trace);
+  nlohmann::json metrics = run_metrics_json(result.scenario, result.trace);
+  metrics["build"] = build_info_json();
   write_text_file(output.path() / "metrics.json", metrics.dump(2) + "\n");
   write_text_file(output.path() / "config.yaml", to_yaml(result.scenario));
   output.commit();

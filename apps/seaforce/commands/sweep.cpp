@@ -35,6 +35,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "run_metrics.hpp"
 #include "output_directory.hpp"
@@ -339,6 +340,7 @@ json sweep_json(const SweepContext& x, const std::vector<PlannedRun>& runs,
   const SweepOptions& o = x.options;
   json j;
   j["command"] = "sweep";
+  j["build"] = build_info_json();
   j["config"] = o.scenario.config.empty() ? json(nullptr) : json(o.scenario.config);
   j["overrides"] = o.scenario.overrides;
   j["controllers"] = x.controllers;
