@@ -52,6 +52,8 @@ if(SEAFORCE_CONFIG_SOURCES)
   target_link_libraries(seaforce_config PUBLIC seaforce PRIVATE yaml-cpp seaforce_warnings)
 endif()
 
+add_subdirectory(src/io)
+
 if(SEAFORCE_WITH_MUJOCO)
   find_library(MUJOCO_LIBRARY NAMES mujoco)
   find_path(MUJOCO_INCLUDE_DIR NAMES mujoco/mujoco.h)

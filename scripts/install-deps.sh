@@ -9,6 +9,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest python3-yaml
   libmujoco-dev
+  # Traces in HDF5 (src/io; zlib for its compression probe), and h5py to read them from Python
+  # (seaforce.load_trace).
+  libhdf5-dev zlib1g-dev python3-h5py
   # The real-time part: clang with libFuzzer for the fuzz tests (fuzz/run.sh, CTest rt.fuzz) and
   # cyclictest for the latency benchmark beside the runner (bench/rt_latency.sh).
   clang libclang-rt-14-dev rt-tests

@@ -21,6 +21,7 @@ from . import _seaforce
 from ._seaforce import *  # noqa: F401,F403  (the compiled API is the package's API)
 from ._seaforce import __version__  # noqa: F401
 from . import results  # noqa: F401  (adds the Mapping protocol and helpers to SimulationResult)
+from .traces import TraceFile, load_trace  # noqa: F401  (trace files, CSV or HDF5)
 
 __all__ = [name for name in dir(_seaforce) if not name.startswith("_")] + ["results"]
 

@@ -7,8 +7,9 @@ Two ways in:
   numpy arrays keyed by the Trace column names (``t``, ``tau_d``, ``tau_s``, ``tau_m``, ...) and
   returns a matplotlib Figure. Nothing here imports the compiled module.
 * As a script: ``/usr/bin/python3 python/seaforce/plot.py reproduce DIR`` reads DIR/manifest.json
-  (written by ``seaforce reproduce``) and the CSV files it names, and writes every PNG in ONE
-  process with the Agg backend, because importing matplotlib costs more than drawing a figure.
+  (written by ``seaforce reproduce``) and the trace files it names (CSV or HDF5), and writes
+  every PNG in ONE process with the Agg backend, because importing matplotlib costs more than
+  drawing a figure.
 
 Units on the axes follow the paper: torques in Nm, their rates in Nm/s, errors in 1e-3 Nm.
 """
@@ -24,6 +25,11 @@ from typing import Dict, Mapping, Optional, Sequence
 import matplotlib.pyplot as plt
 import numpy as np
 
+try:
+    from .traces import load_trace  # noqa: F401  (seaforce.plot.load_trace, as before)
+except ImportError:  # run as a script: traces.py is beside this file
+    from traces import load_trace  # noqa: F401
+
 Trace = Mapping[str, np.ndarray]
 
 # Colours shared by all figures so that a quantity looks the same everywhere.
@@ -35,22 +41,6 @@ _RELEASE = "#555555"
 _HIGH = "#2ca02c"  # Fig. 13: high impedance in green
 _LOW = "#e6b800"  # Fig. 13: low impedance in yellow
 _DPI = 100
-
-
-def load_trace(path: str) -> Dict[str, np.ndarray]:
-    """Reads a trace CSV (one header line of column names, then numbers) into a dict of arrays.
-    Empty fields (how `seaforce simulate` writes an undefined value) read as NaN."""
-    with open(path, "r", encoding="utf-8") as f:
-        header = f.readline().strip().split(",")
-        body = f.read()
-    try:
-        data = np.loadtxt(body.splitlines(), delimiter=",", ndmin=2)
-    except ValueError:
-        data = np.genfromtxt(body.splitlines(), delimiter=",", filling_values=np.nan)
-        data = data.reshape(-1, len(header)) if data.size else np.zeros((0, len(header)))
-    if data.shape[1] != len(header):
-        raise ValueError(f"{path}: {len(header)} column names but {data.shape[1]} columns")
-    return {name: data[:, i] for i, name in enumerate(header)}
 
 
 def _layout(fig: plt.Figure, left=0.12, right=0.97, bottom=0.08, top=0.93, hspace=0.15,

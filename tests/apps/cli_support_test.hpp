@@ -104,11 +104,14 @@ inline std::vector<std::string> split_cells(const std::string& line) {
   }
 }
 
+/// A CSV file after its leading `#` comment lines (a trace's format, units and scenario).
 inline Csv read_csv(const std::filesystem::path& file) {
   std::ifstream in(file);
   Csv csv;
   std::string line;
-  if (std::getline(in, line)) csv.header = split_cells(line);
+  while (std::getline(in, line) && line.starts_with('#')) {
+  }
+  if (in) csv.header = split_cells(line);
   while (std::getline(in, line)) csv.rows.push_back(split_cells(line));
   return csv;
 }

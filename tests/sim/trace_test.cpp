@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
+
+#include "seaforce/core/numeric.hpp"
+#include "seaforce/sim/closed_loop.hpp"
 
 #include "support/allocation_counter.hpp"
 
@@ -47,6 +51,47 @@ TEST(Trace, NamesItsColumnsAndRejectsUnknownOnes) {
   EXPECT_THROW((void)trace.column("status"), std::out_of_range);
   EXPECT_THROW((void)trace.column("torque"), std::out_of_range);
   EXPECT_EQ(trace.column("w").size(), 0u);
+}
+
+TEST(Trace, FindsTheFirstNonFiniteValueOutsideTheUndefinedColumns) {
+  Trace trace(10);
+  for (int i = 0; i < 10; ++i) {
+    TraceRow row;
+    row.t = i;
+    row.w = kNaN;  // a controller without a sliding variable
+    row.tau_human = i >= 7 ? kInf : 0.0;
+    row.theta_h = i >= 4 ? kNaN : 0.0;
+    trace.record(row);
+  }
+  // Unmarked, the NaN of w is a failure like any other, and the earliest row wins.
+  auto bad = trace.first_non_finite();
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(Trace::column_names()[bad->column], "w");
+  EXPECT_EQ(bad->row, 0u);
+
+  trace.mark_undefined(Trace::column_index("w"));
+  EXPECT_FALSE(trace.is_defined(Trace::column_index("w")));
+  EXPECT_TRUE(trace.is_defined(Trace::column_index("status")));
+  bad = trace.first_non_finite();
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(Trace::column_names()[bad->column], "theta_h");
+  EXPECT_EQ(bad->row, 4u);
+  EXPECT_TRUE(std::isnan(bad->value));
+}
+
+TEST(Trace, SimulateMarksTheColumnsAControllerDoesNotOutput) {
+  Scenario scenario;
+  scenario.sim.duration = 0.01;
+  scenario.human.schedule = HumanSchedule::kHeld;
+  for (const ControllerKind kind : {ControllerKind::kPd, ControllerKind::kIla,
+                                    ControllerKind::kAdaptive}) {
+    scenario.controller.kind = kind;
+    const SimulationResult r = simulate(scenario);
+    EXPECT_EQ(r.trace.is_defined(Trace::column_index("w")), kind == ControllerKind::kIla);
+    EXPECT_EQ(r.trace.is_defined(Trace::column_index("tau_r")),
+              kind == ControllerKind::kAdaptive);
+    EXPECT_FALSE(r.trace.first_non_finite().has_value());
+  }
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "reproduce/plan.hpp"
 #include "reproduce/report.hpp"
 #include "reproduce/runner.hpp"
+#include "trace_format_option.hpp"
 
 namespace {
 
@@ -31,6 +32,7 @@ struct Options {
   bool no_plots = false;
   unsigned jobs = 0;  // 0 = min(2, hardware threads)
   std::string configs;
+  seaforce::io::TraceFormat trace_format = seaforce::io::TraceFormat::kCsv;
 };
 
 std::string quoted(const std::string& s) {
@@ -92,7 +94,8 @@ void run(const Options& options) {
 
   seaforce::reproduce::Report report;
   report.threads = runner.threads;
-  seaforce::reproduce::Evaluator evaluator({plan_settings, runner.configs_dir, out}, report);
+  seaforce::reproduce::Evaluator evaluator(
+      {plan_settings, runner.configs_dir, out, options.trace_format}, report);
 
   std::size_t runs = 0;
   for (const auto& e : plan) runs += e.runs.size();
@@ -149,6 +152,7 @@ void add_reproduce(CLI::App& app) {
   cmd->add_option("--jobs", options->jobs, "Simulation threads (default: min(2, cores))");
   cmd->add_option("--configs", options->configs,
                   "Directory of the scenario files (default: the shipped configs/)");
+  seaforce::cli::add_trace_format_option(*cmd, options->trace_format);
   cmd->add_flag("--no-plots", options->no_plots,
                 "Skip rendering the PNGs (manifest, CSVs and report only)");
   cmd->callback([options] { run(*options); });

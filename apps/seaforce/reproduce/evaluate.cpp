@@ -93,8 +93,6 @@ double normalised_difference(const Trace& a, double amplitude_a, const Trace& b,
   return worst;
 }
 
-std::string trace_file(const RunSpec& run) { return "traces/" + run.id + ".csv"; }
-
 // Paper, Table 4 [Nm]: High ILA, ILAR, AD; Low ILA, ILAR, AD. Quoted, not computed.
 constexpr double kPaperRms[6] = {13.9e-3, 5.3e-3, 6.0e-3, 21.0e-3, 9.5e-3, 6.2e-3};
 constexpr double kPaperRmsStd[6] = {0.3e-3, 0.4e-3, 0.19e-3, 0.3e-3, 0.8e-3, 0.27e-3};
@@ -115,10 +113,16 @@ void Evaluator::claim(const std::string& experiment, const std::string& statemen
   report_.claims.push_back({experiment, statement, verdict, evidence});
 }
 
+std::string Evaluator::trace_file(const RunSpec& run) const {
+  return "traces/" + run.id + std::string(io::file_extension(context_.trace_format));
+}
+
 void Evaluator::write_traces(const ExperimentResult& e) {
   std::filesystem::create_directories(context_.out_dir / "traces");
   for (const RunResult& r : e.runs) {
-    if (r.trace) write_trace_csv(context_.out_dir / trace_file(r.spec), *r.trace);
+    if (!r.trace) continue;
+    io::write_trace(context_.out_dir / trace_file(r.spec), *r.trace, context_.trace_format,
+                    {to_yaml(r.scenario)});
   }
 }
 

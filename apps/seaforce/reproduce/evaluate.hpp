@@ -12,6 +12,7 @@
 #include "reproduce/report.hpp"
 #include "reproduce/runner.hpp"
 #include "seaforce/core/numeric.hpp"
+#include "seaforce/io/trace_writer.hpp"
 
 namespace seaforce::reproduce {
 
@@ -19,6 +20,7 @@ struct EvaluationContext {
   PlanSettings plan;
   std::filesystem::path configs_dir;  ///< for the analyses' nominal model and gains
   std::filesystem::path out_dir;      ///< traces/ are written under it
+  io::TraceFormat trace_format = io::TraceFormat::kCsv;
 };
 
 class Evaluator {
@@ -55,6 +57,8 @@ class Evaluator {
   void margins();
   void bode();
 
+  /// traces/<run id>.csv or .h5, relative to out_dir.
+  [[nodiscard]] std::string trace_file(const RunSpec& run) const;
   void write_traces(const ExperimentResult& e);
   void claim(const std::string& experiment, const std::string& statement, Verdict verdict,
              const std::string& evidence);

@@ -12,7 +12,7 @@ namespace seaforce::reproduce {
 
 /// One closed-loop simulation.
 struct RunSpec {
-  std::string id;                      ///< unique; the trace file is traces/<id>.csv
+  std::string id;                      ///< unique; the trace file is traces/<id>.csv or .h5
   std::string label;                   ///< for figures and the report, e.g. "ILAR"
   std::string config;                  ///< file name under configs/
   std::vector<std::string> overrides;  ///< "dotted.key=value", applied in order

@@ -41,26 +41,6 @@ const char* to_string(Verdict verdict) noexcept {
   return "no";
 }
 
-void write_trace_csv(const std::filesystem::path& file, const Trace& trace) {
-  // fprintf is several times faster than iostreams for tens of thousands of numbers.
-  std::FILE* out = std::fopen(file.string().c_str(), "w");
-  if (out == nullptr) throw std::runtime_error("cannot write " + file.string());
-  const auto names = Trace::column_names();
-  for (std::size_t c = 0; c < names.size(); ++c) {
-    std::fprintf(out, "%s%.*s", c == 0 ? "" : ",", static_cast<int>(names[c].size()),
-                 names[c].data());
-  }
-  std::fputc('\n', out);
-  for (std::size_t r = 0; r < trace.size(); ++r) {
-    for (std::size_t c = 0; c < names.size(); ++c) {
-      std::fprintf(out, c == 0 ? "%.9g" : ",%.9g", trace.value(c, r));
-    }
-    std::fputc('\n', out);
-  }
-  const bool failed = std::ferror(out) != 0;
-  if (std::fclose(out) != 0 || failed) throw std::runtime_error("cannot write " + file.string());
-}
-
 void write_manifest(const std::filesystem::path& directory, const Report& report) {
   nlohmann::json manifest;
   manifest["version"] = 1;

@@ -60,8 +60,6 @@ struct Report {
   unsigned threads = 1;
 };
 
-/// traces/<id>.csv: every trace column, header of column names.
-void write_trace_csv(const std::filesystem::path& file, const Trace& trace);
 /// manifest.json.
 void write_manifest(const std::filesystem::path& directory, const Report& report);
 /// table4.csv and table4.md (values in 1e-3 Nm).

@@ -7,15 +7,20 @@
 ///   trace.record(row);                                // real-time safe
 ///   std::span<const double> tau_s = trace.column("tau_s");
 ///
-/// Columns (units): t [s], tau_d [Nm], tau_s [Nm] (true), tau_s_meas [Nm]
-/// (k_nominal (theta_m_meas - theta_h_meas)), tau_m [Nm] (the command), tau_m_delivered [Nm]
-/// (what the motor delivered over the period that starts at t), theta_m, theta_h [rad],
-/// omega_m, omega_h [rad/s] (true), w [Nm/s] (NaN where undefined), tau_r [Nm] (NaN where
-/// undefined), tau_contact [Nm], tau_human [Nm], status (uint16 StatusFlag bits).
+/// The columns, their units and meanings are declared once, in Trace::columns() (the table in
+/// src/sim/trace.cpp): t, tau_d, tau_s, tau_s_meas, tau_m, tau_m_delivered, theta_m, theta_h,
+/// omega_m, omega_h, w, tau_r, tau_contact, tau_human (doubles) and status (uint16 StatusFlag
+/// bits). The trace writers (seaforce/io/trace_writer.hpp) and Python take units from there.
+///
+/// Undefined versus failed. A column can be marked undefined for the run (w for a controller
+/// without a sliding variable, tau_r for all but the adaptive one; simulate() marks them): its
+/// NaN means "not applicable". A NaN or Inf anywhere else is a failed value, and
+/// first_non_finite() finds the first one.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -23,6 +28,13 @@
 #include "seaforce/sim/simulation_parameters.hpp"
 
 namespace seaforce {
+
+/// One column of a Trace as writers and readers see it.
+struct TraceColumn {
+  std::string_view name;
+  std::string_view unit;  ///< SI symbol ("s", "Nm", "rad", "rad/s", "Nm/s"); empty for status
+  std::string_view description;
+};
 
 struct TraceRow {
   double t = 0.0;
@@ -75,6 +87,10 @@ class Trace {
 
   /// "t", "tau_d", ..., "tau_human", "status".
   [[nodiscard]] static std::span<const std::string_view> column_names() noexcept;
+  /// Name, unit and meaning of every column, in column_names() order.
+  [[nodiscard]] static std::span<const TraceColumn> columns() noexcept;
+  /// The index of a column name in column_names(), kColumns for an unknown name.
+  [[nodiscard]] static std::size_t column_index(std::string_view name) noexcept;
   /// True for the 14 double columns; false for "status" and unknown names.
   [[nodiscard]] static bool is_double_column(std::string_view name) noexcept;
   /// A double column's recorded rows. Throws std::out_of_range for an unknown name or "status"
@@ -87,6 +103,25 @@ class Trace {
   [[nodiscard]] std::span<const std::uint16_t> status() const noexcept {
     return {status_.data(), size_};
   }
+  /// Marks double column c < kDoubleColumns as undefined for this run (see above).
+  void mark_undefined(std::size_t c) noexcept {
+    if (c < kDoubleColumns) undefined_[c] = true;
+  }
+  /// False for a column marked undefined; true for every other column (status included).
+  [[nodiscard]] bool is_defined(std::size_t c) const noexcept {
+    return c >= kDoubleColumns || !undefined_[c];
+  }
+
+  /// A NaN or Inf in a defined column.
+  struct NonFiniteValue {
+    std::size_t column = 0;  ///< index into column_names()
+    std::size_t row = 0;
+    double value = 0.0;
+  };
+  /// The earliest row holding a non-finite value in a defined column (the leftmost such column
+  /// of that row), or nullopt when every defined value is finite.
+  [[nodiscard]] std::optional<NonFiniteValue> first_non_finite() const noexcept;
+
   /// Any column (status converted) at a row, for writers that treat all columns alike.
   [[nodiscard]] double value(std::size_t column, std::size_t row) const noexcept {
     return column < kDoubleColumns ? values_[column * capacity_ + row]
@@ -100,6 +135,7 @@ class Trace {
   std::size_t size_ = 0;
   std::vector<double> values_;  // kDoubleColumns * capacity_, column-major
   std::vector<std::uint16_t> status_;
+  std::array<bool, kDoubleColumns> undefined_{};
 };
 
 }  // namespace seaforce
