@@ -168,6 +168,24 @@ TEST(CliSimulate, BadConfigExitsWithTwoNamingTheField) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "o" / "trace.csv"));
 }
 
+TEST(CliSimulate, TraceFormatHdf5WritesTraceH5InsteadOfTheCsv) {
+  ScratchDir dir("hdf5");
+  const CommandResult r =
+      run_seaforce(simulate_args(dir.path() / "run", {"--trace-format", "hdf5"}), dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("trace.h5"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "run" / "trace.csv"));
+  ASSERT_TRUE(std::filesystem::exists(dir.path() / "run" / "trace.h5"));
+  const std::string h5 = read_file(dir.path() / "run" / "trace.h5");
+  EXPECT_EQ(h5.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8));
+
+  const CommandResult bad =
+      run_seaforce(simulate_args(dir.path() / "bad", {"--trace-format", "parquet"}), dir.path());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--trace-format"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("csv,hdf5"), std::string::npos) << bad.err;
+}
+
 TEST(CliSimulate, BadOverrideExitsWithTwo) {
   ScratchDir dir("bad_set");
   const CommandResult r = run_seaforce(
