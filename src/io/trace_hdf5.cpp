@@ -3,10 +3,11 @@
 //
 // Compression is decided per column. Deflate (with the byte shuffle; both filters every HDF5
 // reader decodes) shrinks the time, the reference, the quantised measured torque, the status
-// bits and an undefined or idle column to a few percent, but a physical state holds random low
-// mantissa bytes: deflate gains a quarter of its size at about ten times the cost of writing
-// it, and on a long run that would make the write the slowest part of a simulation. So a column
-// is compressed when a probe of its shuffled bytes deflates to at most half.
+// bits and an undefined or idle column to between a few percent and a third, but a physical
+// state holds random low mantissa bytes: deflate gains about a quarter of its size at about ten
+// times the cost of writing it, and on a long run that would make the write the slowest part of
+// a simulation. So a column is compressed when a probe of its shuffled bytes deflates to at
+// most half (docs/traces.md has the numbers).
 
 #include "trace_hdf5.hpp"
 
@@ -23,7 +24,7 @@ namespace seaforce::io::detail {
 namespace {
 
 constexpr hsize_t kChunkRows = 1 << 16;  // 512 KiB of doubles: large enough to compress well
-// Level 1 compresses a trace nearly as well as the default 6 at a fraction of the time.
+// The fastest level: on the compressible columns of a 60 s run, level 6 saves another 0.14 MB.
 constexpr unsigned kDeflateLevel = 1;
 constexpr int kFormatVersion = 1;
 constexpr std::size_t kProbeWindows = 2;  // spread over the column

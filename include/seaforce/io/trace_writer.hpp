@@ -45,7 +45,8 @@ struct TraceFileInfo {
 void write_trace_csv(std::ostream& out, const Trace& trace, const TraceFileInfo& info = {});
 
 /// Writes `file` (replacing it) in `format`. Throws std::runtime_error naming the file when it
-/// cannot be written completely.
+/// cannot be written completely. HDF5 files are written by one thread at a time (Debian's HDF5
+/// is built without thread safety): call it for kHdf5 from one thread only, as the CLI does.
 void write_trace(const std::filesystem::path& file, const Trace& trace, TraceFormat format,
                  const TraceFileInfo& info = {});
 
