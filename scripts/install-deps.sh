@@ -13,6 +13,9 @@ packages=(
   python3-venv python3-setuptools python3-wheel python3-pandas
   python3-nbclient python3-nbformat python3-ipykernel python3-scipy
   libmujoco-dev
+  # Traces in HDF5 (src/io; zlib for its compression probe), and h5py to read them from Python
+  # (seaforce.load_trace).
+  libhdf5-dev zlib1g-dev python3-h5py
   # The real-time part: clang with libFuzzer for the fuzz tests (fuzz/run.sh, CTest rt.fuzz) and
   # cyclictest for the latency benchmark beside the runner (bench/rt_latency.sh).
   clang libclang-rt-14-dev rt-tests

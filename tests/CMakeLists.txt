@@ -32,6 +32,7 @@ seaforce_area_tests(analysis seaforce::seaforce)
 if(TARGET seaforce_config)
   seaforce_area_tests(config seaforce::config)
 endif()
+seaforce_area_tests(io seaforce_io PkgConfig::HDF5)
 if(TARGET seaforce_rt)
   if(TARGET seaforce_config)
     # The shipped scenarios run through the loop (tests/rt/oscillation_detector_test.cpp).

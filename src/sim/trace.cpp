@@ -7,10 +7,30 @@
 namespace seaforce {
 
 namespace {
-constexpr std::array<std::string_view, Trace::kColumns> kNames = {
-    "t",           "tau_d",     "tau_s",   "tau_s_meas", "tau_m", "tau_m_delivered",
-    "theta_m",     "theta_h",   "omega_m", "omega_h",    "w",     "tau_r",
-    "tau_contact", "tau_human", "status"};
+// In TraceRow order. The units are what every writer states (CSV comments, HDF5 attributes).
+constexpr std::array<TraceColumn, Trace::kColumns> kTable = {{
+    {"t", "s", "time at the start of the control period"},
+    {"tau_d", "Nm", "desired spring torque (the reference)"},
+    {"tau_s", "Nm", "true spring torque"},
+    {"tau_s_meas", "Nm", "measured spring torque, k_nominal (theta_m_meas - theta_h_meas)"},
+    {"tau_m", "Nm", "motor torque command"},
+    {"tau_m_delivered", "Nm", "motor torque delivered over the period that starts at t"},
+    {"theta_m", "rad", "true motor-side position"},
+    {"theta_h", "rad", "true human-side position"},
+    {"omega_m", "rad/s", "true motor-side velocity"},
+    {"omega_h", "rad/s", "true human-side velocity"},
+    {"w", "Nm/s", "sliding variable of the sliding-mode controllers"},
+    {"tau_r", "Nm", "reference-model torque of the adaptive controller"},
+    {"tau_contact", "Nm", "torque of the environment contact on the link"},
+    {"tau_human", "Nm", "torque of the human on the link, inertial term included"},
+    {"status", "", "controller status, the integer of its StatusFlag bits"},
+}};
+
+constexpr std::array<std::string_view, Trace::kColumns> kNames = [] {
+  std::array<std::string_view, Trace::kColumns> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = kTable[i].name;
+  return names;
+}();
 
 std::size_t index_of(std::string_view name) noexcept {
   for (std::size_t i = 0; i < kNames.size(); ++i) {
@@ -24,6 +44,8 @@ Trace::Trace(std::size_t capacity)
     : capacity_(capacity), values_(kDoubleColumns * capacity), status_(capacity) {}
 
 std::span<const std::string_view> Trace::column_names() noexcept { return kNames; }
+
+std::span<const TraceColumn> Trace::columns() noexcept { return kTable; }
 
 std::size_t Trace::column_index(std::string_view name) noexcept { return index_of(name); }
 

@@ -1,7 +1,8 @@
 /// seaforce simulate --config FILE.yaml [--controller NAME] [--set key=value]... --out DIR
-/// Runs one closed-loop simulation and writes DIR/trace.csv, DIR/metrics.json and DIR/config.yaml
-/// (the effective configuration: `--config DIR/config.yaml` repeats the run exactly). A run that
-/// produced NaN or Inf still writes its files, then exits with kExitNonFinite (3) saying where.
+/// Runs one closed-loop simulation and writes DIR/trace.csv (or trace.h5 with --trace-format
+/// hdf5), DIR/metrics.json and DIR/config.yaml (the effective configuration: `--config
+/// DIR/config.yaml` repeats the run exactly). A run that produced NaN or Inf still writes its
+/// files, then exits with kExitNonFinite (exit_codes.hpp) saying where.
 
 #include <cstdio>
 #include <filesystem>
@@ -17,8 +18,9 @@
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/config/run_memory.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
+#include "seaforce/io/trace_writer.hpp"
 #include "seaforce/sim/closed_loop.hpp"
-#include "trace_csv.hpp"
+#include "trace_format_option.hpp"
 
 namespace seaforce::cli {
 namespace {
@@ -26,6 +28,7 @@ namespace {
 struct SimulateOptions {
   ScenarioOptions scenario;
   std::string out;
+  io::TraceFormat trace_format = io::TraceFormat::kCsv;
   bool quiet = false;
 };
 
@@ -41,11 +44,13 @@ void run(const SimulateOptions& options) {
   OutputDirectory output(options.out, "simulate");
   const std::filesystem::path out(options.out);
   const SimulationResult result = simulate(scenario);
-  write_trace_csv(output.path() / "trace.csv", result.trace);
+  const std::string effective = to_yaml(result.scenario);
+  const std::filesystem::path trace_name = io::trace_file_name(options.trace_format);
+  io::write_trace(output.path() / trace_name, result.trace, options.trace_format, {effective});
   nlohmann::json metrics = run_metrics_json(result.scenario, result.trace);
   metrics["build"] = build_info_json();
   write_text_file(output.path() / "metrics.json", metrics.dump(2) + "\n");
-  write_text_file(output.path() / "config.yaml", to_yaml(result.scenario));
+  write_text_file(output.path() / "config.yaml", effective);
   output.commit();
   if (const auto bad = describe_non_finite(result.trace)) {
     throw NonFiniteResult("simulate: the run produced non-finite values, first " + *bad +
@@ -58,7 +63,7 @@ void run(const SimulateOptions& options) {
               << get_field(result.scenario, "controller.kind") << ": " << result.trace.size()
               << " samples, RMS error "
               << (error_rms.is_number() ? rounded(error_rms.get<double>()) : "n/a") << " Nm; wrote "
-              << (out / "trace.csv").string() << ", metrics.json, config.yaml\n";
+              << (out / trace_name).string() << ", metrics.json, config.yaml\n";
     const auto& divergence = metrics["divergence"];
     if (divergence.is_object() && divergence.value("diverged", false)) {
       std::cout << "seaforce: the loop diverged ("
@@ -72,6 +77,7 @@ void add_simulate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Run one closed-loop simulation; write trace.csv, metrics.json, config.yaml");
   add_scenario_options(*cmd, options->scenario);
+  add_trace_format_option(*cmd, options->trace_format);
   cmd->add_option("-o,--out", options->out,
                   "Output directory, replaced as a whole at the end of a successful run")
       ->required();

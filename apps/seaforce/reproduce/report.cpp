@@ -45,38 +45,6 @@ const char* to_string(Verdict verdict) noexcept {
   return "no";
 }
 
-void write_trace_csv(const std::filesystem::path& file, const Trace& trace) {
-  // fprintf is several times faster than iostreams for tens of thousands of numbers.
-  std::FILE* out = std::fopen(file.string().c_str(), "w");
-  if (out == nullptr) {
-    throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
-  }
-  const auto names = Trace::column_names();
-  for (std::size_t c = 0; c < names.size(); ++c) {
-    std::fprintf(out, "%s%.*s", c == 0 ? "" : ",", static_cast<int>(names[c].size()),
-                 names[c].data());
-  }
-  std::fputc('\n', out);
-  for (std::size_t r = 0; r < trace.size(); ++r) {
-    for (std::size_t c = 0; c < names.size(); ++c) {
-      // As trace_csv.hpp: empty where the column does not apply, "nan" for a failed value.
-      if (c > 0) std::fputc(',', out);
-      const double value = trace.value(c, r);
-      if (!trace.is_defined(c)) continue;
-      if (std::isnan(value)) {
-        std::fputs("nan", out);
-      } else {
-        std::fprintf(out, "%.9g", value);
-      }
-    }
-    std::fputc('\n', out);
-  }
-  const bool failed = std::ferror(out) != 0;
-  if (std::fclose(out) != 0 || failed) {
-    throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
-  }
-}
-
 void write_manifest(const std::filesystem::path& directory, const Report& report) {
   nlohmann::json manifest;
   manifest["version"] = 1;
