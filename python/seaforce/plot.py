@@ -1,24 +1,15 @@
-#!/usr/bin/python3
-"""Figures of the paper's Section 5, drawn from seaforce traces (pure matplotlib + numpy).
+"""Figures of seaforce runs (pure matplotlib + numpy): the paper's Section 5 and the sweeps.
 
-Two ways in:
-
-* As a library (``seaforce.plot`` for notebook users): every function takes traces as dicts of
-  numpy arrays keyed by the Trace column names (``t``, ``tau_d``, ``tau_s``, ``tau_m``, ...) and
-  returns a matplotlib Figure. Nothing here imports the compiled module.
-* As a script: ``/usr/bin/python3 python/seaforce/plot.py reproduce DIR`` reads DIR/manifest.json
-  (written by ``seaforce reproduce``) and the CSV files it names, and writes every PNG in ONE
-  process with the Agg backend, because importing matplotlib costs more than drawing a figure.
+Every function takes traces as dicts of numpy arrays keyed by the Trace column names (``t``,
+``tau_d``, ``tau_s``, ``tau_m``, ...) or plain sequences of numbers, and returns a matplotlib
+Figure; nothing here imports the compiled module. The seaforce commands draw through
+``plot_commands.py`` beside this file (``simulate --plot``, ``sweep --plot``, ``reproduce``).
 
 Units on the axes follow the paper: torques in Nm, their rates in Nm/s, errors in 1e-3 Nm.
 """
 
 from __future__ import annotations
 
-import json
-import os
-import sys
-import time
 from typing import Dict, Mapping, Optional, Sequence
 
 import matplotlib.pyplot as plt
@@ -440,95 +431,152 @@ def sweep_heatmap(psi: Sequence[float], k_r: Sequence[float], rms: Sequence[Sequ
     return fig
 
 
+def _metric_scale(unit: str, values: np.ndarray) -> tuple:
+    """(factor, axis unit): small torques read better in 1e-3 Nm, as in the paper's figures."""
+    finite = np.abs(values[np.isfinite(values)])
+    if unit not in ("", "-") and finite.size and finite.max() < 0.1:
+        return 1e3, f"$10^{{-3}}$ {unit}"
+    return 1.0, unit
+
+
+def _parameter_ticks(values: Sequence[float]) -> list:
+    return [f"{v:.3g}" for v in values]
+
+
+def _parameter_label(parameter: Mapping) -> str:
+    unit = parameter.get("unit", "")
+    return f"{parameter['key']} [{unit}]" if unit else parameter["key"]
+
+
+def sweep_distribution(values: Mapping[str, Sequence[float]], metric: str, unit: str,
+                       diverged: Optional[Mapping[str, int]] = None,
+                       title: str = "") -> plt.Figure:
+    """The spread of one metric per controller over all its runs of a sweep (every grid point
+    and Monte Carlo sample): a box (quartiles, whiskers at 1.5 IQR) over the individual runs.
+
+    values[controller] holds the metric of its runs that did not diverge [unit]; diverged
+    [controller] counts the others, written under the controller's name. Controllers keep the
+    mapping's order."""
+    names = list(values.keys())
+    data = [np.asarray(values[n], dtype=float) for n in names]
+    data = [d[np.isfinite(d)] for d in data]
+    factor, axis_unit = _metric_scale(unit, np.concatenate(data) if data else np.zeros(0))
+    fig, ax = plt.subplots(figsize=(max(4.5, 1.6 * len(names) + 2.0), 4.2))
+    positions = np.arange(1, len(names) + 1)
+    drawn = [i for i, d in enumerate(data) if d.size]
+    if drawn:
+        ax.boxplot([factor * data[i] for i in drawn], positions=positions[drawn], widths=0.5,
+                   showfliers=False, medianprops={"color": _DESIRED},
+                   boxprops={"color": _MEASURED}, whiskerprops={"color": _MEASURED},
+                   capprops={"color": _MEASURED})
+    for i in drawn:
+        # Evenly spread, not random: the same sweep always gives the same picture.
+        offsets = np.linspace(-0.15, 0.15, data[i].size) if data[i].size > 1 else np.zeros(1)
+        ax.plot(positions[i] + offsets, factor * data[i], "o", color=_MEASURED, alpha=0.45,
+                markersize=3.5, markeredgewidth=0)
+    labels = []
+    for n, d in zip(names, data):
+        count = 0 if diverged is None else int(diverged.get(n, 0))
+        labels.append(f"{n}\n({d.size} run{'s' if d.size != 1 else ''}"
+                      + (f", {count} diverged)" if count else ")"))
+    ax.set_xticks(positions)
+    ax.set_xticklabels(labels, fontsize=9)
+    ax.set_xlim(0.4, len(names) + 0.6)
+    ax.set_ylabel(f"{metric} [{axis_unit}]" if axis_unit else metric)
+    ax.grid(True, axis="y", linewidth=0.3, alpha=0.6)
+    if title:
+        ax.set_title(title, fontsize=10)
+    _layout(fig, left=0.14, right=0.97, bottom=0.16, top=0.9)
+    return fig
+
+
+def sweep_over_grid(parameters: Sequence[Mapping], surfaces: Mapping[str, Sequence],
+                    metric: str, unit: str,
+                    diverged: Optional[Mapping[str, Sequence]] = None,
+                    title: str = "") -> plt.Figure:
+    """The metric over a one- or two-parameter grid, per controller.
+
+    parameters: one or two dicts with ``key``, ``values``, ``log`` and optionally ``unit``
+    (sweep.json's "parameters"). surfaces[controller] holds one value per grid point [unit], shaped like the
+    grid (first parameter first); NaN where no run gave a value. diverged[controller], shaped
+    the same, is true where every run diverged. One parameter: a line per controller with the
+    diverged points marked on the axis. Two: a heat map per controller on a shared colour
+    scale, the first parameter on the vertical axis, diverged cells hatched."""
+    names = list(surfaces.keys())
+    z = {n: np.asarray(surfaces[n], dtype=float) for n in names}
+    factor, axis_unit = _metric_scale(unit, np.concatenate([v.ravel() for v in z.values()]))
+    label = f"{metric} [{axis_unit}]" if axis_unit else metric
+    div = {n: (np.zeros(z[n].shape, dtype=bool) if diverged is None or n not in diverged
+               else np.asarray(diverged[n], dtype=bool)) for n in names}
+    if len(parameters) == 1:
+        p = parameters[0]
+        x = np.asarray(p["values"], dtype=float)
+        fig, ax = plt.subplots(figsize=(7.0, 4.2))
+        markers = ["o", "s", "^", "D", "v", "P"]
+        for k, n in enumerate(names):
+            line, = ax.plot(x, factor * z[n], marker=markers[k % len(markers)], markersize=4,
+                            linewidth=1.2, label=n)
+            if div[n].any():
+                ax.plot(x[div[n]], np.zeros(int(div[n].sum())), "x", color=line.get_color(),
+                        markersize=8, clip_on=False, transform=ax.get_xaxis_transform())
+        if any(d.any() for d in div.values()):
+            ax.plot([], [], "x", color="black", label="diverged (on the axis)")
+        if p.get("log"):
+            ax.set_xscale("log")
+        ax.set_xlabel(_parameter_label(p))
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", linewidth=0.3, alpha=0.6)
+        ax.legend(fontsize=8)
+        if title:
+            ax.set_title(title, fontsize=10)
+        _layout(fig, left=0.13, right=0.97, bottom=0.13, top=0.9)
+        return fig
+    if len(parameters) != 2:
+        raise ValueError(f"sweep_over_grid: {len(parameters)} parameters; it draws one or two")
+    rows, cols = (np.asarray(p["values"], dtype=float) for p in parameters)
+    finite = np.concatenate([factor * v[np.isfinite(v)] for v in z.values()])
+    vmin, vmax = (finite.min(), finite.max()) if finite.size else (0.0, 1.0)
+    width = 4.2 * len(names) + 1.4
+    fig, axes = plt.subplots(1, len(names), figsize=(width, 4.6), squeeze=False)
+    # Room on the right for the colour bar, in its own axes so that it never overlaps a map.
+    fig.subplots_adjust(left=0.6 / width * 2.2, right=1.0 - 1.3 / width, bottom=0.22, top=0.85,
+                        wspace=0.3)
+    mesh = None
+    for ax, n in zip(axes[0], names):
+        values = factor * z[n].reshape(len(rows), len(cols))
+        mesh = ax.pcolormesh(np.arange(len(cols) + 1), np.arange(len(rows) + 1),
+                             np.ma.masked_invalid(values), cmap="viridis_r", vmin=vmin, vmax=vmax,
+                             shading="flat")
+        cells = div[n].reshape(len(rows), len(cols))
+        for i in range(len(rows)):
+            for j in range(len(cols)):
+                if np.isfinite(values[i, j]):
+                    if values.size <= 64:
+                        dark = values[i, j] > 0.5 * (vmin + vmax)
+                        ax.text(j + 0.5, i + 0.5, f"{values[i, j]:.3g}", ha="center",
+                                va="center", fontsize=7, color="white" if dark else "black")
+                    continue
+                ax.add_patch(plt.Rectangle((j, i), 1, 1, fill=False, hatch="xx",
+                                           edgecolor="#aa0000", linewidth=0.0))
+                ax.text(j + 0.5, i + 0.5, "div." if cells[i, j] else "n/a", ha="center",
+                        va="center", fontsize=7, color="#aa0000",
+                        bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0})
+        ax.set_xticks(np.arange(len(cols)) + 0.5)
+        ax.set_xticklabels(_parameter_ticks(cols), fontsize=7, rotation=45)
+        ax.set_yticks(np.arange(len(rows)) + 0.5)
+        ax.set_yticklabels(_parameter_ticks(rows), fontsize=7)
+        ax.set_xlabel(_parameter_label(parameters[1]))
+        ax.set_title(n, fontsize=10)
+    axes[0][0].set_ylabel(_parameter_label(parameters[0]))
+    right = axes[0][-1].get_position()
+    bar = fig.add_axes([right.x1 + 0.25 / width, right.y0, 0.18 / width, right.height])
+    fig.colorbar(mesh, cax=bar).set_label(label)
+    if title:
+        fig.suptitle(title, fontsize=11)
+    return fig
+
+
 def save(fig: plt.Figure, path: str, dpi: int = _DPI) -> None:
     """Writes a PNG and frees the figure."""
     fig.savefig(path, dpi=dpi)
     plt.close(fig)
-
-
-# --- manifest-driven rendering (the `reproduce` entry point) -----------------------------------
-
-def _trace(base: str, cache: Dict[str, Dict[str, np.ndarray]], name: str) -> Dict[str, np.ndarray]:
-    if name not in cache:
-        cache[name] = load_trace(os.path.join(base, name))
-    return cache[name]
-
-
-def render_figure(spec: Mapping, base: str, cache: Dict[str, Dict[str, np.ndarray]]) -> plt.Figure:
-    """Builds one figure from its manifest entry (see docs/reproduction.md for the layout)."""
-    kind = spec["kind"]
-    title = spec.get("title", "")
-    if kind == "four_panel":
-        return four_panel(_trace(base, cache, spec["trace"]), release_time=spec.get("release_time"),
-                          title=title, error_ylim=spec.get("error_ylim"))
-    if kind == "step_grid":
-        traces = [[_trace(base, cache, n) for n in row] for row in spec["traces"]]
-        return step_grid(traces, spec["row_labels"], spec["column_labels"],
-                         reaching_times=_none_to_nan(spec["reaching_times"])
-                         if "reaching_times" in spec else None,
-                         step_time=spec.get("step_time", 0.0),
-                         annotations=spec.get("annotations"), title=title)
-    if kind == "step_normalised":
-        traces = [[_trace(base, cache, n) for n in row] for row in spec["traces"]]
-        return step_normalised(traces, spec["row_labels"], spec["amplitudes"], title=title)
-    if kind == "comparison":
-        traces = [_trace(base, cache, n) for n in spec["traces"]]
-        return comparison(traces, spec["labels"], quantity=spec.get("quantity", "error"),
-                          title=title, annotations=spec.get("annotations"))
-    if kind == "table4_bars":
-        return table4_bars(spec["stats"], title=title, sigma=spec.get("sigma", 3.0),
-                           paper=spec.get("paper"), order=spec.get("order"))
-    if kind == "impact":
-        traces = [_trace(base, cache, n) for n in spec["traces"]]
-        return impact(traces, spec["labels"], peak_contact=spec.get("peak_contact"), title=title)
-    if kind == "bode":
-        return bode(spec["frequency_hz"], spec["magnitudes_db"], marker_hz=spec.get("marker_hz"),
-                    title=title)
-    if kind == "margins":
-        return margins(spec["inertia"], spec["curves"], marker_inertia=spec.get("marker_inertia"),
-                       title=title, ylabel=spec.get("ylabel", "gain margin [dB]"))
-    if kind == "sweep_heatmap":
-        return sweep_heatmap(spec["psi"], spec["k_r"], _none_to_nan(spec["rms"]),
-                             bound=spec.get("bound"), reference_rms=spec.get("reference_rms"),
-                             title=title)
-    raise ValueError(f"manifest: unknown figure kind '{kind}'")
-
-
-def _none_to_nan(rows):
-    """JSON has no NaN: the C++ side writes null for a diverged run."""
-    return [[np.nan if v is None else v for v in row] for row in rows]
-
-
-def reproduce(directory: str, verbose: bool = True) -> int:
-    """Renders every figure listed in directory/manifest.json; returns the number written."""
-    with open(os.path.join(directory, "manifest.json"), "r", encoding="utf-8") as f:
-        manifest = json.load(f)
-    cache: Dict[str, Dict[str, np.ndarray]] = {}
-    count = 0
-    for spec in manifest["figures"]:
-        start = time.perf_counter()
-        fig = render_figure(spec, directory, cache)
-        save(fig, os.path.join(directory, spec["file"]), dpi=int(manifest.get("dpi", _DPI)))
-        count += 1
-        if verbose:
-            print(f"  plot {spec['file']:<28s} {time.perf_counter() - start:5.2f} s", flush=True)
-    return count
-
-
-def main(argv: Sequence[str]) -> int:
-    if len(argv) != 3 or argv[1] != "reproduce":
-        print("usage: plot.py reproduce DIR   (renders DIR/manifest.json)", file=sys.stderr)
-        return 2
-    # Headless and deterministic: the script never needs a display. (Importers keep their own
-    # backend, e.g. a notebook's inline one.)
-    plt.switch_backend("Agg")
-    try:
-        reproduce(argv[2])
-    except (OSError, ValueError, KeyError) as error:
-        print(f"plot.py: {error}", file=sys.stderr)
-        return 1
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv))

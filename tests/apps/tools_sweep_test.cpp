@@ -79,13 +79,8 @@ TEST(ToolsSweep, GridOfThreePointsAndTwoControllersWritesSixOrderedRows) {
   EXPECT_EQ(j["runs"][1]["parameters"]["human.stiffness"].get<double>(), 10.0);
   EXPECT_EQ(j["parameters"][0]["values"], json::array({1.0, 10.0, 100.0}));
   EXPECT_EQ(j["best"].size(), 2u);
-  // One progress line per run on stderr.
-  std::size_t lines = 0;
-  for (std::size_t at = r.err.find("seaforce: sweep: ["); at != std::string::npos;
-       at = r.err.find("seaforce: sweep: [", at + 1)) {
-    ++lines;
-  }
-  EXPECT_EQ(lines, 6u) << r.err;
+  // Progress on stderr, not a terminal here: plain lines ending with every run done.
+  EXPECT_NE(r.err.find("seaforce: sweep: 6/6 runs (100%)"), std::string::npos) << r.err;
 }
 
 TEST(ToolsSweep, ResultsDoNotDependOnTheThreadCount) {

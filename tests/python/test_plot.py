@@ -1,6 +1,8 @@
 """seaforce.plot takes simulation results from Python and writes PNGs (Agg backend)."""
 
 import collections.abc
+import json
+import os
 
 import numpy as np
 
@@ -69,3 +71,111 @@ def test_bode_of_the_boundary_dynamics(tmp_path):
               "ILA": seaforce.ila_boundary_transfer(d).frequency_response(w)["magnitude_db"]}
     seaforce.plot.save(seaforce.plot.bode(f, curves, marker_hz=4.0), str(tmp_path / "bode.png"))
     assert is_png(tmp_path / "bode.png")
+
+
+def _texts(labels):
+    return [label.get_text() for label in labels]
+
+
+def test_sweep_distribution_one_box_per_controller_with_counts_and_scaled_unit():
+    fig = seaforce.plot.sweep_distribution(
+        {"ila": [0.002, 0.003, 0.004], "ilar": [0.001, 0.0015]}, "whole_run.rms", "Nm",
+        diverged={"ilar": 1})
+    ax = fig.axes[0]
+    assert _texts(ax.get_xticklabels()) == ["ila\n(3 runs)", "ilar\n(2 runs, 1 diverged)"]
+    assert ax.get_ylabel() == "whole_run.rms [$10^{-3}$ Nm]"
+    # The medians, in 1e-3 Nm: 3 for ila, 1.25 for ilar.
+    medians = sorted(float(line.get_ydata()[0]) for line in ax.get_lines()
+                     if len(line.get_ydata()) == 2 and line.get_ydata()[0] == line.get_ydata()[1]
+                     and line.get_color() == "#d62728")
+    assert np.allclose(medians, [1.25, 3.0])
+    seaforce.plot.plt.close(fig)
+
+
+def test_sweep_over_one_parameter_draws_a_line_per_controller_and_marks_divergence():
+    parameters = [{"key": "human.stiffness", "values": [1.0, 10.0, 100.0], "log": True,
+                   "unit": "Nm/rad"}]
+    fig = seaforce.plot.sweep_over_grid(
+        parameters, {"ila": [0.01, 0.02, np.nan], "ism": [0.03, 0.02, 0.01]}, "whole_run.rms",
+        "Nm", diverged={"ila": [False, False, True]})
+    ax = fig.axes[0]
+    assert ax.get_xscale() == "log" and ax.get_xlabel() == "human.stiffness [Nm/rad]"
+    assert ax.get_ylabel() == "whole_run.rms [$10^{-3}$ Nm]"
+    assert _texts(ax.get_legend().get_texts()) == ["ila", "ism", "diverged (on the axis)"]
+    ila = ax.get_lines()[0]
+    assert np.allclose(ila.get_ydata()[:2], [10.0, 20.0]) and np.isnan(ila.get_ydata()[2])
+    marks = [line for line in ax.get_lines() if line.get_marker() == "x" and len(line.get_xdata())]
+    assert len(marks) == 1 and list(marks[0].get_xdata()) == [100.0]
+    seaforce.plot.plt.close(fig)
+
+
+def test_sweep_over_two_parameters_draws_heat_maps_on_one_colour_scale():
+    parameters = [{"key": "controller.boundary_layer", "values": [10.0, 20.0], "log": False},
+                  {"key": "human.damping", "values": [0.05, 0.1, 0.15], "log": False}]
+    surfaces = {"ila": [[1.0, 2.0, 3.0], [4.0, 5.0, np.nan]],
+                "ism": [[2.0, 2.0, 2.0], [6.0, 7.0, 8.0]]}
+    fig = seaforce.plot.sweep_over_grid(parameters, surfaces, "effort.rms", "Nm",
+                                        diverged={"ila": [[False] * 3, [False, False, True]]})
+    maps = [ax for ax in fig.axes if ax.collections]
+    heat = [ax for ax in maps if ax.get_title()]
+    assert [ax.get_title() for ax in heat] == ["ila", "ism"]
+    assert {ax.collections[0].get_clim() for ax in heat} == {(1.0, 8.0)}
+    assert heat[0].get_ylabel() == "controller.boundary_layer"
+    assert heat[0].get_xlabel() == "human.damping"
+    assert "div." in _texts(heat[0].texts) and "div." not in _texts(heat[1].texts)
+    assert _texts(heat[1].texts)[:3] == ["2", "2", "2"]  # the values, written in the cells
+    assert any(ax.get_ylabel() == "effort.rms [Nm]" for ax in fig.axes)  # colour bar, not scaled
+    seaforce.plot.plt.close(fig)
+
+
+def _sweep_json(directory):
+    """A Monte Carlo sweep of two samples at two grid points for one controller, as
+    `seaforce sweep` writes sweep.json; at k=2 one sample diverged."""
+    runs = []
+    for k, values, diverged in ((1.0, [0.010, 0.020], [False, False]),
+                                (2.0, [0.040, None], [False, True])):
+        for sample, (v, d) in enumerate(zip(values, diverged)):
+            runs.append({"controller": "ila", "parameters": {"human.stiffness": k},
+                         "sample": sample, "divergence": {"diverged": d},
+                         "metrics": {"whole_run.rms": v}})
+    data = {"controllers": ["ila"], "metric": "whole_run.rms", "metric_names": ["whole_run.rms"],
+            "metric_units": {"whole_run.rms": "Nm"}, "grid_points": 2,
+            "parameters": [{"key": "human.stiffness", "values": [1.0, 2.0], "log": False}],
+            "monte_carlo": {"samples": 2}, "runs": runs}
+    (directory / "sweep.json").write_text(json.dumps(data))
+    return data
+
+
+def test_sweep_directory_means_over_samples_that_did_not_diverge(tmp_path):
+    from seaforce import plot_commands
+
+    data = _sweep_json(tmp_path)
+    per = plot_commands._sweep_values(data, "whole_run.rms")["ila"]
+    assert sorted(per["values"]) == [0.010, 0.020, 0.040] and per["diverged"] == 1
+    assert np.allclose(per["mean"], [0.015, 0.040])
+    assert list(per["all_diverged"]) == [False, False]
+    written = plot_commands.sweep(str(tmp_path))
+    assert [os.path.basename(w) for w in written] == ["sweep_distribution.png", "sweep_grid.png"]
+    assert all(is_png(tmp_path / os.path.basename(w)) for w in written)
+
+
+def test_plot_commands_fail_with_the_reason_and_exit_1(tmp_path, capsys):
+    from seaforce import plot_commands
+
+    _sweep_json(tmp_path)
+    assert plot_commands.main(["plot_commands.py", "sweep", str(tmp_path), "--metric", "nope"]) == 1
+    assert "'nope' is not a metric of this sweep" in capsys.readouterr().err
+    assert plot_commands.main(["plot_commands.py", "simulate", str(tmp_path / "missing")]) == 1
+    assert "trace.csv" in capsys.readouterr().err
+
+
+def test_simulate_directory_writes_the_four_panel_png(tmp_path, short_scenario):
+    r = seaforce.simulate(short_scenario)
+    columns = ["t", "tau_d", "tau_s", "tau_m"]
+    rows = np.column_stack([np.asarray(r[c]) for c in columns])
+    np.savetxt(tmp_path / "trace.csv", rows, delimiter=",", header=",".join(columns), comments="")
+    from seaforce import plot_commands
+
+    assert plot_commands.simulate(str(tmp_path), release_time=0.25) == [
+        str(tmp_path / "four_panel.png")]
+    assert is_png(tmp_path / "four_panel.png")

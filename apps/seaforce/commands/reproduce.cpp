@@ -1,11 +1,10 @@
 // `seaforce reproduce [--out DIR] [--quick]`: runs every experiment of the paper's Section 5 in
-// simulation with the shipped configs, then renders the figures with python/seaforce/plot.py in
-// one Python process and writes report.md, summary.json, table4.csv/.md and manifest.json.
+// simulation with the shipped configs, then renders the figures with seaforce.plot in one Python
+// process (python_plot.hpp) and writes report.md, summary.json, table4.csv/.md and manifest.json.
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,6 +14,8 @@
 
 #include "command_registry.hpp"
 #include "data_paths.hpp"
+#include "progress_reporter.hpp"
+#include "python_plot.hpp"
 #include "reproduce/evaluate.hpp"
 #include "reproduce/plan.hpp"
 #include "reproduce/report.hpp"
@@ -29,54 +30,14 @@ struct Options {
   std::string out = "out/reproduce";
   bool quick = false;
   bool no_plots = false;
+  bool quiet = false;
   unsigned jobs = 0;  // 0 = min(2, hardware threads)
   std::string configs;
 };
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string python_interpreter() {
-  const char* env = std::getenv("SEAFORCE_PYTHON");
-  return env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
-}
-
-// The plot script, after checking that the interpreter can draw: throws with a clear message
-// when Python, matplotlib or numpy is missing. Called before any simulation, so that it fails
-// fast.
-fs::path plot_script() {
-  const std::string python = python_interpreter();
-  const fs::path script = seaforce::cli::python_dir() / "seaforce" / "plot.py";
-  if (!fs::exists(script)) throw std::runtime_error("plot script not found: " + script.string());
-  const std::string check = quoted(python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1";
-  if (std::system(check.c_str()) != 0) {
-    throw std::runtime_error(
-        "cannot render the figures: " + python +
-        " cannot import matplotlib and numpy (install python3-matplotlib python3-numpy, set "
-        "SEAFORCE_PYTHON to an interpreter that has them, or pass --no-plots)");
-  }
-  return script;
-}
-
-// Renders every figure of the manifest in one Python process; returns its wall time [s].
-double render_figures(const fs::path& script, const fs::path& out) {
-  const std::string python = python_interpreter();
-  const auto start = std::chrono::steady_clock::now();
-  std::cout << "rendering figures with " << python << " " << script.string() << std::endl;
-  const std::string command =
-      quoted(python) + " " + quoted(script.string()) + " reproduce " + quoted(out.string());
-  if (std::system(command.c_str()) != 0) {
-    throw std::runtime_error("plot.py failed on " + (out / "manifest.json").string());
-  }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void run(const Options& options) {
   const auto start = std::chrono::steady_clock::now();
-  const fs::path script = options.no_plots ? fs::path() : plot_script();
+  if (!options.no_plots) seaforce::cli::require_plotting("pass --no-plots");
   const fs::path out = options.out;
   fs::create_directories(out / "traces");
 
@@ -100,6 +61,11 @@ void run(const Options& options) {
             << " experiments, " << runs << " simulations on " << runner.threads
             << " thread(s), configs from " << runner.configs_dir.string() << std::endl;
 
+  seaforce::cli::ProgressReporter progress("reproduce", runs, "runs",
+                                           seaforce::cli::progress_style(options.quiet));
+  runner.on_run_done = [&progress](const seaforce::reproduce::RunResult& r) {
+    progress.advance(r.metrics.divergence.diverged);
+  };
   std::size_t index = 0;
   auto on_done = [&](ExperimentResult& e) {
     const auto eval_start = std::chrono::steady_clock::now();
@@ -116,9 +82,10 @@ void run(const Options& options) {
                   plan.size(), e.spec->id.c_str(), e.spec->title.c_str(), e.wall_seconds + eval,
                   e.runs.size(), e.runs.size() == 1 ? "" : "s", simulated);
     report.progress.emplace_back(line);
-    std::cout << line << std::endl;
+    progress.message(std::cout, line);
   };
   (void)seaforce::reproduce::run_plan(plan, runner, on_done);
+  progress.finish();
   evaluator.finish();
 
   seaforce::reproduce::write_manifest(out, report);
@@ -126,7 +93,8 @@ void run(const Options& options) {
   double plot_seconds = -1.0;
   if (!options.no_plots) {
     // report.md is written after the figures so that it states their rendering time.
-    plot_seconds = render_figures(script, out);
+    std::cout << "rendering figures with " << seaforce::cli::python_interpreter() << std::endl;
+    plot_seconds = seaforce::cli::render_plots("reproduce", out);
   }
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -151,6 +119,7 @@ void add_reproduce(CLI::App& app) {
                   "Directory of the scenario files (default: the shipped configs/)");
   cmd->add_flag("--no-plots", options->no_plots,
                 "Skip rendering the PNGs (manifest, CSVs and report only)");
+  cmd->add_flag("-q,--quiet", options->quiet, "No progress line on stderr");
   cmd->callback([options] { run(*options); });
 }
 

@@ -13,18 +13,21 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "command_registry.hpp"
+#include "progress_reporter.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
@@ -70,6 +73,7 @@ struct RunOptions {
   bool watch = false;
   bool commands = false;
   bool fail_on_fault = false;
+  bool quiet = false;
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -295,7 +299,15 @@ void run(const RunOptions& o) {
   bool stdin_open = o.commands;
   std::string pending;
   auto next_watch = std::chrono::steady_clock::now();
+  std::optional<ProgressReporter> progress;
+  if (options.duration > 0) {
+    progress.emplace(
+        "run",
+        static_cast<std::size_t>(std::llround(options.duration / scenario.sim.control_period())),
+        "cycles", progress_style(o.quiet), /*count_divergence=*/false);
+  }
   while (!finished) {
+    if (progress) progress->set_done(runner.cycles());
     if (g_interrupted) runner.request_stop();
     if (stdin_open) {
       pollfd p{STDIN_FILENO, POLLIN, 0};
@@ -335,6 +347,7 @@ void run(const RunOptions& o) {
     }
   }
   loop.join();
+  if (progress) progress->finish();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (failure) std::rethrow_exception(failure);
@@ -388,6 +401,7 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--commands", o->commands,
                 "Read commands from standard input (see docs/realtime.md)");
   cmd->add_flag("--fail-on-fault", o->fail_on_fault, "Exit 1 when the run ends in fault");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress line on stderr");
   cmd->callback([o] { run(*o); });
 }
 

@@ -12,9 +12,10 @@
 ///   DIR/sweep.json       the same runs, the grid, the options, and with --monte-carlo
 ///   DIR/statistics.csv   per controller and grid point: mean, std and worst of every metric
 ///                        over the samples that did not diverge, and how many diverged
-/// Progress lines go to stderr; stdout gets a table of the --metric columns (comma-separated;
-/// the first one picks each controller's best grid point) or, with --monte-carlo, their mean,
-/// std and worst per controller and grid point.
+/// With --plot also DIR/sweep_distribution.png and DIR/sweep_grid.png (python_plot.hpp).
+/// Progress goes to stderr (progress_reporter.hpp); stdout gets a table of the --metric columns
+/// (comma-separated; the first one picks each controller's best grid point) or, with --monte-carlo,
+/// their mean, std and worst per controller and grid point.
 ///
 /// How a run's scenario is built: the file, then controller.kind, then every --set, then the
 /// grid point's values (as if they were further --set), then the nominal-model rule and
@@ -30,12 +31,13 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "command_registry.hpp"
+#include "progress_reporter.hpp"
+#include "python_plot.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/config/scenario_builder.hpp"
@@ -69,6 +71,7 @@ struct SweepOptions {
   std::string distribution = "uniform";
   std::uint64_t seed = 1;
   bool quiet = false;
+  bool plot = false;
 };
 
 /// One simulation of the sweep.
@@ -218,16 +221,6 @@ struct SweepContext {
   [[nodiscard]] bool monte_carlo() const { return options.monte_carlo > 0; }
 };
 
-std::string run_label(const SweepContext& x, const PlannedRun& r) {
-  std::string label = x.controllers[r.controller];
-  const std::vector<std::size_t> index = x.grid.indices(r.grid_point);
-  for (std::size_t k = 0; k < x.grid.ranges().size(); ++k) {
-    label += " " + x.grid.ranges()[k].key + "=" + x.grid.ranges()[k].text[index[k]];
-  }
-  if (x.monte_carlo()) label += " sample " + std::to_string(r.sample);
-  return label;
-}
-
 std::string sweep_csv(const SweepContext& x, const std::vector<PlannedRun>& runs) {
   std::string out = "controller";
   for (const ParameterRange& r : x.grid.ranges()) out.append(",").append(r.key);
@@ -345,7 +338,8 @@ json sweep_json(const SweepContext& x, const std::vector<PlannedRun>& runs,
                                {"stop", r.stop},
                                {"points", r.points},
                                {"log", r.logarithmic},
-                               {"values", r.values}});
+                               {"values", r.values},
+                               {"unit", find_field(r.key) ? find_field(r.key)->unit : ""}});
   }
   j["grid_points"] = x.grid.size();
   j["metric"] = x.primary_name();
@@ -571,6 +565,7 @@ void run(const SweepOptions& o) {
   }
   if (x.shown.empty()) throw UsageError("--metric is empty: give a metric name");
 
+  if (o.plot) require_plotting("drop --plot");
   const std::filesystem::path out(o.out);
   std::error_code error;
   std::filesystem::create_directories(out, error);
@@ -580,21 +575,14 @@ void run(const SweepOptions& o) {
   }
 
   const auto started = std::chrono::steady_clock::now();
-  std::mutex progress_mutex;
-  std::size_t done = 0;
+  ProgressReporter progress("sweep", runs.size(), "runs", progress_style(o.quiet));
   run_in_parallel(runs.size(), o.threads, [&](std::size_t i) {
     PlannedRun& r = runs[i];
     const SimulationResult result = simulate(r.scenario);
     r.summary = summarize_for_sweep(result.scenario, result.trace);
-    const std::lock_guard<std::mutex> lock(progress_mutex);
-    ++done;
-    if (!o.quiet) {
-      std::cerr << "seaforce: sweep: [" << done << "/" << runs.size() << "] " << run_label(x, r)
-                << ": " << x.primary_name() << " " << display(r.summary.values[x.primary()]) << " "
-                << metric_unit(x.primary_name()) << (r.summary.diverged ? " (diverged)" : "")
-                << "\n";
-    }
+    progress.advance(r.summary.diverged);
   });
+  progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
@@ -602,6 +590,7 @@ void run(const SweepOptions& o) {
   write_text(out / "sweep.csv", sweep_csv(x, runs));
   write_text(out / "sweep.json", sweep_json(x, runs, groups).dump(2) + "\n");
   if (x.monte_carlo()) write_text(out / "statistics.csv", statistics_csv(x, runs, groups));
+  if (o.plot) render_plots("sweep", out, {"--metric", x.primary_name()});
 
   std::size_t diverged = 0;
   for (const PlannedRun& r : runs) diverged += r.summary.diverged ? 1 : 0;
@@ -616,7 +605,8 @@ void run(const SweepOptions& o) {
   std::snprintf(timing, sizeof(timing), "%.2f", seconds);
   std::cout << ") on " << o.threads << (o.threads == 1 ? " thread" : " threads") << " in " << timing
             << " s, " << diverged << " diverged; wrote " << (out / "sweep.csv").string()
-            << ", sweep.json" << (x.monte_carlo() ? ", statistics.csv" : "") << "\n";
+            << ", sweep.json" << (x.monte_carlo() ? ", statistics.csv" : "")
+            << (o.plot ? ", sweep_*.png" : "") << "\n";
   print_summary(x, runs, groups);
 }
 
@@ -654,7 +644,10 @@ void add_sweep(CLI::App& app) {
                   "Perturbation distribution: uniform in +-REL (default) or normal with std REL, "
                   "truncated at 3 std");
   cmd->add_option("--seed", options->seed, "Seed of the perturbations (default 1)");
-  cmd->add_flag("-q,--quiet", options->quiet, "No progress lines on stderr");
+  cmd->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
+  cmd->add_flag("--plot", options->plot,
+                "Also write sweep_distribution.png and, for one or two --param, sweep_grid.png "
+                "(needs Python with matplotlib and numpy)");
   cmd->callback([options] { run(*options); });
 }
 

@@ -90,6 +90,7 @@ std::vector<ExperimentResult> run_plan(const std::vector<ExperimentSpec>& plan,
       const Job& job = jobs[j];
       try {
         RunResult r = execute(plan[job.experiment].runs[job.run], job.scenario);
+        if (settings.on_run_done) settings.on_run_done(r);
         std::lock_guard lock(mutex);
         results[job.experiment].wall_seconds += r.wall_seconds;
         results[job.experiment].runs[job.run] = std::move(r);

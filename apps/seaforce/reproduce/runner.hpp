@@ -40,6 +40,8 @@ struct ExperimentResult {
 struct RunnerSettings {
   std::filesystem::path configs_dir;  ///< where the plan's config files live
   unsigned threads = 2;               ///< worker threads (>= 1)
+  /// Called on the worker thread after each simulation (progress): must be thread-safe.
+  std::function<void(const RunResult&)> on_run_done;
 };
 
 /// Called on the main thread once per experiment, in plan order, as soon as it is complete. It
