@@ -39,18 +39,19 @@ ProgressStyle progress_style(bool quiet) {
 
 std::string progress_text(const std::string& label, const std::string& unit, std::size_t done,
                           std::size_t total, std::size_t diverged, double elapsed_s,
-                          bool count_divergence) {
+                          bool count_divergence, bool finished) {
   const double fraction = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
   char buffer[128];
   std::snprintf(buffer, sizeof(buffer), "%zu/%zu %s (%d%%)", done, total, unit.c_str(),
                 static_cast<int>(std::floor(100.0 * fraction)));
   std::string text = "seaforce: " + label + ": " + buffer;
   if (elapsed_s > 0.0 && done > 0) {
-    std::snprintf(buffer, sizeof(buffer), ", %.3g %s/s", static_cast<double>(done) / elapsed_s,
+    const double rate = static_cast<double>(done) / elapsed_s;
+    std::snprintf(buffer, sizeof(buffer), rate < 100.0 ? ", %.3g %s/s" : ", %.0f %s/s", rate,
                   unit.c_str());
     text += buffer;
   }
-  if (done >= total) {
+  if (finished || done >= total) {
     text += ", in " + duration_text(elapsed_s);
   } else if (done > 0) {
     text += ", ETA " + duration_text(elapsed_s * static_cast<double>(total - done) /
@@ -123,7 +124,7 @@ void ProgressReporter::print_locked(bool final) {
   if (final && style_ == ProgressStyle::kLines && tenth == last_tenth_ && done >= total_) return;
   const std::string text =
       progress_text(label_, unit_, done, total_, diverged_.load(),
-                    std::chrono::duration<double>(now - start_).count(), count_divergence_);
+                    std::chrono::duration<double>(now - start_).count(), count_divergence_, final);
   if (style_ == ProgressStyle::kTerminal) {
     std::cerr << '\r' << text << "\033[K" << (final ? "\n" : "") << std::flush;
     line_drawn_ = !final;

@@ -49,6 +49,9 @@ def main(executable, out):
     check(len(progress) >= 15, f"expected >= 15 progress lines, got {len(progress)}")
     check(all(re.search(r" \d+\.\d\d s  \(\d+ runs?,", l) for l in progress),
           "every progress line gives its experiment's wall time in seconds")
+    # The simulations' progress on stderr (a pipe here: plain lines), ending with all of them.
+    check(re.search(r"^seaforce: reproduce: (\d+)/\1 runs \(100%\)", result.stderr, re.M),
+          "no final progress line on stderr")
 
     for name in FILES + FIGURES:
         path = os.path.join(out, name)

@@ -347,7 +347,10 @@ void run(const RunOptions& o) {
     }
   }
   loop.join();
-  if (progress) progress->finish();
+  if (progress) {
+    progress->set_done(runner.cycles());
+    progress->finish();
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (failure) std::rethrow_exception(failure);
