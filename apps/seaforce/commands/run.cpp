@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,7 @@
 #include "command_registry.hpp"
 #include "exit_codes.hpp"
 #include "output_directory.hpp"
+#include "progress_reporter.hpp"
 #include "scenario_options.hpp"
 #include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
@@ -78,6 +80,7 @@ struct RunOptions {
   bool watch = false;
   bool commands = false;
   bool allow_fault_exit_zero = false;
+  bool quiet = false;
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -376,7 +379,15 @@ void run(const RunOptions& o) {
   bool stdin_open = o.commands;
   std::string pending;
   auto next_watch = std::chrono::steady_clock::now();
+  std::optional<ProgressReporter> progress;
+  if (options.duration > 0) {
+    progress.emplace(
+        "run",
+        static_cast<std::size_t>(std::llround(options.duration / scenario.sim.control_period())),
+        "cycles", progress_style(o.quiet), /*count_divergence=*/false);
+  }
   while (!finished) {
+    if (progress) progress->set_done(runner.cycles());
     if (g_interrupted) runner.request_stop();
     if (stdin_open) {
       pollfd p{STDIN_FILENO, POLLIN, 0};
@@ -420,6 +431,10 @@ void run(const RunOptions& o) {
     }
   }
   loop.join();
+  if (progress) {
+    progress->set_done(runner.cycles());
+    progress->finish();
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (failure) std::rethrow_exception(failure);
@@ -481,6 +496,7 @@ void add_run(CLI::App& app) {
                 "Read commands from standard input (see docs/realtime.md)");
   cmd->add_flag("--allow-fault-exit-zero", o->allow_fault_exit_zero,
                 "Exit 0 even when the run ends in fault (default: exit 3)");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress line on stderr");
   cmd->callback([o] { run(*o); });
 }
 
