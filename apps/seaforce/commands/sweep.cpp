@@ -224,6 +224,17 @@ struct SweepContext {
   [[nodiscard]] bool monte_carlo() const { return options.monte_carlo > 0; }
 };
 
+// "ilar controller.psi=0.9 sample 3": which run a message is about.
+std::string run_label(const SweepContext& x, const PlannedRun& r) {
+  std::string label = x.controllers[r.controller];
+  const std::vector<std::size_t> index = x.grid.indices(r.grid_point);
+  for (std::size_t k = 0; k < x.grid.ranges().size(); ++k) {
+    label += " " + x.grid.ranges()[k].key + "=" + x.grid.ranges()[k].text[index[k]];
+  }
+  if (x.monte_carlo()) label += " sample " + std::to_string(r.sample);
+  return label;
+}
+
 std::string sweep_csv(const SweepContext& x, const std::vector<PlannedRun>& runs) {
   std::string out = "controller";
   for (const ParameterRange& r : x.grid.ranges()) out.append(",").append(r.key);
