@@ -235,7 +235,7 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
     std::vector<std::string_view> inputs;
     std::string how;
     std::optional<std::string> problem;
-    if (lambda1_auto && (problem = with_lambda1.validate())) {
+    if (lambda1_auto && (problem = with_lambda1.validate_fields())) {
       if (lambda2_auto) {
         inputs.assign(kModel.begin(), kModel.end());
         how =
@@ -247,7 +247,7 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
         how = "controller.lambda1 was derived (auto) as 2 sqrt(lambda2) from " +
               value_and_origin(s, "controller.lambda2");
       }
-    } else if (lambda2_auto && (problem = with_lambda2.validate())) {
+    } else if (lambda2_auto && (problem = with_lambda2.validate_fields())) {
       inputs.assign(kModel.begin(), kModel.end());
       how =
           "controller.lambda2 was derived (auto) as k/J_m = spring_stiffness/motor_inertia from " +
@@ -262,9 +262,13 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
 
 Scenario ScenarioBuilder::build() const {
   Scenario s = resolve();
-  const std::optional<std::string> problem = s.validate();
+  const std::optional<std::string> problem = s.validate_fields();
   if (!problem) {
+    // The controller's derived gains first: a plant that makes them absurd also makes the
+    // integrator check fail, and the gain's message names the inputs the user set.
     check_derived_values(s);
+    // A model check is about no single field: it names the fields itself.
+    if (const auto model = s.validate_model()) throw ConfigError(last_source_ + ": " + *model);
     return s;
   }
 

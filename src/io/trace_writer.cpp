@@ -37,12 +37,12 @@ void write_trace(const std::filesystem::path& file, const Trace& trace, TraceFor
   }
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) {
-    throw std::runtime_error(file.string() + ": cannot write the trace: " + std::strerror(errno));
+    throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
   }
   write_trace_csv(out, trace, info);
   out.flush();
   if (!out) {
-    throw std::runtime_error(file.string() + ": cannot write the trace: " + std::strerror(errno));
+    throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
   }
 }
 

@@ -8,6 +8,11 @@
 namespace seaforce {
 
 std::optional<std::string> Scenario::validate() const {
+  if (auto e = validate_fields()) return e;
+  return validate_model();
+}
+
+std::optional<std::string> Scenario::validate_fields() const {
   if (auto e = plant.validate("plant")) return e;
   if (auto e = human.validate("human")) return e;
   if (auto e = contact.validate("contact")) return e;
@@ -38,15 +43,17 @@ std::optional<std::string> Scenario::validate() const {
                 sim.substep(), "s (the plant sub-step)")
       .in_range("sensors.pulse_timeout", sensors.pulse_timeout, period, 10.0,
                 "s (from one control period)");
-  if (!v.ok()) return v.error();
+  return v.error();
+}
+
+std::optional<std::string> Scenario::validate_model() const {
   if (controller.kind == ControllerKind::kAdaptive) {
     if (auto e = adaptive_law_scale_error(controller.nominal,
                                           controller.adaptive.tracking_bandwidth, "controller")) {
       return e;
     }
   }
-  // Last: it needs every other field valid, and a bad plant integrator is refused here, before a
-  // run that would end in NaN.
+  // Last: a bad plant integrator is refused here, before a run that would end in NaN.
   return integrator_stability_error(plant, human, contact, sim);
 }
 

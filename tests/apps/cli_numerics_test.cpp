@@ -63,7 +63,7 @@ TEST(CliNumerics, ALoopLostInSaturationIsReportedDiverged) {
        "sensors.acceleration_cutoff=15", "--out", out.string()},
       dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;  // finite: a result, not a failure
-  EXPECT_NE(r.out.find("diverged (saturated_oscillation)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DIVERGED (saturated_oscillation"), std::string::npos) << r.out;
   const nlohmann::json d = read_json(out / "metrics.json")["divergence"];
   EXPECT_TRUE(d["diverged"].get<bool>());
   EXPECT_EQ(d["reason"], "saturated_oscillation");

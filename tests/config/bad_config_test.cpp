@@ -397,11 +397,14 @@ TEST(BadConfigFile, DirectoryIsNotAFile) {
 
 TEST(BadConfigFile, DerivedGainsAreCheckedOnlyForTheControllersThatUseThem) {
   // lambda1 = auto derived from a tiny motor inertia is out of range. The sliding-mode laws use
-  // it; PID, PD and the adaptive law have no sliding surface, and nothing uses it there.
+  // it; PID and PD have no sliding surface, and nothing uses it there. (The exact integrator
+  // follows such a stiff plant, RK4 would not; the adaptive law is refused for this plant on its
+  // own account: its tracking bandwidth is far below sqrt(k/Jm).)
   auto builds = [](const std::string& kind) {
     ScenarioBuilder b;
     b.apply_override("controller.kind=" + kind);
     b.apply_override("plant.motor_inertia=1e-12");
+    b.apply_override("sim.integrator=exact");
     try {
       (void)b.build();
       return true;
@@ -410,7 +413,7 @@ TEST(BadConfigFile, DerivedGainsAreCheckedOnlyForTheControllersThatUseThem) {
     }
   };
   for (const char* kind : {"sm", "ism", "ila", "ilar", "stw"}) EXPECT_FALSE(builds(kind)) << kind;
-  for (const char* kind : {"pid", "pd", "adaptive"}) EXPECT_TRUE(builds(kind)) << kind;
+  for (const char* kind : {"pid", "pd"}) EXPECT_TRUE(builds(kind)) << kind;
 }
 
 TEST(BadConfigFile, AQuotedAutoIsAuto) {

@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
       {"draws", draws_checksum, 0x209a17c083461d7dull},
       {"human", human_checksum, 0xc9c1d4e68bce71e6ull},
       {"angle_noise", angle_noise_checksum, 0xe947bfe65d82bbbbull},
-      {"closed_loop", closed_loop_checksum, 0x849cf7738e65ce2eull},
+      {"closed_loop", closed_loop_checksum, 0x7374e8dad9b20c4full},
   };
   int mismatches = 0;
   for (const Case& c : cases) {

@@ -74,7 +74,9 @@ def test_load_sweep_reads_the_table_of_seaforce_sweep(tmp_path):
         assert t["diverged"][i] == run["divergence"]["diverged"]
         assert t["divergence_reason"][i] == run["divergence"]["reason"]
         for name, value in run["metrics"].items():
-            assert (np.isnan(t[name][i]) if value is None else t[name][i] == value), name
+            # null: the metric does not apply; "nan": it applies but has no finite value.
+            missing = value is None or value == "nan"
+            assert (np.isnan(t[name][i]) if missing else t[name][i] == value), name
     # ILA and ISM have a sliding variable; the boundary-layer share is ILA's alone.
     assert np.isnan(t["sliding.inside_boundary"][t["controller"] == "ism"]).all()
     assert t["diverged"].dtype == bool and t["human.stiffness"].dtype == np.float64

@@ -26,8 +26,14 @@ struct Scenario {
   ControllerConfig controller;
   SimulationParameters sim;
 
-  /// Every section's validate(), then cross-field checks (e.g. a release time within the run).
+  /// validate_fields(), then validate_model().
   [[nodiscard]] std::optional<std::string> validate() const;
+  /// Every section's validate(), then cross-field checks (e.g. a release time within the run):
+  /// each message starts with the path of the field it is about.
+  [[nodiscard]] std::optional<std::string> validate_fields() const;
+  /// Checks of the model as a whole, for valid fields: the adaptive law's scale against the
+  /// plant, and the stability of the plant integrator (plant_stability.hpp).
+  [[nodiscard]] std::optional<std::string> validate_model() const;
   /// Throws ConfigError with validate()'s message.
   void validate_or_throw() const;
 };
