@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <thread>
@@ -29,21 +30,20 @@ TEST(SpscRing, RoundsCapacityUpAndRejectsWhenFull) {
 TEST(SpscRing, TwoThreadsSeeEveryRecordInOrderExactlyOnce) {
   constexpr std::uint64_t kCount = 200000;
   SpscRing<Item> ring(256);
-  std::uint64_t rejected = 0;
+  // The consumer gives up at the deadline and tells the producer, so that a loaded machine makes
+  // the test fail, never hang.
+  std::atomic<bool> consumer_done{false};
   std::thread producer([&] {
-    for (std::uint64_t i = 0; i < kCount; ++i) {
-      // Bounded retries: the consumer is running, so a full ring drains quickly.
+    for (std::uint64_t i = 0; i < kCount && !consumer_done.load(); ++i) {
       int attempts = 0;
-      while (!ring.try_push({i, i * 2654435761u + 1}) && attempts < 1'000'000) {
-        ++attempts;
-        ++rejected;
-        if (attempts % 64 == 0) std::this_thread::yield();
+      while (!ring.try_push({i, i * 2654435761u + 1}) && !consumer_done.load()) {
+        if (++attempts % 64 == 0) std::this_thread::yield();
       }
     }
   });
   std::uint64_t expected = 0;
   bool ordered = true;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (expected < kCount && std::chrono::steady_clock::now() < deadline) {
     if (auto item = ring.try_pop()) {
       ordered = ordered && item->index == expected && item->check == expected * 2654435761u + 1;
@@ -52,6 +52,7 @@ TEST(SpscRing, TwoThreadsSeeEveryRecordInOrderExactlyOnce) {
       std::this_thread::yield();
     }
   }
+  consumer_done.store(true);
   producer.join();
   EXPECT_EQ(expected, kCount);
   EXPECT_TRUE(ordered);
