@@ -33,6 +33,32 @@ endif()
 if(TARGET seaforce_mujoco)
   seaforce_area_tests(mujoco seaforce_mujoco)
 endif()
+
+# The lock-free hand-offs of the real-time loop (SPSC ring, triple buffer; header-only) under
+# ThreadSanitizer: tests/rt/*_tsan.cpp, one executable built with -fsanitize=thread whatever
+# SEAFORCE_SANITIZE says (it links no seaforce library, so no other sanitizer reaches it).
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS -fsanitize=thread)
+set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=thread)
+check_cxx_source_runs("#include <thread>\nint main() { std::thread([] {}).join(); }"
+                      SEAFORCE_TSAN_RUNS)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+file(GLOB tsan_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rt/*_tsan.cpp)
+if(SEAFORCE_TSAN_RUNS AND tsan_sources)
+  add_executable(seaforce_rt_tsan_tests ${tsan_sources})
+  target_include_directories(seaforce_rt_tsan_tests PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_compile_options(seaforce_rt_tsan_tests PRIVATE -fsanitize=thread -g -O1)
+  target_link_options(seaforce_rt_tsan_tests PRIVATE -fsanitize=thread)
+  target_link_libraries(seaforce_rt_tsan_tests PRIVATE GTest::gtest_main Threads::Threads
+                                                       seaforce_warnings)
+  # halt_on_error: the first race ends the run with TSan's exit code, so the test fails.
+  gtest_discover_tests(seaforce_rt_tsan_tests DISCOVERY_MODE PRE_TEST
+                       PROPERTIES LABELS rt ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1" TIMEOUT 300)
+elseif(tsan_sources)
+  message(WARNING "${CMAKE_CXX_COMPILER} cannot build or run a -fsanitize=thread program: the "
+                  "ThreadSanitizer tests of tests/rt/*_tsan.cpp are not added")
+endif()
 add_subdirectory(install)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
