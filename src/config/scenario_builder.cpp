@@ -1,11 +1,13 @@
 #include "seaforce/config/scenario_builder.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "scalar_text.hpp"
 #include "seaforce/config/field_table.hpp"
@@ -67,6 +69,45 @@ std::string at_line(std::string_view source, const YAML::Mark& mark) {
   throw ConfigError(where + ": " + message);
 }
 
+// Where the first node of each document of a YAML stream is, without building the documents.
+// yaml-cpp 0.7's LoadAll() never returns on some malformed streams (a lone ','), growing without
+// bound: its parser reports empty documents without consuming the offending token (upstream
+// yaml-cpp pull request 1319). The caller bounds the number of documents it asks for.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;  ///< one per document: the mark of its '---' or first token
+  std::vector<YAML::Mark> roots;   ///< one per document: its root node's mark
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    root_seen_ = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (!root_seen_) roots.push_back(mark);
+    root_seen_ = true;
+  }
+  bool root_seen_ = false;
+};
+
 // Numbers, booleans and `auto` must be plain YAML scalars: a quoted "0.5" is a string, and a
 // string where a number is expected is a mistake worth reporting rather than converting.
 bool wants_plain_scalar(FieldType type) {
@@ -101,20 +142,32 @@ void ScenarioBuilder::merge_file(const std::filesystem::path& file) {
 
 void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_name) {
   const std::string source(source_name);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  DocumentStarts documents;
   try {
-    documents = YAML::LoadAll(std::string(yaml));
+    const std::string text(yaml);
+    root = YAML::Load(text);
+    // Three documents at most: enough to reject a second one and to see the parser stuck on a
+    // token (a document that starts where the previous one did).
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (documents.starts.size() < 3 && parser.HandleNextDocument(documents)) {
+    }
   } catch (const YAML::Exception& e) {
     fail(at_line(source, e.mark), "malformed YAML: " + e.msg);
   }
-  if (documents.empty() || documents.front().IsNull()) {
+  for (std::size_t i = 1; i < documents.starts.size(); ++i) {
+    if (documents.starts[i].pos == documents.starts[i - 1].pos) {
+      fail(at_line(source, documents.starts[i]), "malformed YAML: no value can start here");
+    }
+  }
+  if (root.IsNull()) {
     fail(source, "the configuration is empty (write {} to take every default)");
   }
-  if (documents.size() > 1) {
-    fail(at_line(source, documents[1].Mark()),
+  if (documents.starts.size() > 1) {
+    fail(at_line(source, documents.roots.size() > 1 ? documents.roots[1] : documents.starts[1]),
          "a second YAML document ('---'): a scenario file holds exactly one");
   }
-  const YAML::Node& root = documents.front();
   if (!root.IsMap()) {
     fail(at_line(source, root.Mark()), "the top level must be a map of sections (" +
                                            join_children("") + "), got " + describe_node(root));

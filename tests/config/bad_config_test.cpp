@@ -283,6 +283,9 @@ const BadConfig kBadConfigs[] = {
      {},
      "bad.yaml:4",
      {"second YAML document"}},
+    // yaml-cpp 0.7's LoadAll() loops for ever on these, allocating without bound.
+    {"LoneComma", ",\n", {}, "bad.yaml:1", {"malformed YAML"}},
+    {"CommaAfterTheMap", "plant: {}\n,\n", {}, "bad.yaml:2", {"malformed YAML"}},
     // Overrides.
     {"OverrideWithoutEquals",
      nullptr,
