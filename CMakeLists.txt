@@ -20,6 +20,8 @@ endif()
 
 include(GNUInstallDirs)
 include(CTest)
+# SEAFORCE_SANITIZE=address,undefined (a list): the seaforce_sanitize target, linked below.
+include(cmake/SeaforceSanitize.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -40,7 +42,10 @@ add_library(seaforce ${SEAFORCE_CORE_SOURCES})
 add_library(seaforce::seaforce ALIAS seaforce)
 target_include_directories(seaforce PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(seaforce PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:seaforce_warnings>)
+target_link_libraries(seaforce PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:seaforce_sanitize>
+                               PRIVATE $<BUILD_INTERFACE:seaforce_warnings>)
+# A sanitized library is only usable with the sanitizer runtime linked in.
+target_link_options(seaforce INTERFACE $<INSTALL_INTERFACE:${SEAFORCE_SANITIZE_LINK_FLAGS}>)
 target_compile_features(seaforce PUBLIC cxx_std_20)
 
 # Configuration files (YAML) for scenarios: used by the CLI and the Python bindings.

@@ -74,4 +74,6 @@ install(FILES ${SEAFORCE_PYTHON_SOURCES} DESTINATION ${SEAFORCE_PYTHON_INSTALL_D
 
 # Used by tests/python and examples/.
 set(SEAFORCE_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "")
-set(SEAFORCE_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")
+# (under SEAFORCE_SANITIZE=address, a launcher that preloads the ASan runtime: cmake/)
+seaforce_python_launcher(python_launcher ${Python_EXECUTABLE})
+set(SEAFORCE_PYTHON_EXECUTABLE ${python_launcher} CACHE INTERNAL "")
