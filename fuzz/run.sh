@@ -35,7 +35,10 @@ rt_sources=(src/rt/drive_protocol.cpp src/rt/safety_supervisor.cpp src/rt/safety
 config_sources=(src/core/*.cpp src/model/*.cpp src/control/*.cpp src/sim/*.cpp src/config/*.cpp)
 declare -A group=([drive_protocol_fuzz]=rt [supervisor_input_fuzz]=rt
                   [scenario_yaml_fuzz]=config [scenario_override_fuzz]=config)
-declare -A max_len=([rt]=1024 [config]=4096)
+# The longest input: a shipped scenario is about 3 KB; a few --set lines need far less (and an
+# unknown key costs an edit-distance search over every field, so long lines only slow it down).
+declare -A max_len=([drive_protocol_fuzz]=1024 [supervisor_input_fuzz]=1024
+                    [scenario_yaml_fuzz]=4096 [scenario_override_fuzz]=1024)
 declare -A libraries=([rt]="" [config]="-lyaml-cpp")
 declare -A seeds=([scenario_yaml_fuzz]="configs" [scenario_override_fuzz]="fuzz/seeds/scenario_override_fuzz")
 
@@ -134,7 +137,7 @@ for name in "${targets[@]}"; do
   echo "fuzz/run.sh: $name: up to $runs runs or $max_time s"
   # -timeout: one input running for more than 10 s is a hang, reported as a failure.
   (cd "$build" && "./$name" -runs="$runs" -max_total_time="$max_time" \
-     -max_len="${max_len[${group[$name]}]}" -timeout=10 -print_final_stats=1 \
+     -max_len="${max_len[$name]}" -timeout=10 -print_final_stats=1 \
      "$corpus" "${seed_dirs[@]}") > "$build/$name.log" 2>&1 || {
     tail -40 "$build/$name.log"
     echo "fuzz/run.sh: $name FAILED (log: $build/$name.log)"

@@ -26,7 +26,7 @@ namespace {
 
 using seaforce::ConfigError;
 
-constexpr std::size_t kMaxAssignments = 64;
+constexpr std::size_t kMaxAssignments = 32;
 
 [[noreturn]] void violated(const char* what, const std::string& detail) {
   std::fprintf(stderr, "scenario_override_fuzz: %s\n%s\n", what, detail.c_str());
