@@ -9,8 +9,8 @@
 # by. An installed sanitized seaforce asks its users to link the same runtime.
 #
 # Sets SEAFORCE_SANITIZE_LIST (the chosen sanitizers, a CMake list) and, with address,
-# SEAFORCE_ASAN_RUNTIME: the shared ASan runtime that an uninstrumented host process (python3)
-# must preload before it loads an instrumented module.
+# SEAFORCE_ASAN_PRELOAD: the shared libraries (the ASan runtime first) that an uninstrumented host
+# process (python3) must preload before it loads an instrumented module.
 include(CheckCXXSourceCompiles)
 
 set(SEAFORCE_SANITIZE "" CACHE STRING
@@ -57,11 +57,17 @@ if(SEAFORCE_SANITIZE_LIST)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                     OUTPUT_VARIABLE SEAFORCE_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
     get_filename_component(SEAFORCE_ASAN_RUNTIME "${SEAFORCE_ASAN_RUNTIME}" REALPATH)
+    # ASan finds the C++ runtime's __cxa_throw when it starts; python3 loads libstdc++ only with
+    # the module, too late (every C++ exception then aborts), so the launcher preloads it too.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    get_filename_component(cxx_runtime "${cxx_runtime}" REALPATH)
+    set(SEAFORCE_ASAN_PRELOAD "${SEAFORCE_ASAN_RUNTIME}:${cxx_runtime}")
   endif()
 endif()
 
 # seaforce_python_launcher(OUT python): the command that runs `python` on the build tree's module.
-# With ASan that is a small script that preloads the runtime (python3 itself is not instrumented)
+# With ASan that is a small script that preloads the runtimes (python3 itself is not instrumented)
 # and leaves leak checking off (the interpreter keeps its objects until exit by design).
 function(seaforce_python_launcher out python)
   if(NOT SEAFORCE_ASAN_RUNTIME)
@@ -71,7 +77,7 @@ function(seaforce_python_launcher out python)
   set(launcher ${CMAKE_BINARY_DIR}/python-asan)
   file(WRITE ${launcher}
        "#!/bin/sh\n# Written by cmake/SeaforceSanitize.cmake: python3 with the ASan runtime.\n"
-       "LD_PRELOAD=\"${SEAFORCE_ASAN_RUNTIME}\${LD_PRELOAD:+:\$LD_PRELOAD}\" "
+       "LD_PRELOAD=\"${SEAFORCE_ASAN_PRELOAD}\${LD_PRELOAD:+:\$LD_PRELOAD}\" "
        "ASAN_OPTIONS=\"detect_leaks=0\${ASAN_OPTIONS:+:\$ASAN_OPTIONS}\" "
        "exec \"${python}\" \"$@\"\n")
   file(CHMOD ${launcher} PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
