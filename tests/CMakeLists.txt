@@ -35,12 +35,13 @@ endif()
 seaforce_area_tests(io seaforce_io PkgConfig::HDF5)
 if(TARGET seaforce_rt)
   if(TARGET seaforce_config)
-    # The shipped scenarios run through the loop (tests/rt/oscillation_detector_test.cpp).
-    seaforce_area_tests(rt seaforce_rt seaforce::config)
+    # The shipped scenarios run through the loop (tests/rt/oscillation_detector_test.cpp); the
+    # kept trace is written and read back as HDF5 (tests/rt/recorded_trace_hdf5_test.cpp).
+    seaforce_area_tests(rt seaforce_rt seaforce::config seaforce_io PkgConfig::HDF5)
     target_compile_definitions(seaforce_rt_tests PRIVATE
                                SEAFORCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
   else()
-    seaforce_area_tests(rt seaforce_rt)
+    seaforce_area_tests(rt seaforce_rt seaforce_io PkgConfig::HDF5)
   endif()
 endif()
 if(TARGET seaforce_mujoco)

@@ -16,9 +16,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "seaforce/io/column_data.hpp"
 
 namespace seaforce::io::detail {
 namespace {
@@ -136,8 +140,9 @@ class Writer {
 
   // One column: a 1-D dataset of `rows` values of file type `stored` read from memory as
   // `in_memory`, with its unit, meaning and whether it is defined.
-  void column(hid_t file, const TraceColumn& column, hid_t stored, hid_t in_memory,
-              const void* values, hsize_t rows, bool defined) const {
+  void column(hid_t file, const ColumnData& data, hid_t stored, hid_t in_memory, const void* values,
+              hsize_t rows) const {
+    const TraceColumn& column = data.column;
     const bool compress = worth_compressing(values, rows, H5Tget_size(in_memory));
     const hsize_t unlimited = H5S_UNLIMITED;
     const Id space(check(H5Screate_simple(1, &rows, &unlimited), "dataspace"), H5Sclose);
@@ -159,7 +164,7 @@ class Writer {
     }
     string_attribute(dataset.get(), "units", column.unit);
     string_attribute(dataset.get(), "description", column.description);
-    int_attribute(dataset.get(), "defined", defined ? 1 : 0);
+    int_attribute(dataset.get(), "defined", data.defined ? 1 : 0);
   }
 
   const std::string& name() const noexcept { return name_; }
@@ -177,12 +182,59 @@ class Writer {
   std::string name_;
 };
 
+// The file type (little-endian, as the simulator has always written) and memory type of a
+// column's values.
+struct Types {
+  hid_t stored;
+  hid_t in_memory;
+};
+Types types_of(std::span<const double>) { return {H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE}; }
+Types types_of(std::span<const std::int64_t>) { return {H5T_STD_I64LE, H5T_NATIVE_INT64}; }
+Types types_of(std::span<const std::uint64_t>) { return {H5T_STD_U64LE, H5T_NATIVE_UINT64}; }
+Types types_of(std::span<const std::uint32_t>) { return {H5T_STD_U32LE, H5T_NATIVE_UINT32}; }
+Types types_of(std::span<const std::uint16_t>) { return {H5T_STD_U16LE, H5T_NATIVE_UINT16}; }
+Types types_of(std::span<const std::uint8_t>) { return {H5T_STD_U8LE, H5T_NATIVE_UINT8}; }
+
 }  // namespace
 
 void write_trace_hdf5(const std::filesystem::path& file, const Trace& trace,
                       const TraceFileInfo& info) {
-  const QuietErrors quiet;
-  const Writer w(file);
+  const auto columns = Trace::columns();
+  std::vector<double> undefined;  // the NaN column an undefined column is stored as
+  std::vector<ColumnData> data;
+  for (std::size_t c = 0; c < Trace::kDoubleColumns; ++c) {
+    const bool defined = trace.is_defined(c);
+    if (!defined && undefined.empty()) undefined.assign(trace.size(), std::nan(""));
+    data.push_back({columns[c], defined,
+                    std::span<const double>(defined ? trace.column(c).data() : undefined.data(),
+                                            trace.size())});
+  }
+  data.push_back({columns[Trace::kDoubleColumns], true,
+                  std::span<const std::uint16_t>(trace.status().data(), trace.size())});
+  write_columns_hdf5(file, data, info);
+}
+
+}  // namespace seaforce::io::detail
+
+namespace seaforce::io {
+
+void write_columns_hdf5(const std::filesystem::path& file, std::span<const ColumnData> columns,
+                        const TraceFileInfo& info) {
+  using detail::Id;
+  const detail::Writer w(file);
+  const auto length = [](const ColumnData& c) {
+    return std::visit([](auto values) { return values.size(); }, c.values);
+  };
+  const std::size_t rows = columns.empty() ? 0 : length(columns.front());
+  for (const ColumnData& c : columns) {
+    if (length(c) != rows) {
+      w.check(-1, ("column " + std::string(c.column.name) + " has " + std::to_string(length(c)) +
+                   " rows, " + std::string(columns.front().column.name) + " has " +
+                   std::to_string(rows))
+                      .c_str());
+    }
+  }
+  const detail::QuietErrors quiet;
   // Creation order is tracked so that readers that honour it list the columns as the CSV does.
   const Id creation(w.check(H5Pcreate(H5P_FILE_CREATE), "file properties"), H5Pclose);
   w.check(H5Pset_link_creation_order(creation.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
@@ -191,25 +243,25 @@ void write_trace_hdf5(const std::filesystem::path& file, const Trace& trace,
                       "cannot create the file"),
               H5Fclose);
 
-  const auto columns = Trace::columns();
   std::vector<const char*> names;
-  for (const TraceColumn& c : columns) names.push_back(c.name.data());
+  std::vector<std::string> name_text;  // NUL-terminated copies of the string_views
+  name_text.reserve(columns.size());
+  for (const ColumnData& c : columns)
+    names.push_back(name_text.emplace_back(c.column.name).c_str());
   w.string_attribute(h5.get(), "format", "seaforce trace");
-  w.int_attribute(h5.get(), "format_version", kFormatVersion);
+  w.int_attribute(h5.get(), "format_version", detail::kFormatVersion);
   w.string_list_attribute(h5.get(), "columns", names);
   if (!info.scenario.empty()) w.string_attribute(h5.get(), "scenario", info.scenario);
 
-  const hsize_t rows = trace.size();
-  std::vector<double> undefined;  // the NaN column an undefined column is stored as
-  for (std::size_t c = 0; c < Trace::kDoubleColumns; ++c) {
-    const bool defined = trace.is_defined(c);
-    if (!defined && undefined.empty()) undefined.assign(trace.size(), std::nan(""));
-    const double* values = defined ? trace.column(c).data() : undefined.data();
-    w.column(h5.get(), columns[c], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values, rows, defined);
+  for (const ColumnData& c : columns) {
+    std::visit(
+        [&](auto values) {
+          const detail::Types t = detail::types_of(values);
+          w.column(h5.get(), c, t.stored, t.in_memory, values.data(), rows);
+        },
+        c.values);
   }
-  w.column(h5.get(), columns[Trace::kDoubleColumns], H5T_STD_U16LE, H5T_NATIVE_UINT16,
-           trace.status().data(), rows, true);
   if (H5Fflush(h5.get(), H5F_SCOPE_LOCAL) < 0) w.check(-1, "flush");
 }
 
-}  // namespace seaforce::io::detail
+}  // namespace seaforce::io

@@ -3,11 +3,14 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
 namespace seaforce::rt {
 
-TraceLogger::TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path) : ring_(ring) {
+TraceLogger::TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path,
+                         RecordedTrace* keep)
+    : ring_(ring), keep_(keep) {
   if (csv_path.empty()) return;
   file_ = std::fopen(csv_path.c_str(), "w");
   if (file_ == nullptr) {
@@ -37,6 +40,16 @@ void TraceLogger::drain() noexcept {
     records_.fetch_add(1, std::memory_order_relaxed);
     if (file_ != nullptr && !write_csv_row(file_, *record)) {
       write_failed_.store(true, std::memory_order_relaxed);
+    }
+    if (keep_ != nullptr) {
+      try {
+        keep_->append(*record);
+      } catch (const std::bad_alloc&) {
+        // An incomplete trace is never written as if whole: write_failed() says so, and no
+        // further records are kept (the columns would no longer be the same length).
+        write_failed_.store(true, std::memory_order_relaxed);
+        keep_ = nullptr;
+      }
     }
   }
 }

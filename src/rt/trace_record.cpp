@@ -1,6 +1,7 @@
 #include "seaforce/rt/trace_record.hpp"
 
 #include <charconv>
+#include <string>
 #include <system_error>
 
 namespace seaforce::rt {
@@ -43,9 +44,41 @@ class CsvLine {
 
 }  // namespace
 
+std::span<const TraceColumn> trace_columns() noexcept {
+  static constexpr TraceColumn kColumns[] = {
+      {"cycle", "", "control period counter since the start"},
+      {"time", "s", "time since the start of the run"},
+      {"lateness_ns", "ns", "wake-up minus deadline"},
+      {"update_ns", "ns", "controller update() time; -1 when it did not run"},
+      {"tau_d", "Nm", "reference torque"},
+      {"tau_s", "Nm", "measured spring torque k_nominal (theta_m - theta_h)"},
+      {"theta_m", "rad", "motor-side angle"},
+      {"theta_h", "rad", "human-side angle"},
+      {"omega_m", "rad/s", "motor-side velocity"},
+      {"omega_h", "rad/s", "human-side velocity"},
+      {"alpha_h", "rad/s^2", "human-side acceleration"},
+      {"tau_command", "Nm", "torque sent to the drive"},
+      {"w", "Nm/s", "the controller's sliding variable (NaN if none)"},
+      {"conditions", "", "FaultSet bits failing this period"},
+      {"latched", "", "FaultSet bits latched"},
+      {"controller_status", "", "StatusFlag bits"},
+      {"state", "", "SupervisorState"},
+      {"fresh", "", "1 when this period's sample was accepted"},
+      {"parameter_version", "", "which published controller ran"},
+  };
+  return kColumns;
+}
+
 const char* trace_csv_header() noexcept {
-  return "cycle,time,lateness_ns,update_ns,tau_d,tau_s,theta_m,theta_h,omega_m,omega_h,alpha_h,"
-         "tau_command,w,conditions,latched,controller_status,state,fresh,parameter_version\n";
+  static const std::string header = [] {
+    std::string line;
+    for (const TraceColumn& c : trace_columns()) {
+      if (!line.empty()) line += ',';
+      line += c.name;
+    }
+    return line + "\n";
+  }();
+  return header.c_str();
 }
 
 bool write_csv_row(std::FILE* file, const TraceRecord& r) noexcept {

@@ -160,4 +160,6 @@ expect_usage run --hardware sim --duration 0.1 --cpu -3
 expect_usage run --hardware udp --drive 127.0.0.1:0 --duration 0.1 --key-file "$work/key"
 expect_usage run --hardware sim --duration 0.1 --out "$work/same" --json "$work/same"
 expect_usage run --hardware sim --duration 0.1 --watch
+expect_usage run --hardware sim --duration 0.1 --trace-format hdf5
+expect_usage run --hardware sim --duration 0.1 --trace-format xml --out "$work/t.xml"
 echo "cli_smoke: 7 passed, 0 failed"

@@ -37,12 +37,14 @@
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/io/column_data.hpp"
 #include "seaforce/rt/protocol_key.hpp"
 #include "seaforce/rt/runner.hpp"
 #include "seaforce/rt/sample_fault_injector.hpp"
 #include "seaforce/rt/sim_actuator.hpp"
 #include "seaforce/rt/supervisor_fields.hpp"
 #include "seaforce/rt/udp_actuator.hpp"
+#include "trace_format_option.hpp"
 
 namespace seaforce::cli {
 namespace {
@@ -54,6 +56,8 @@ struct RunOptions {
   std::string hardware;
   std::optional<double> duration;  // not given: the scenario's sim.duration
   std::string out;
+  io::TraceFormat trace_format = io::TraceFormat::kCsv;
+  bool trace_format_given = false;
   std::string json;
   // udp
   std::string drive = "127.0.0.1:" + std::to_string(kDefaultDrivePort);
@@ -322,6 +326,11 @@ void run(const RunOptions& o) {
     throw ConfigError("--trace-every = " + std::to_string(o.trace_every) +
                       " is out of range: allowed [1, 1000000]");
   check_distinct_files(o);
+  if (o.trace_format_given && o.out.empty()) {
+    throw UsageError("--trace-format " + std::string(io::to_string(o.trace_format)) +
+                     " needs --out: without it no trace is written");
+  }
+  const bool hdf5 = o.trace_format == io::TraceFormat::kHdf5;
   if (o.watch && o.scenario.config.empty()) {
     throw UsageError("--watch needs --config: there is no file to watch");
   }
@@ -337,7 +346,11 @@ void run(const RunOptions& o) {
   options.realtime.priority = o.priority;
   options.realtime.cpu = o.cpu;
   options.realtime.lock_memory = !o.no_mlock;
-  options.trace_csv = o.out;
+  if (hdf5) {
+    options.keep_trace = true;
+  } else {
+    options.trace_csv = o.out;
+  }
   options.trace_decimation = o.trace_every;
   options.auto_enable = !o.no_enable;
   options.mode = parse_mode(o.mode);
@@ -439,6 +452,14 @@ void run(const RunOptions& o) {
   std::signal(SIGTERM, SIG_DFL);
   if (failure) std::rethrow_exception(failure);
 
+  if (hdf5 && !o.out.empty()) {
+    // The loop and the logging thread have ended: this thread is the only one using HDF5.
+    if (report.trace_write_failed) {
+      throw std::runtime_error(o.out +
+                               ": not written: the trace could not be kept whole in memory");
+    }
+    io::write_columns_hdf5(o.out, runner.recorded_trace().columns(), {to_yaml(scenario)});
+  }
   print_report(std::cout, report);
   if (!o.json.empty()) {
     nlohmann::json j = to_json(report, supervisor);
@@ -465,7 +486,8 @@ void add_run(CLI::App& app) {
       ->required();
   cmd->add_option("--duration", o->duration,
                   "Run time [s], 0..1e7; 0 = until stopped (default: sim.duration)");
-  cmd->add_option("-o,--out", o->out, "Write the trace as CSV to this file");
+  cmd->add_option("-o,--out", o->out, "Write the trace to this file (--trace-format)");
+  add_trace_format_option(*cmd, o->trace_format);
   cmd->add_option("--json", o->json, "Write the report as JSON to this file");
   cmd->add_option("--drive", o->drive,
                   "udp: the drive's address HOST:PORT (numeric, loopback unless --allow-network)");
@@ -497,7 +519,10 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--allow-fault-exit-zero", o->allow_fault_exit_zero,
                 "Exit 0 even when the run ends in fault (default: exit 3)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress line on stderr");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, cmd] {
+    o->trace_format_given = cmd->get_option("--trace-format")->count() > 0;
+    run(*o);
+  });
 }
 
 const CommandRegistration kRun("run", &add_run);

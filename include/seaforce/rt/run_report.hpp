@@ -56,6 +56,7 @@ struct RunReport {
 
   std::uint64_t trace_records = 0;  ///< records taken by the logging thread
   std::uint64_t trace_dropped = 0;  ///< records lost to a full ring
+  bool trace_write_failed = false;  ///< a record could not be written or kept
   std::uint64_t parameter_updates = 0;
   std::uint64_t requests_rejected = 0;  ///< enable/disable/clear refused by the supervisor
 

@@ -22,6 +22,7 @@
 
 #include <sched.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -40,6 +41,7 @@
 #include "seaforce/rt/latency_histogram.hpp"
 #include "seaforce/rt/periodic_timer.hpp"
 #include "seaforce/rt/realtime_thread.hpp"
+#include "seaforce/rt/recorded_trace.hpp"
 #include "seaforce/rt/run_report.hpp"
 #include "seaforce/rt/safety_supervisor.hpp"
 #include "seaforce/rt/spsc_ring.hpp"
@@ -55,6 +57,7 @@ struct RunnerOptions {
   std::size_t trace_capacity = 1u << 15;  ///< records the ring holds (~11 s at 3 kHz) [records]
   int trace_decimation = 1;               ///< trace every n-th period [periods]
   std::string trace_csv;                  ///< CSV trace file; empty = none
+  bool keep_trace = false;                ///< keep the records for recorded_trace() (HDF5)
   bool auto_enable = true;                ///< request enable before the first period
   CommandMode mode = CommandMode::kTorque;
 
@@ -98,8 +101,14 @@ class Runner {
     report.controller = std::string(to_string(scenario_.controller.kind));
     report.control_rate = scenario_.sim.control_rate;
     report.requested_duration = options_.duration;
-    TraceLogger logger(ring_, options_.trace_csv);  // may throw: nothing is locked yet
-    hardware_.start();                              // may throw likewise
+    if (options_.keep_trace && options_.duration > 0) {
+      // Room for the whole run up front, so that the logging thread does not copy columns midway.
+      const double records =
+          options_.duration * scenario_.sim.control_rate / options_.trace_decimation + 1;
+      recorded_.reserve(static_cast<std::size_t>(std::min(records, 1e8)));
+    }
+    TraceLogger logger(ring_, options_.trace_csv, options_.keep_trace ? &recorded_ : nullptr);
+    hardware_.start();  // may throw, like the logger: nothing is locked yet
     logger.start();
     running_.store(true);
     std::thread loop([this] { realtime_loop(); });
@@ -140,6 +149,7 @@ class Runner {
     report.final_parameter_version = controllers_.front().version;
     report.trace_records = logger.records();
     report.trace_dropped = trace_dropped_;
+    report.trace_write_failed = logger.write_failed();
     report.parameter_updates = cycle_.counters().parameter_updates;
     report.requests_rejected = requests_rejected_;
     return report;
@@ -165,6 +175,8 @@ class Runner {
   // Live view for other threads (relaxed snapshots).
   [[nodiscard]] bool running() const noexcept { return running_.load(); }
   [[nodiscard]] std::uint64_t cycles() const noexcept { return live_cycles_.load(); }
+  /// The records kept when options.keep_trace is set; read it after run() has returned.
+  [[nodiscard]] const RecordedTrace& recorded_trace() const noexcept { return recorded_; }
   [[nodiscard]] SupervisorState state() const noexcept {
     return static_cast<SupervisorState>(live_state_.load());
   }
@@ -253,6 +265,7 @@ class Runner {
   RunnerOptions options_;
   TripleBuffer<ControllerSlot<C>> controllers_;
   SpscRing<TraceRecord> ring_;
+  RecordedTrace recorded_;
   ControlCycle<C> cycle_;
 
   std::mutex writer_mutex_;  // serialises writers only; the loop never takes it

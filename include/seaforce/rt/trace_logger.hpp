@@ -1,6 +1,7 @@
 #pragma once
-/// The logging thread: drains the real-time loop's trace ring and writes CSV when asked, so that
-/// file I/O never happens on the real-time thread. It polls the ring every millisecond (the ring
+/// The logging thread: drains the real-time loop's trace ring and writes CSV and/or keeps the
+/// records in a RecordedTrace when asked, so that file I/O and allocation never happen on the
+/// real-time thread. It polls the ring every millisecond (the ring
 /// is sized for many milliseconds of records) and drains it completely before it stops.
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "seaforce/rt/recorded_trace.hpp"
 #include "seaforce/rt/spsc_ring.hpp"
 #include "seaforce/rt/trace_record.hpp"
 
@@ -16,9 +18,11 @@ namespace seaforce::rt {
 
 class TraceLogger {
  public:
-  /// Opens csv_path (empty: records are consumed and counted only). Throws std::runtime_error
-  /// when the file cannot be created.
-  TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path);
+  /// Opens csv_path (empty: no CSV) and appends every record to `keep` when it is not null
+  /// (neither: records are consumed and counted only). Throws std::runtime_error when the file
+  /// cannot be created.
+  TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path,
+              RecordedTrace* keep = nullptr);
   ~TraceLogger();
   TraceLogger(const TraceLogger&) = delete;
   TraceLogger& operator=(const TraceLogger&) = delete;
@@ -30,6 +34,7 @@ class TraceLogger {
   [[nodiscard]] std::uint64_t records() const noexcept {
     return records_.load(std::memory_order_relaxed);
   }
+  /// True when a record could not be written or kept (out of memory): the trace is incomplete.
   [[nodiscard]] bool write_failed() const noexcept {
     return write_failed_.load(std::memory_order_relaxed);
   }
@@ -40,6 +45,7 @@ class TraceLogger {
 
   SpscRing<TraceRecord>& ring_;
   std::FILE* file_ = nullptr;
+  RecordedTrace* keep_;
   std::thread thread_;
   std::atomic<bool> done_{false};
   std::atomic<std::uint64_t> records_{0};

@@ -4,6 +4,9 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <span>
+
+#include "seaforce/sim/trace.hpp"
 
 namespace seaforce::rt {
 
@@ -29,7 +32,10 @@ struct TraceRecord {
   std::uint64_t parameter_version = 0;  ///< which published controller ran
 };
 
-/// The CSV header line (with newline) matching write_csv_row().
+/// The columns of the trace, in TraceRecord's order, with their units: the CSV header and the
+/// HDF5 datasets (rt/recorded_trace.hpp) are named from this table.
+[[nodiscard]] std::span<const TraceColumn> trace_columns() noexcept;
+/// The CSV header line (with newline) matching write_csv_row(): the names of trace_columns().
 [[nodiscard]] const char* trace_csv_header() noexcept;
 /// Writes one record as a CSV line, each double in the shortest text that reads back to the same
 /// value (std::to_chars; NaN as "nan"); false on an I/O error. For the logging thread only.
