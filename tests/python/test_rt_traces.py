@@ -30,7 +30,10 @@ def run(tmp_path, trace_format):
     report = tmp_path / f"{trace_format}.json"
     subprocess.run([CLI, "run", "--hardware", "sim", "--duration", "0.2", "--no-mlock",
                     "--priority", "0", "--trace-format", trace_format, "--out", str(out),
-                    "--json", str(report), "--quiet"], check=True, stdout=subprocess.DEVNULL)
+                    "--json", str(report), "--quiet",
+                    # A loaded test machine misses deadlines, and the supervisor then faults; the
+                    # trace is written either way, and this test is about the trace.
+                    "--allow-fault-exit-zero"], check=True, stdout=subprocess.DEVNULL)
     with open(report, encoding="utf-8") as f:
         return out, json.load(f)
 
