@@ -15,3 +15,8 @@ foreach(test_file ${SEAFORCE_PYTHON_TEST_FILES})
     PROPERTIES LABELS python
                ENVIRONMENT "PYTHONPATH=${SEAFORCE_PYTHON_BUILD_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;SEAFORCE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEAFORCE_BUILD_DIR=${PROJECT_BINARY_DIR};SEAFORCE_CMAKE=${CMAKE_COMMAND}")
 endforeach()
+# The pip route compiles the extension in a fresh copy of the tree: with a cold compiler cache
+# that is minutes of work, more than the suite's default per-test timeout allows.
+if(TEST python.test_pip_install)
+  set_tests_properties(python.test_pip_install PROPERTIES TIMEOUT 1500)
+endif()
