@@ -115,10 +115,7 @@ LinkCounters DriveSession::link_counters() const noexcept {
   LinkCounters c = link_;
   ReplayCounters total = past_windows_;
   add(total, window_.counters());
-  c.accepted = total.accepted;
-  c.lost = total.lost;
-  c.duplicates = total.duplicates;
-  c.old = total.old;
+  c.set_sequence_counts(total);
   return c;
 }
 

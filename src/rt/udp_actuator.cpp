@@ -166,11 +166,7 @@ ReadStatus UdpActuator::read(SensorSample& out) noexcept {
 
 LinkCounters UdpActuator::link_counters() const noexcept {
   LinkCounters c = counters_;
-  const ReplayCounters& w = session_.window().counters();
-  c.accepted = w.accepted;
-  c.lost = w.lost;
-  c.duplicates = w.duplicates;
-  c.old = w.old;
+  c.set_sequence_counts(session_.window().counters());
   return c;
 }
 

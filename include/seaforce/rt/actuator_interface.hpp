@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "seaforce/rt/drive_protocol.hpp"
+#include "seaforce/rt/replay_window.hpp"
 
 namespace seaforce::rt {
 
@@ -59,6 +60,15 @@ struct LinkCounters {
   std::uint64_t duplicates = 0;
   std::uint64_t old = 0;       ///< arrived after a newer packet
   std::uint64_t sessions = 0;  ///< protocol sessions started (handshakes completed)
+
+  /// Takes accepted, lost, duplicates and old from the replay window that judged the sequence
+  /// numbers.
+  void set_sequence_counts(const ReplayCounters& window) noexcept {
+    accepted = window.accepted;
+    lost = window.lost;
+    duplicates = window.duplicates;
+    old = window.old;
+  }
 
   [[nodiscard]] std::uint64_t dropped_total() const noexcept {
     std::uint64_t total = 0;
