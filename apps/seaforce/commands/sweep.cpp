@@ -584,8 +584,14 @@ void run(const SweepOptions& o) {
   if (x.shown.empty()) throw UsageError("--metric is empty: give a metric name");
 
   if (o.plot) require_plotting("drop --plot");
-  for (const PlannedRun& r : runs) {
-    check_memory_for_runs(r.scenario, std::min<std::size_t>(o.threads, runs.size()), "the sweep");
+  // The largest trace decides: if it fits as many times as threads run at once, every run fits
+  // (one read of the available memory, not one per run).
+  const auto largest = std::max_element(runs.begin(), runs.end(), [](const auto& a, const auto& b) {
+    return trace_bytes(a.scenario) < trace_bytes(b.scenario);
+  });
+  if (largest != runs.end()) {
+    check_memory_for_runs(largest->scenario, std::min<std::size_t>(o.threads, runs.size()),
+                          "the sweep");
   }
   OutputDirectory output(o.out, "sweep");
   const std::filesystem::path out(o.out);
