@@ -63,6 +63,18 @@ if(SEAFORCE_CONFIG_SOURCES)
   target_link_libraries(seaforce_config PUBLIC seaforce PRIVATE yaml-cpp seaforce_warnings)
 endif()
 
+# The sweep (grid, Monte Carlo draws, run plan, parallel runs, statistics, shards): for the CLI,
+# the Python bindings and users' own programs.
+file(GLOB SEAFORCE_SWEEP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sweep/*.cpp)
+if(SEAFORCE_SWEEP_SOURCES AND TARGET seaforce_config)
+  add_library(seaforce_sweep ${SEAFORCE_SWEEP_SOURCES})
+  add_library(seaforce::sweep ALIAS seaforce_sweep)
+  target_link_libraries(seaforce_sweep PUBLIC seaforce_config Threads::Threads
+                                       PRIVATE seaforce_warnings)
+  # The perturbation draws are seeded numbers that must not depend on the compiler (as the core's).
+  target_compile_options(seaforce_sweep PRIVATE -ffp-contract=off)
+endif()
+
 add_subdirectory(src/io)
 
 if(SEAFORCE_WITH_MUJOCO)

@@ -30,7 +30,7 @@ pybind11_add_module(seaforce_python MODULE NO_EXTRAS ${SEAFORCE_PYTHON_EXTENSION
 set_target_properties(seaforce_python PROPERTIES OUTPUT_NAME _seaforce
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/seaforce)
 target_include_directories(seaforce_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seaforce_python PRIVATE seaforce::seaforce seaforce::config Python::NumPy
+target_link_libraries(seaforce_python PRIVATE seaforce::seaforce seaforce::config seaforce::sweep Python::NumPy
                                               seaforce::build_info seaforce_warnings)
 # With the MuJoCo backend linked in (an object library that registers its engine factory),
 # scenarios with sim.engine = mujoco run from Python as from the CLI.

@@ -1,12 +1,8 @@
 #include "run_metrics.hpp"
 
 #include <cmath>
-#include <exception>
-#include <span>
 
 #include "seaforce/config/field_table.hpp"
-#include "seaforce/control/controller.hpp"
-#include "seaforce/core/validation.hpp"
 
 namespace seaforce::cli {
 namespace {
@@ -14,12 +10,6 @@ namespace {
 using nlohmann::json;
 
 json number(double value) { return json_number(value); }
-
-bool is_periodic(const ReferenceParameters& r) {
-  return (r.kind == ReferenceKind::kSine || r.kind == ReferenceKind::kSquare) && r.frequency > 0;
-}
-
-constexpr double kNonPeriodicSettle = 0.1;  // [s]
 
 json window_json(const MetricWindow& w, const RunMetrics& m, bool periodic) {
   json j;
@@ -51,6 +41,14 @@ json window_json(const MetricWindow& w, const RunMetrics& m, bool periodic) {
   return j;
 }
 
+// A window too short for a metric: the reason in place of its numbers.
+json failed_window_json(const WindowMetrics& w) {
+  return {{"description", w.window.description},
+          {"begin", number(w.window.window.begin)},
+          {"end", number(w.window.window.end)},
+          {"failure", w.failure}};
+}
+
 }  // namespace
 
 json json_number(double value) {
@@ -59,58 +57,8 @@ json json_number(double value) {
   return value > 0.0 ? "inf" : "-inf";
 }
 
-std::optional<std::string> describe_non_finite(const Trace& trace) {
-  const auto bad = trace.first_non_finite();
-  if (!bad) return std::nullopt;
-  const std::string value = std::isnan(bad->value) ? "nan" : (bad->value > 0.0 ? "inf" : "-inf");
-  return std::string(Trace::column_names()[bad->column]) + " = " + value +
-         " at t = " + format_number(trace.column(std::size_t{0})[bad->row]) + " s (row " +
-         std::to_string(bad->row) + ")";
-}
-
-std::vector<MetricWindow> metric_windows(const Scenario& s) {
-  const ReferenceParameters& r = s.reference;
-  const double period = is_periodic(r) ? 1.0 / r.frequency : kNonPeriodicSettle;
-  const double start = r.start_time;
-  const double end = s.sim.duration;
-  std::vector<MetricWindow> windows;
-  windows.push_back({"whole_run", "every sample of the run", {0.0, end}});
-  const std::string skip = is_periodic(r) ? "one reference period" : "0.1 s";
-  switch (s.human.schedule) {
-    case HumanSchedule::kHoldRelease: {
-      const double release = s.human.release_time;
-      const double k = std::ceil((release + period - start) / period - 1e-9);
-      windows.push_back({"before_release",
-                         "held: from " + skip + " after the reference starts to the release",
-                         {start + period, release}});
-      windows.push_back({"after_release",
-                         "released: from the first reference period that begins " + skip +
-                             " or more after the release, to the end",
-                         {start + k * period, end}});
-      break;
-    }
-    case HumanSchedule::kHeld:
-      windows.push_back({"held",
-                         "held: from " + skip + " after the reference starts to the end",
-                         {start + period, end}});
-      break;
-    case HumanSchedule::kFree:
-      windows.push_back({"free",
-                         "free: from " + skip + " after the reference starts to the end",
-                         {start + period, end}});
-      break;
-  }
-  return windows;
-}
-
 json run_metrics_json(const Scenario& s, const Trace& trace) {
-  const bool periodic = is_periodic(s.reference);
-  RunMetricsSettings settings;
-  settings.reference_frequency = periodic ? s.reference.frequency : 0.0;
-  settings.divergence.torque_limit = s.controller.torque_limit;
-  const RunSignals signals{trace.column("t"), trace.column("tau_d"), trace.column("tau_s"),
-                           trace.column("tau_m"), trace.column("tau_contact")};
-
+  const ScenarioRunMetrics metrics = evaluate_run_metrics(s, trace);
   json j;
   j["scenario"] = s.name;
   j["controller"] = get_field(s, "controller.kind");
@@ -123,46 +71,31 @@ json run_metrics_json(const Scenario& s, const Trace& trace) {
                 {"chattering_rms", "Nm"},
                 {"chattering_power", "Nm^2"},
                 {"total_variation_rate", "Nm/s"}};
-  j["samples"] = trace.size();
+  j["samples"] = metrics.samples;
   j["duration"] = s.sim.duration;
   j["control_rate"] = s.sim.control_rate;
-  j["reference_frequency"] = periodic ? json(s.reference.frequency) : json(nullptr);
-
-  std::size_t saturated = 0;
-  for (const std::uint16_t flags : trace.status()) saturated += (flags & kStatusSaturated) ? 1 : 0;
+  j["reference_frequency"] = metrics.periodic ? json(s.reference.frequency) : json(nullptr);
   j["saturated_fraction"] =
-      trace.empty() ? json(nullptr)
-                    : json(static_cast<double>(saturated) / static_cast<double>(trace.size()));
+      metrics.saturated_fraction ? json(*metrics.saturated_fraction) : json(nullptr);
 
   j["divergence"] = nullptr;
   json windows = json::object();
-  for (const MetricWindow& w : metric_windows(s)) {
-    settings.window = w.window;
-    try {
-      const RunMetrics m = summarize_run(signals, settings);
-      if (w.name == "whole_run") {
-        j["whole_run"] = window_json(w, m, periodic);
-        const DivergenceReport& d = m.divergence;
-        j["divergence"] = {{"diverged", d.diverged},
-                           {"reason", to_string(d.reason)},
-                           {"time", d.diverged ? number(d.time) : json(nullptr)},
-                           {"growth_ratio", number(d.growth_ratio)},
-                           {"saturated_share", number(d.saturated_share)},
-                           {"error_to_reference", number(d.error_to_reference)}};
-      } else {
-        windows[w.name] = window_json(w, m, periodic);
-      }
-    } catch (const std::exception& e) {
-      // A window too short for a metric: say so in place of its numbers.
-      json failed = {{"description", w.description},
-                     {"begin", number(w.window.begin)},
-                     {"end", number(w.window.end)},
-                     {"failure", e.what()}};
-      if (w.name == "whole_run") {
-        j["whole_run"] = failed;
-      } else {
-        windows[w.name] = failed;
-      }
+  for (const WindowMetrics& w : metrics.windows) {
+    const json window =
+        w.metrics ? window_json(w.window, *w.metrics, metrics.periodic) : failed_window_json(w);
+    if (w.window.name != "whole_run") {
+      windows[w.window.name] = window;
+      continue;
+    }
+    j["whole_run"] = window;
+    if (w.metrics) {
+      const DivergenceReport& d = w.metrics->divergence;
+      j["divergence"] = {{"diverged", d.diverged},
+                         {"reason", to_string(d.reason)},
+                         {"time", d.diverged ? number(d.time) : json(nullptr)},
+                         {"growth_ratio", number(d.growth_ratio)},
+                         {"saturated_share", number(d.saturated_share)},
+                         {"error_to_reference", number(d.error_to_reference)}};
     }
   }
   j["windows"] = windows;

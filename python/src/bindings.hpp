@@ -14,5 +14,6 @@ void bind_metrics(pybind11::module_& m);        ///< metrics on numpy arrays
 void bind_sim(pybind11::module_& m);            ///< simulate, SimulationResult, SimulatedSea
 void bind_analysis(pybind11::module_& m);       ///< transfer functions, Eq. (17), Eq. (25)
 void bind_filters(pybind11::module_& m);        ///< the discrete filters of the laws and sensors
+void bind_sweep(pybind11::module_& m);          ///< SweepPlan: the runs of a sweep
 
 }  // namespace seaforce::python

@@ -30,4 +30,5 @@ PYBIND11_MODULE(_seaforce, m) {
   seaforce::python::bind_sim(m);
   seaforce::python::bind_analysis(m);
   seaforce::python::bind_filters(m);
+  seaforce::python::bind_sweep(m);
 }

@@ -35,7 +35,7 @@ RunResult execute(const RunSpec& spec, const Scenario& scenario) {
       scenario.reference.kind == ReferenceKind::kSine ? scenario.reference.frequency : 0.0;
   settings.divergence.torque_limit = scenario.controller.torque_limit;
   result.metrics = summarize_run(signals_of(simulation.trace, scenario), settings);
-  result.non_finite = cli::describe_non_finite(simulation.trace);
+  result.non_finite = describe_non_finite(simulation.trace);
   if (spec.keep_trace) result.trace = std::move(simulation.trace);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

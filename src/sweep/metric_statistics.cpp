@@ -1,9 +1,9 @@
+#include "seaforce/sweep/metric_statistics.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "tools/metric_statistics.hpp"
-
-namespace seaforce::cli {
+namespace seaforce {
 
 MetricStatistics metric_statistics(std::span<const double> values, bool higher_is_better) {
   MetricStatistics s;
@@ -32,4 +32,4 @@ MetricStatistics metric_statistics(std::span<const double> values, bool higher_i
   return s;
 }
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

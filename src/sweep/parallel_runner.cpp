@@ -1,3 +1,5 @@
+#include "seaforce/sweep/parallel_runner.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -5,9 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "tools/parallel_runs.hpp"
-
-namespace seaforce::cli {
+namespace seaforce {
 
 void run_in_parallel(std::size_t count, unsigned threads,
                      const std::function<void(std::size_t)>& job) {
@@ -52,4 +52,4 @@ void run_in_parallel(std::size_t count, unsigned threads,
   if (first_error) std::rethrow_exception(first_error);
 }
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

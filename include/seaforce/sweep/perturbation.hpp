@@ -2,7 +2,7 @@
 /// Monte Carlo model mismatch for `seaforce sweep --monte-carlo N --perturb dotted.key=REL%`:
 /// each sample multiplies the field by a random factor around 1, on a scenario whose controller
 /// nominal model is already resolved, so the controller keeps its nominal belief while the plant
-/// changes. Implemented in commands/sweep_perturbation.cpp.
+/// changes.
 ///
 /// Factors (r = REL / 100):
 ///   uniform: 1 + r (2u - 1), u uniform in [0, 1)          -> within [1 - r, 1 + r)
@@ -22,7 +22,7 @@
 #include <string>
 #include <string_view>
 
-namespace seaforce::cli {
+namespace seaforce {
 
 enum class PerturbationDistribution : std::uint8_t { kUniform, kNormal };
 
@@ -48,4 +48,4 @@ struct Perturbation {
                                          const Perturbation& perturbation,
                                          PerturbationDistribution distribution) noexcept;
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

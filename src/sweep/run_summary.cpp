@@ -1,37 +1,14 @@
-#include <algorithm>
-#include <cmath>
-#include <nlohmann/json.hpp>
-#include <optional>
+#include "seaforce/sweep/run_summary.hpp"
 
-#include "run_metrics.hpp"
+#include <cmath>
+
 #include "seaforce/analysis/metrics.hpp"
+#include "seaforce/analysis/run_metrics.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/sim/closed_loop.hpp"
-#include "tools/run_summary.hpp"
 
-namespace seaforce::cli {
+namespace seaforce {
 namespace {
-
-using nlohmann::json;
-
-bool is_periodic(const ReferenceParameters& r) {
-  return (r.kind == ReferenceKind::kSine || r.kind == ReferenceKind::kSquare) && r.frequency > 0;
-}
-
-// A number at a JSON path: nullopt (undefined) for null, a missing key or a window that
-// failed; the strings of json_number() for NaN and the infinities.
-std::optional<double> at(const json& j, std::initializer_list<const char*> path) {
-  const json* node = &j;
-  for (const char* key : path) {
-    if (!node->is_object() || !node->contains(key)) return std::nullopt;
-    node = &(*node)[key];
-  }
-  if (node->is_number()) return node->get<double>();
-  if (*node == "nan") return kNaN;
-  if (*node == "inf") return kInf;
-  if (*node == "-inf") return -kInf;
-  return std::nullopt;
-}
 
 bool has_boundary_layer(ControllerKind kind) {
   return kind == ControllerKind::kIla || kind == ControllerKind::kIlar;
@@ -42,11 +19,18 @@ void add(RunSummary& r, std::optional<double> value) {
   r.defined.push_back(value.has_value());
 }
 
+// A window's metric, undefined when the window's metrics failed.
+template <typename Member>
+std::optional<double> of(const WindowMetrics& w, Member member) {
+  if (!w.metrics) return std::nullopt;
+  return member(*w.metrics);
+}
+
 }  // namespace
 
 std::vector<std::string> summary_metric_names(const Scenario& s) {
   std::vector<std::string> names = {"whole_run.rms", "whole_run.max_abs"};
-  const bool periodic = is_periodic(s.reference);
+  const bool periodic = has_periodic_reference(s.reference);
   for (const MetricWindow& w : metric_windows(s)) {
     if (w.name == "whole_run") continue;
     if (periodic) {
@@ -67,28 +51,28 @@ std::vector<std::string> summary_metric_names(const Scenario& s) {
 }
 
 RunSummary summarize_for_sweep(const Scenario& s, const Trace& trace) {
-  const json m = run_metrics_json(s, trace);
+  const ScenarioRunMetrics m = evaluate_run_metrics(s, trace);
   RunSummary r;
-  const bool periodic = is_periodic(s.reference);
-  add(r, at(m, {"whole_run", "error", "rms"}));
-  add(r, at(m, {"whole_run", "error", "max_abs"}));
-  for (const MetricWindow& w : metric_windows(s)) {
-    if (w.name == "whole_run") continue;
-    const json& window = m["windows"].contains(w.name) ? m["windows"][w.name] : json();
-    if (periodic) {
-      for (const char* key : {"rms_mean", "rms_std", "max_mean", "max_std"}) {
-        add(r, at(window, {"periodic", key}));
-      }
+  const WindowMetrics& whole = m.whole_run();
+  add(r, of(whole, [](const RunMetrics& x) { return x.error.rms; }));
+  add(r, of(whole, [](const RunMetrics& x) { return x.error.max_abs; }));
+  for (std::size_t i = 1; i < m.windows.size(); ++i) {
+    const WindowMetrics& w = m.windows[i];
+    if (m.periodic) {
+      add(r, of(w, [](const RunMetrics& x) { return x.periodic.rms_mean; }));
+      add(r, of(w, [](const RunMetrics& x) { return x.periodic.rms_std; }));
+      add(r, of(w, [](const RunMetrics& x) { return x.periodic.max_mean; }));
+      add(r, of(w, [](const RunMetrics& x) { return x.periodic.max_std; }));
     } else {
-      add(r, at(window, {"error", "rms"}));
-      add(r, at(window, {"error", "max_abs"}));
+      add(r, of(w, [](const RunMetrics& x) { return x.error.rms; }));
+      add(r, of(w, [](const RunMetrics& x) { return x.error.max_abs; }));
     }
   }
-  add(r, at(m, {"whole_run", "chattering", "rms_above_cutoff"}));
-  add(r, at(m, {"whole_run", "chattering", "total_variation_rate"}));
-  add(r, at(m, {"whole_run", "effort", "rms"}));
-  add(r, at(m, {"whole_run", "effort", "max_abs"}));
-  add(r, at(m, {"saturated_fraction"}));
+  add(r, of(whole, [](const RunMetrics& x) { return x.chattering.rms_above_cutoff; }));
+  add(r, of(whole, [](const RunMetrics& x) { return x.chattering.total_variation_rate; }));
+  add(r, of(whole, [](const RunMetrics& x) { return x.effort.rms; }));
+  add(r, of(whole, [](const RunMetrics& x) { return x.effort.max_abs; }));
+  add(r, m.saturated_fraction);
 
   // The sliding variable: undefined for the controllers that have none (PID, PD); a NaN of a
   // controller that has one propagates.
@@ -102,11 +86,11 @@ RunSummary summarize_for_sweep(const Scenario& s, const Trace& trace) {
              : std::nullopt);
 
   r.non_finite = describe_non_finite(trace);
-  const json& d = m["divergence"];
-  if (d.is_object()) {
-    r.diverged = d.value("diverged", false);
-    r.divergence_reason = d.value("reason", std::string("none"));
-    r.divergence_time = at(d, {"time"}).value_or(kNaN);
+  if (whole.metrics) {
+    const DivergenceReport& d = whole.metrics->divergence;
+    r.diverged = d.diverged;
+    r.divergence_reason = std::string(to_string(d.reason));
+    r.divergence_time = d.diverged ? d.time : kNaN;
   } else {
     r.divergence_time = kNaN;
   }
@@ -126,4 +110,4 @@ std::string metric_unit(std::string_view name) {
 
 bool higher_is_better(std::string_view name) noexcept { return name == "sliding.inside_boundary"; }
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

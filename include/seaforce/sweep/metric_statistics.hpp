@@ -1,13 +1,12 @@
 #pragma once
 /// Mean, spread and worst case of one metric over a group of runs (a Monte Carlo sample set).
-/// Implemented in commands/sweep_metric_statistics.cpp.
 
 #include <cstddef>
 #include <span>
 
 #include "seaforce/core/numeric.hpp"
 
-namespace seaforce::cli {
+namespace seaforce {
 
 struct MetricStatistics {
   std::size_t count = 0;  ///< finite values used [-]
@@ -21,4 +20,4 @@ struct MetricStatistics {
 [[nodiscard]] MetricStatistics metric_statistics(std::span<const double> values,
                                                  bool higher_is_better);
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

@@ -1,4 +1,4 @@
-#include "tools/sweep_grid.hpp"
+#include "seaforce/sweep/parameter_grid.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 
-namespace seaforce::cli {
+namespace seaforce {
 namespace {
 
 constexpr std::size_t kMaxPoints = 100000;       // per range
@@ -178,4 +178,4 @@ std::vector<double> SweepGrid::point(std::size_t i) const {
   return values;
 }
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

@@ -1,13 +1,12 @@
 #pragma once
 /// A small fixed pool of std::threads for independent jobs (the simulations of a sweep).
-/// Implemented in commands/sweep_parallel_runs.cpp.
 ///
 ///   run_in_parallel(runs.size(), 2, [&](std::size_t i) { results[i] = simulate(runs[i]); });
 
 #include <cstddef>
 #include <functional>
 
-namespace seaforce::cli {
+namespace seaforce {
 
 /// Calls job(i) once for every i in [0, count), on min(threads, count) worker threads taking the
 /// indices in increasing order. Jobs must be independent of one another (each writes only its own
@@ -16,4 +15,4 @@ namespace seaforce::cli {
 void run_in_parallel(std::size_t count, unsigned threads,
                      const std::function<void(std::size_t)>& job);
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

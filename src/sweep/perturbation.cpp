@@ -1,12 +1,13 @@
+#include "seaforce/sweep/perturbation.hpp"
+
 #include <charconv>
 #include <cmath>
 
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/portable_random.hpp"
-#include "tools/perturbation.hpp"
 
-namespace seaforce::cli {
+namespace seaforce {
 namespace {
 
 [[noreturn]] void fail(std::string_view spec, const std::string& message) {
@@ -81,4 +82,4 @@ double perturbation_factor(std::uint64_t seed, std::size_t sample, const Perturb
   return 1.0;
 }
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

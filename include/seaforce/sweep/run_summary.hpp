@@ -1,8 +1,8 @@
 #pragma once
 /// The summary metrics of one simulated run, as the columns of `seaforce sweep`'s sweep.csv.
-/// They are read from the same metrics as `seaforce simulate`'s metrics.json (run_metrics.hpp:
-/// e = tau_s - tau_d with the true spring torque, the same windows), so a sweep row and a
-/// simulate run of that point agree. Implemented in commands/sweep_run_summary.cpp.
+/// They are read from the same metrics as `seaforce simulate`'s metrics.json
+/// (analysis/run_metrics.hpp: e = tau_s - tau_d with the true spring torque, the same windows), so
+/// a sweep row and a simulate run of that point agree.
 ///
 /// Metric names, in column order ([Nm] unless stated):
 ///   whole_run.rms, whole_run.max_abs          every sample of the run
@@ -29,14 +29,15 @@
 #include "seaforce/sim/scenario.hpp"
 #include "seaforce/sim/trace.hpp"
 
-namespace seaforce::cli {
+namespace seaforce {
 
 struct RunSummary {
   std::vector<double> values;  ///< one per summary_metric_names(); NaN where undefined or NaN
   /// false where a metric does not apply to the run (sliding.* without a sliding variable, a
   /// window too short for its statistics): written as an empty cell / null, not as nan.
   std::vector<bool> defined;
-  /// The first non-finite value of the run's trace (run_metrics.hpp describe_non_finite()).
+  /// The first non-finite value of the run's trace (analysis/run_metrics.hpp
+  /// describe_non_finite()).
   std::optional<std::string> non_finite;
   bool diverged = false;
   /// none, non_finite, error_bound, envelope_growth, saturated_oscillation
@@ -57,4 +58,4 @@ struct RunSummary {
 /// worst value is the largest.
 [[nodiscard]] bool higher_is_better(std::string_view name) noexcept;
 
-}  // namespace seaforce::cli
+}  // namespace seaforce

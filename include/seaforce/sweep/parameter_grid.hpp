@@ -2,7 +2,6 @@
 /// The parameter grid of `seaforce sweep`: each `--param dotted.key=START:STOP:N[:log]` gives N
 /// values from START to STOP inclusive, evenly spaced (or geometrically with `:log`), and the grid
 /// is their cartesian product with the first --param outermost.
-/// Implemented in commands/sweep_grid.cpp.
 ///
 ///   ParameterRange r = parse_parameter_range("human.stiffness=1:100:3:log");  // 1, 10, 100
 ///   SweepGrid grid({r});
@@ -14,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace seaforce::cli {
+namespace seaforce {
 
 struct ParameterRange {
   std::string spec;  ///< the --param text as given, for messages
@@ -52,4 +51,4 @@ class SweepGrid {
   std::size_t size_ = 1;
 };
 
-}  // namespace seaforce::cli
+}  // namespace seaforce
