@@ -16,6 +16,8 @@ packages=(
   # Traces in HDF5 (src/io; zlib for its compression probe), and h5py to read them from Python
   # (seaforce.load_trace).
   libhdf5-dev zlib1g-dev python3-h5py
+  # dask.distributed: seaforce.sweep(..., client=) sends the runs to a cluster in chunks.
+  python3-distributed
   # The real-time part: clang with libFuzzer for the fuzz tests (fuzz/run.sh, CTest rt.fuzz) and
   # cyclictest for the latency benchmark beside the runner (bench/rt_latency.sh).
   clang libclang-rt-14-dev rt-tests

@@ -23,10 +23,11 @@ from ._seaforce import *  # noqa: F401,F403  (the compiled API is the package's 
 from ._seaforce import __version__  # noqa: F401
 from . import results  # noqa: F401  (adds the Mapping protocol and helpers to SimulationResult)
 from .sweep_table import SweepTable, load_sweep  # noqa: F401
+from .sweep_runs import SweepResult, sweep  # noqa: F401  (seaforce.sweep(), local or on dask)
 from .traces import TraceFile, load_trace  # noqa: F401  (trace files, CSV or HDF5)
 
 __all__ = [name for name in dir(_seaforce) if not name.startswith("_")] + [
-    "results", "SweepTable", "load_sweep"]
+    "results", "SweepTable", "load_sweep", "SweepResult", "sweep"]
 
 
 def __getattr__(name):
