@@ -127,8 +127,9 @@ std::string fingerprint_text(std::uint64_t fingerprint) {
 
 void print_done(const SweepOptions& o, const SweepLayout& layout, std::size_t runs, double seconds,
                 std::size_t diverged, const std::filesystem::path& out) {
-  std::cout << "seaforce: sweep: " << runs << " runs";
-  if (!o.shard.empty()) std::cout << " of " << layout.runs() << " (shard " << o.shard << ")";
+  std::cout << "seaforce: sweep: ";
+  if (!o.shard.empty()) std::cout << "shard " << o.shard << ": " << runs << " of ";
+  std::cout << (o.shard.empty() ? runs : layout.runs()) << " runs";
   std::cout << " (" << layout.controllers.size()
             << (layout.controllers.size() == 1 ? " controller x " : " controllers x ")
             << layout.grid.size() << (layout.grid.size() == 1 ? " grid point" : " grid points");
