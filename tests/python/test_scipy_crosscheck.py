@@ -72,7 +72,10 @@ def test_realisation_has_the_transfer_function_and_poles(name):
     got_num, got_den = normalized(numerator[0], denominator)
     # Coefficient by coefficient: the denominator of Eq. (25) spans 1 to 1e9.
     np.testing.assert_allclose(got_den, expected_den, rtol=1e-9, atol=0)
-    assert_close(got_num, expected_num, 1e-9, f"{name} numerator")
+    # ss2tf finds the numerator through eigenvalues (LAPACK), whose last digits depend on the
+    # BLAS/LAPACK provider Debian selected (reference, OpenBLAS or ATLAS, which Ceres pulls in):
+    # 1.2e-9 with ATLAS for Eq. (25). A wrong realisation is off by O(1).
+    assert_close(got_num, expected_num, 1e-8, f"{name} numerator")
     expected_poles = np.roots(expected_den)
     for what, poles in (("eigenvalues of A", np.linalg.eigvals(ss.a)), ("poles()", g.poles())):
         np.testing.assert_allclose(np.poly(poles).real, expected_den, rtol=1e-9, atol=0)
