@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  # {fmt}: typed formatting of the CLI's reports (std::format is not in GCC 12).
+  libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest python3-yaml
   # Python the way Python users have it: pip into a venv (pyproject.toml, setuptools backend),

@@ -3,9 +3,11 @@
 # so a new verb is a new file and main.cpp never changes.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
 
 file(GLOB SEAFORCE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reproduce/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reproduce/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/reproduce/experiments/*.cpp)
 
 # The library target is already called `seaforce`, so the executable's target has another name
 # and only its file is called seaforce.
@@ -13,7 +15,7 @@ add_executable(seaforce_cli ${SEAFORCE_CLI_SOURCES})
 set_target_properties(seaforce_cli PROPERTIES OUTPUT_NAME seaforce)
 target_include_directories(seaforce_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seaforce_cli PRIVATE seaforce::seaforce seaforce::build_info seaforce_config seaforce_io
-                                           nlohmann_json::nlohmann_json CLI11::CLI11
+                                           nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt
                                            Threads::Threads seaforce_warnings)
 foreach(optional_target seaforce_rt seaforce_mujoco)
   if(TARGET ${optional_target})

@@ -53,12 +53,6 @@ json window_json(const MetricWindow& w, const RunMetrics& m, bool periodic) {
 
 }  // namespace
 
-json json_number(double value) {
-  if (std::isfinite(value)) return value;
-  if (std::isnan(value)) return "nan";
-  return value > 0.0 ? "inf" : "-inf";
-}
-
 std::optional<std::string> describe_non_finite(const Trace& trace) {
   const auto bad = trace.first_non_finite();
   if (!bad) return std::nullopt;

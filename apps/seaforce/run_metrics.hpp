@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "json_number.hpp"
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/sim/scenario.hpp"
 #include "seaforce/sim/trace.hpp"
@@ -33,12 +34,8 @@ struct MetricWindow {
 /// The windows above for a scenario (whole_run first).
 [[nodiscard]] std::vector<MetricWindow> metric_windows(const Scenario& scenario);
 
-/// A number for the JSON files: finite values as numbers, NaN as the string "nan" and infinities
-/// as "inf" / "-inf" (JSON has no such numbers). null is reserved for "not applicable".
-[[nodiscard]] nlohmann::json json_number(double value);
-
-/// The metrics of a run as JSON (json_number()). divergence is judged with the controller's
-/// torque limit (saturated oscillation, analysis/metrics.hpp).
+/// The metrics of a run as JSON (json_number(), NaN written as "nan"). divergence is judged with
+/// the controller's torque limit (saturated oscillation, analysis/metrics.hpp).
 [[nodiscard]] nlohmann::json run_metrics_json(const Scenario& scenario, const Trace& trace);
 
 /// "tau_s = nan at t = 0.0123 s (row 37)" for the first non-finite value of a trace's defined

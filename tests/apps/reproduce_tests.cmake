@@ -8,3 +8,10 @@ if(TARGET seaforce_cli)
                    $<TARGET_FILE:seaforce_cli> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick)
   set_tests_properties(reproduce_quick_end_to_end PROPERTIES LABELS "apps;reproduce" TIMEOUT 300)
 endif()
+if(TARGET seaforce_cli)
+  add_test(NAME reproduce_undetermined_claim
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/reproduce_undetermined_claim_test.py
+                   $<TARGET_FILE:seaforce_cli> ${PROJECT_SOURCE_DIR}/configs
+                   ${CMAKE_CURRENT_BINARY_DIR}/reproduce_undetermined_claim)
+  set_tests_properties(reproduce_undetermined_claim PROPERTIES LABELS "apps;reproduce" TIMEOUT 300)
+endif()

@@ -2,6 +2,7 @@
 #include <complex>
 #include <numbers>
 
+#include "json_number.hpp"
 #include "seaforce/analysis/boundary_dynamics.hpp"
 #include "seaforce/analysis/transfer_function.hpp"
 #include "seaforce/config/field_table.hpp"
@@ -17,11 +18,7 @@ using nlohmann::json;
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-json num(double v) {
-  if (std::isnan(v)) return nullptr;
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
+json num(double v) { return json_number(v, NanMeaning::kNoValue); }
 
 bool integral_surface(ControllerKind k) {
   return k == ControllerKind::kIsm || k == ControllerKind::kIla || k == ControllerKind::kIlar ||

@@ -2,9 +2,10 @@
 // simulation with the shipped configs, then renders the figures with seaforce.plot in one Python
 // process (python_plot.hpp) and writes report.md, summary.json, table4.csv/.md and manifest.json.
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -18,9 +19,8 @@
 #include "output_directory.hpp"
 #include "progress_reporter.hpp"
 #include "python_plot.hpp"
-#include "reproduce/evaluate.hpp"
-#include "reproduce/plan.hpp"
 #include "reproduce/report.hpp"
+#include "reproduce/reproduction.hpp"
 #include "reproduce/runner.hpp"
 #include "trace_format_option.hpp"
 
@@ -48,7 +48,6 @@ void run(const Options& options) {
 
   seaforce::reproduce::PlanSettings plan_settings;
   plan_settings.quick = options.quick;
-  const auto plan = seaforce::reproduce::make_plan(plan_settings);
 
   seaforce::reproduce::RunnerSettings runner;
   runner.configs_dir =
@@ -58,8 +57,9 @@ void run(const Options& options) {
 
   seaforce::reproduce::Report report;
   report.threads = runner.threads;
-  seaforce::reproduce::Evaluator evaluator(
+  seaforce::reproduce::Reproduction reproduction(
       {plan_settings, runner.configs_dir, out, options.trace_format}, report);
+  const auto& plan = reproduction.plan();
 
   std::size_t runs = 0;
   for (const auto& e : plan) runs += e.runs.size();
@@ -81,22 +81,21 @@ void run(const Options& options) {
     const auto eval_start = std::chrono::steady_clock::now();
     double simulated = 0.0;
     for (const auto& r : e.runs) simulated += r.simulated_seconds;
-    evaluator.evaluate(e);
+    reproduction.evaluate(e);
     const double eval =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - eval_start).count();
     report.simulation_wall_seconds += e.wall_seconds;
     report.simulated_seconds += simulated;
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "[%2zu/%zu] %-10s %-62s %6.2f s  (%zu run%s, %.0f s simulated)", ++index,
-                  plan.size(), e.spec->id.c_str(), e.spec->title.c_str(), e.wall_seconds + eval,
-                  e.runs.size(), e.runs.size() == 1 ? "" : "s", simulated);
-    report.progress.emplace_back(line);
+    const std::string line =
+        fmt::format("[{:2}/{}] {:<10} {:<62} {:6.2f} s  ({} run{}, {:.0f} s simulated)", ++index,
+                    plan.size(), e.spec->id, e.spec->title, e.wall_seconds + eval, e.runs.size(),
+                    e.runs.size() == 1 ? "" : "s", simulated);
+    report.progress.push_back(line);
     progress.message(std::cout, line);
   };
   (void)seaforce::reproduce::run_plan(plan, runner, on_done);
   progress.finish();
-  evaluator.finish();
+  reproduction.finish();
 
   seaforce::reproduce::write_manifest(out, report);
   seaforce::reproduce::write_table4(out, report.table4);
@@ -116,10 +115,17 @@ void run(const Options& options) {
   std::cout << "claims reproduced: " << yes << " of " << report.claims.size() << "; wrote "
             << (output.target() / "report.md").string() << " in " << total << " s" << std::endl;
   if (!non_finite.empty()) {
-    throw seaforce::cli::NonFiniteResult(
-        "reproduce: " + std::to_string(non_finite.size()) +
-        " run(s) produced non-finite values, so the report cannot be trusted; the first, " +
-        non_finite.front());
+    throw seaforce::cli::NonFiniteResult(fmt::format(
+        "reproduce: {} run(s) produced non-finite values, so the report cannot be trusted; the "
+        "first, {}",
+        non_finite.size(), non_finite.front()));
+  }
+  const std::vector<std::string> undetermined = seaforce::reproduce::undetermined_claims(report);
+  if (!undetermined.empty()) {
+    throw seaforce::cli::NonFiniteResult(fmt::format(
+        "reproduce: {} claim(s) rest on a NaN or Inf, so they have no verdict and the report "
+        "cannot be trusted; the first, {}",
+        undetermined.size(), undetermined.front()));
   }
 }
 

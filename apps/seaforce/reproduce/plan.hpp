@@ -1,9 +1,9 @@
 #pragma once
-/// The experiment plan of `seaforce reproduce`: every run of the paper's Section 5, as a shipped
-/// scenario file (configs/) plus per-run `dotted.key=value` overrides, exactly what
+/// The runs of `seaforce reproduce`: every run of the paper's Section 5 is a shipped scenario file
+/// (configs/) plus per-run `dotted.key=value` overrides, exactly what
 ///   seaforce simulate --config configs/<config> --set <override> ...
-/// would run. The table of runs is documented in docs/reproduction.md; nothing about a run is
-/// hidden in code beyond these overrides.
+/// would run. Each experiment (experiment.hpp) plans its own runs; docs/reproduction.md lists
+/// them, and nothing about a run is hidden in code beyond these overrides.
 
 #include <string>
 #include <vector>
@@ -34,31 +34,7 @@ struct PlanSettings {
   bool quick = false;  ///< shorter runs and a coarser sweep (CI)
 };
 
-/// Table 4 and the sweep: how many whole reference periods are averaged.
-struct PeriodCounts {
-  int table4 = 120;  ///< per controller and condition (the paper: 120, 30 s at 4 Hz)
-  int sweep = 12;    ///< per psi / k_r cell
-};
-[[nodiscard]] PeriodCounts period_counts(const PlanSettings& settings);
-
-/// The psi / k_r grid of the ILAR sweep.
-struct SweepGrid {
-  std::vector<double> resonator_damping;  ///< psi [-]
-  std::vector<double> resonator_gain;     ///< k_r [s/Nm]
-};
-[[nodiscard]] SweepGrid sweep_grid(const PlanSettings& settings);
-
-/// Every experiment in report order.
-[[nodiscard]] std::vector<ExperimentSpec> make_plan(const PlanSettings& settings);
-
-/// The motor Coulomb friction of the extra SM step runs [Nm]: "a few tenths of a Nm" (ERRATA 12),
-/// enough to lengthen the ideal reaching time about 2.5 times.
-inline constexpr const char* kErrataFriction = "0.3";
-
-/// Settling time before the periodic statistics of Table 4 [s] (4 whole periods at 4 Hz).
-inline constexpr double kTable4SettleTime = 1.0;
-/// Settling time of the sweep runs [s]: a lightly damped resonator needs a few of its time
-/// constants 1 / (psi wr) to acquire the disturbance's energy.
-inline constexpr double kSweepSettleTime = 3.0;
+/// The period of the sine references of Figs. 4-9 and Table 4 (4 Hz) [s].
+inline constexpr double kSinePeriod = 0.25;
 
 }  // namespace seaforce::reproduce

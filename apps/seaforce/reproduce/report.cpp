@@ -1,35 +1,20 @@
 #include "reproduce/report.hpp"
 
-#include <cerrno>
+#include <fmt/core.h>
+
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <stdexcept>
 
 #include "build_info_json.hpp"
+#include "json_number.hpp"
+#include "output_directory.hpp"
+#include "reproduce/text.hpp"
 
 namespace seaforce::reproduce {
 namespace {
 
-std::ofstream open_for_writing(const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
-  return out;
-}
+using nlohmann::json;
 
-// A table value in 1e-3 Nm, as the paper prints them.
-std::string milli(double nm, int digits = 1) {
-  if (!std::isfinite(nm)) return "n/a";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, 1e3 * nm);
-  return text;
-}
-
-// JSON has no NaN or Inf: write null instead.
-nlohmann::json finite_or_null(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
+json number(double value) { return cli::json_number(value, cli::NanMeaning::kNoValue); }
 
 }  // namespace
 
@@ -41,117 +26,130 @@ const char* to_string(Verdict verdict) noexcept {
       return "partly";
     case Verdict::kNo:
       return "no";
+    case Verdict::kUndetermined:
+      return "undetermined";
   }
-  return "no";
+  return "undetermined";
+}
+
+Claim judge(std::string experiment, std::string statement, Verdict verdict, std::string evidence,
+            const std::vector<double>& compared) {
+  for (double x : compared) {
+    if (!std::isfinite(x)) verdict = Verdict::kUndetermined;
+  }
+  return {std::move(experiment), std::move(statement), verdict, std::move(evidence)};
+}
+
+std::vector<std::string> undetermined_claims(const Report& report) {
+  std::vector<std::string> found;
+  for (const Claim& c : report.claims) {
+    if (c.verdict == Verdict::kUndetermined) found.push_back(c.experiment + ": " + c.statement);
+  }
+  return found;
 }
 
 void write_manifest(const std::filesystem::path& directory, const Report& report) {
-  nlohmann::json manifest;
+  json manifest;
   manifest["version"] = 1;
   manifest["build"] = cli::build_info_json();
   manifest["dpi"] = report.quick ? 80 : 100;
   manifest["figures"] = report.figures;
-  open_for_writing(directory / "manifest.json") << manifest.dump(1) << '\n';
+  cli::write_text_file(directory / "manifest.json", manifest.dump(1) + "\n");
 }
 
 void write_table4(const std::filesystem::path& directory, const Table4& table) {
-  {
-    std::ofstream csv = open_for_writing(directory / "table4.csv");
-    csv << "row";
-    for (const char* c : Table4::kColumns) csv << ',' << c;
-    csv << '\n';
-    auto row = [&](const char* name, const Table4Cell* cells, double Table4Cell::*field) {
-      csv << name;
-      for (int c = 0; c < 6; ++c) csv << ',' << milli(cells[c].*field, 2);
-      csv << '\n';
-    };
-    row("rms", table.simulated, &Table4Cell::rms_mean);
-    row("sigma_rms", table.simulated, &Table4Cell::rms_std);
-    row("max", table.simulated, &Table4Cell::max_mean);
-    row("sigma_max", table.simulated, &Table4Cell::max_std);
-    csv << "periods";
-    for (const Table4Cell& cell : table.simulated) csv << ',' << cell.periods;
-    csv << '\n';
-    row("paper_rms", table.paper, &Table4Cell::rms_mean);
-    row("paper_sigma_rms", table.paper, &Table4Cell::rms_std);
-    row("paper_max", table.paper, &Table4Cell::max_mean);
-    row("paper_sigma_max", table.paper, &Table4Cell::max_std);
-  }
-  std::ofstream md = open_for_writing(directory / "table4.md");
-  md << "Per-period RMS and maximum error in 10^-3 Nm: simulation (paper's Table 4 in "
-        "parentheses).\n\n"
-     << "| | High ILA | High ILAR | High AD | Low ILA | Low ILAR | Low AD |\n"
-     << "|---|---|---|---|---|---|---|\n";
-  auto row = [&](const char* name, double Table4Cell::*field, int digits) {
-    md << "| " << name;
-    for (int c = 0; c < 6; ++c) {
-      md << " | " << milli(table.simulated[c].*field, digits) << " ("
-         << milli(table.paper[c].*field, digits) << ")";
-    }
-    md << " |\n";
+  std::string csv = "row";
+  for (const char* c : Table4::kColumns) csv += fmt::format(",{}", c);
+  csv += '\n';
+  auto csv_row = [&](const char* name, const Table4Cell* cells, double Table4Cell::*field) {
+    csv += name;
+    for (int c = 0; c < 6; ++c) csv += "," + milli(cells[c].*field, 2);
+    csv += '\n';
   };
-  row("RMS", &Table4Cell::rms_mean, 1);
-  row("σ_RMS", &Table4Cell::rms_std, 2);
-  row("Max", &Table4Cell::max_mean, 1);
-  row("σ_Max", &Table4Cell::max_std, 2);
-  md << "| periods";
-  for (const Table4Cell& cell : table.simulated) md << " | " << cell.periods << " (120)";
-  md << " |\n";
+  csv_row("rms", table.simulated, &Table4Cell::rms_mean);
+  csv_row("sigma_rms", table.simulated, &Table4Cell::rms_std);
+  csv_row("max", table.simulated, &Table4Cell::max_mean);
+  csv_row("sigma_max", table.simulated, &Table4Cell::max_std);
+  csv += "periods";
+  for (const Table4Cell& cell : table.simulated) csv += fmt::format(",{}", cell.periods);
+  csv += '\n';
+  csv_row("paper_rms", table.paper, &Table4Cell::rms_mean);
+  csv_row("paper_sigma_rms", table.paper, &Table4Cell::rms_std);
+  csv_row("paper_max", table.paper, &Table4Cell::max_mean);
+  csv_row("paper_sigma_max", table.paper, &Table4Cell::max_std);
+  cli::write_text_file(directory / "table4.csv", csv);
+
+  std::string md =
+      "Per-period RMS and maximum error in 10^-3 Nm: simulation (paper's Table 4 in "
+      "parentheses).\n\n"
+      "| | High ILA | High ILAR | High AD | Low ILA | Low ILAR | Low AD |\n"
+      "|---|---|---|---|---|---|---|\n";
+  auto md_row = [&](const char* name, double Table4Cell::*field, int digits) {
+    md += fmt::format("| {}", name);
+    for (int c = 0; c < 6; ++c) {
+      md += fmt::format(" | {} ({})", milli(table.simulated[c].*field, digits),
+                        milli(table.paper[c].*field, digits));
+    }
+    md += " |\n";
+  };
+  md_row("RMS", &Table4Cell::rms_mean, 1);
+  md_row("σ_RMS", &Table4Cell::rms_std, 2);
+  md_row("Max", &Table4Cell::max_mean, 1);
+  md_row("σ_Max", &Table4Cell::max_std, 2);
+  md += "| periods";
+  for (const Table4Cell& cell : table.simulated) md += fmt::format(" | {} (120)", cell.periods);
+  md += " |\n";
+  cli::write_text_file(directory / "table4.md", md);
 }
 
 void write_report(const std::filesystem::path& directory, const Report& report,
                   double total_wall_seconds, double plot_seconds) {
-  std::ofstream md = open_for_writing(directory / "report.md");
-  char line[256];
-  md << "# Section 5 of the paper, reproduced in simulation\n\n"
-     << "Generated by `seaforce reproduce" << (report.quick ? " --quick" : "")
-     << "` from the scenario files in `configs/` (docs/reproduction.md describes every run). "
-     << "Every number below was computed by this run; the paper's values are quoted as the "
-        "paper's.\n\n";
-  std::snprintf(line, sizeof line,
-                "Mode: %s. %.0f s simulated on %u threads in %.2f s of compute; figures %s; "
-                "total wall time %.2f s.\n\n",
-                report.quick ? "quick (shorter runs, coarser sweep)" : "full",
-                report.simulated_seconds, report.threads, report.simulation_wall_seconds,
-                plot_seconds < 0.0
-                    ? "not rendered (--no-plots)"
-                    : ("rendered in " + std::to_string(plot_seconds).substr(0, 4) + " s").c_str(),
-                total_wall_seconds);
-  md << line;
+  std::string md = fmt::format(
+      "# Section 5 of the paper, reproduced in simulation\n\n"
+      "Generated by `seaforce reproduce{}` from the scenario files in `configs/` "
+      "(docs/reproduction.md describes every run). Every number below was computed by this run; "
+      "the paper's values are quoted as the paper's.\n\n",
+      report.quick ? " --quick" : "");
+  md += fmt::format(
+      "Mode: {}. {:.0f} s simulated on {} threads in {:.2f} s of compute; figures {}; total wall "
+      "time {:.2f} s.\n\n",
+      report.quick ? "quick (shorter runs, coarser sweep)" : "full", report.simulated_seconds,
+      report.threads, report.simulation_wall_seconds,
+      plot_seconds < 0.0 ? std::string("not rendered (--no-plots)")
+                         : fmt::format("rendered in {:.2f} s", plot_seconds),
+      total_wall_seconds);
 
-  md << "## The paper's claims\n\n"
-     << "| | claim | reproduced | numbers |\n|---|---|---|---|\n";
+  md += "## The paper's claims\n\n| | claim | reproduced | numbers |\n|---|---|---|---|\n";
   for (const Claim& c : report.claims) {
-    md << "| [" << c.experiment << "](#" << c.experiment << ") | " << c.statement << " | **"
-       << to_string(c.verdict) << "** | " << c.evidence << " |\n";
+    md += fmt::format("| [{0}](#{0}) | {1} | **{2}** | {3} |\n", c.experiment, c.statement,
+                      to_string(c.verdict), c.evidence);
   }
-  md << '\n';
-
-  md << "## Contents\n\n";
-  for (const Section& s : report.sections) md << "- [" << s.heading << "](#" << s.id << ")\n";
-  md << '\n';
+  md += "\n## Contents\n\n";
+  for (const Section& s : report.sections) md += fmt::format("- [{}](#{})\n", s.heading, s.id);
+  md += '\n';
 
   for (const Section& s : report.sections) {
-    md << "<a id=\"" << s.id << "\"></a>\n\n## " << s.heading << "\n\n";
-    for (const std::string& f : s.figures) md << "![" << f << "](" << f << ")\n\n";
-    md << s.body << "\n\n";
+    md += fmt::format("<a id=\"{}\"></a>\n\n## {}\n\n", s.id, s.heading);
+    for (const std::string& f : s.figures) md += fmt::format("![{0}]({0})\n\n", f);
+    md += s.body + "\n\n";
   }
 
-  md << "## Progress log\n\n```\n";
-  for (const std::string& p : report.progress) md << p << '\n';
-  md << "```\n";
+  md += "## Progress log\n\n```\n";
+  for (const std::string& p : report.progress) md += p + '\n';
+  md += "```\n";
+  cli::write_text_file(directory / "report.md", md);
 
-  nlohmann::json summary;
+  json summary;
   summary["version"] = 1;
   summary["build"] = cli::build_info_json();
   summary["quick"] = report.quick;
   summary["threads"] = report.threads;
   summary["simulated_seconds"] = report.simulated_seconds;
   summary["simulation_wall_seconds"] = report.simulation_wall_seconds;
-  summary["plot_wall_seconds"] = finite_or_null(plot_seconds < 0.0 ? NAN : plot_seconds);
+  summary["plot_wall_seconds"] = plot_seconds < 0.0 ? json(nullptr) : number(plot_seconds);
   summary["total_wall_seconds"] = total_wall_seconds;
   summary["experiments"] = report.summary;
-  nlohmann::json claims = nlohmann::json::array();
+  json claims = json::array();
   for (const Claim& c : report.claims) {
     claims.push_back({{"experiment", c.experiment},
                       {"statement", c.statement},
@@ -159,15 +157,15 @@ void write_report(const std::filesystem::path& directory, const Report& report,
                       {"evidence", c.evidence}});
   }
   summary["claims"] = claims;
-  nlohmann::json table = nlohmann::json::object();
+  json table = json::object();
   if (report.table4.filled) {
     for (int c = 0; c < 6; ++c) {
       const Table4Cell& s = report.table4.simulated[c];
       const Table4Cell& p = report.table4.paper[c];
-      table[Table4::kColumns[c]] = {{"rms_mean", finite_or_null(s.rms_mean)},
-                                    {"rms_std", finite_or_null(s.rms_std)},
-                                    {"max_mean", finite_or_null(s.max_mean)},
-                                    {"max_std", finite_or_null(s.max_std)},
+      table[Table4::kColumns[c]] = {{"rms_mean", number(s.rms_mean)},
+                                    {"rms_std", number(s.rms_std)},
+                                    {"max_mean", number(s.max_mean)},
+                                    {"max_std", number(s.max_std)},
                                     {"periods", s.periods},
                                     {"paper",
                                      {{"rms_mean", p.rms_mean},
@@ -177,7 +175,7 @@ void write_report(const std::filesystem::path& directory, const Report& report,
     }
   }
   summary["table4_nm"] = table;
-  open_for_writing(directory / "summary.json") << summary.dump(2) << '\n';
+  cli::write_text_file(directory / "summary.json", summary.dump(2) + "\n");
 }
 
 }  // namespace seaforce::reproduce

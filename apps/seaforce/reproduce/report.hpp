@@ -1,7 +1,7 @@
 #pragma once
 /// What `seaforce reproduce` writes: the figures' manifest for python/seaforce/plot.py, the trace
-/// CSVs, Table 4 (csv and markdown), report.md and summary.json. The evaluation (evaluate.hpp)
-/// fills a Report; the functions here only format and write it.
+/// CSVs, Table 4 (csv and markdown), report.md and summary.json. The experiments
+/// (experiment.hpp) fill a Report; the functions here only format and write it.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -12,7 +12,9 @@
 
 namespace seaforce::reproduce {
 
-enum class Verdict { kYes, kPartly, kNo };
+/// kUndetermined: a number the verdict compares is NaN or Inf, so no verdict can be given; the
+/// command then exits with kExitNonFinite (exit_codes.hpp).
+enum class Verdict { kYes, kPartly, kNo, kUndetermined };
 [[nodiscard]] const char* to_string(Verdict verdict) noexcept;
 
 /// One claim of the paper and whether the simulation reproduces it, with the numbers.
@@ -22,6 +24,11 @@ struct Claim {
   Verdict verdict = Verdict::kNo;
   std::string evidence;  ///< the numbers, computed at run time
 };
+
+/// A claim whose verdict was computed by comparing `compared`: kUndetermined instead of `verdict`
+/// when one of them is not finite (a comparison with NaN is false, which would read as "no").
+[[nodiscard]] Claim judge(std::string experiment, std::string statement, Verdict verdict,
+                          std::string evidence, const std::vector<double>& compared);
 
 /// One section of report.md.
 struct Section {
@@ -59,6 +66,9 @@ struct Report {
   double simulated_seconds = 0.0;
   unsigned threads = 1;
 };
+
+/// "fig10: <statement>" for every undetermined claim.
+[[nodiscard]] std::vector<std::string> undetermined_claims(const Report& report);
 
 /// manifest.json.
 void write_manifest(const std::filesystem::path& directory, const Report& report);
