@@ -63,7 +63,7 @@ void write_table4(const std::filesystem::path& directory, const Table4& table) {
   csv += '\n';
   auto csv_row = [&](const char* name, const Table4Cell* cells, double Table4Cell::*field) {
     csv += name;
-    for (int c = 0; c < 6; ++c) csv += "," + milli(cells[c].*field, 2);
+    for (int c = 0; c < 6; ++c) csv += fmt::format(",{}", milli(cells[c].*field, 2));
     csv += '\n';
   };
   csv_row("rms", table.simulated, &Table4Cell::rms_mean);
