@@ -51,12 +51,6 @@ json failed_window_json(const WindowMetrics& w) {
 
 }  // namespace
 
-json json_number(double value) {
-  if (std::isfinite(value)) return value;
-  if (std::isnan(value)) return "nan";
-  return value > 0.0 ? "inf" : "-inf";
-}
-
 json run_metrics_json(const Scenario& s, const Trace& trace) {
   const ScenarioRunMetrics metrics = evaluate_run_metrics(s, trace);
   json j;

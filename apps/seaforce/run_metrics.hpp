@@ -4,17 +4,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_number.hpp"
 #include "seaforce/analysis/run_metrics.hpp"
 #include "seaforce/sim/scenario.hpp"
 #include "seaforce/sim/trace.hpp"
 
 namespace seaforce::cli {
 
-/// A number for the JSON files: finite values as numbers, NaN as the string "nan" and infinities
-/// as "inf" / "-inf" (JSON has no such numbers). null is reserved for "not applicable".
-[[nodiscard]] nlohmann::json json_number(double value);
-
-/// The metrics of a run as JSON (json_number()).
+/// The metrics of a run as JSON (json_number(), NaN written as "nan": null is reserved for "not
+/// applicable").
 [[nodiscard]] nlohmann::json run_metrics_json(const Scenario& scenario, const Trace& trace);
 
 }  // namespace seaforce::cli
