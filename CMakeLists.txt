@@ -64,6 +64,10 @@ if(SEAFORCE_CONFIG_SOURCES)
 endif()
 
 add_subdirectory(src/io)
+# Identification from logged runs (Ceres): needs the field table of seaforce_config.
+if(TARGET seaforce_config)
+  add_subdirectory(src/identification)
+endif()
 
 if(SEAFORCE_WITH_MUJOCO)
   find_library(MUJOCO_LIBRARY NAMES mujoco)

@@ -25,6 +25,9 @@ packages=(
   # (tests/portable/check_libcxx.sh, run by .ci/run).
   libc++-14-dev libc++abi-14-dev
   clang-format
+  # Ceres: the bounded least-squares fit and its covariance of `seaforce identify`
+  # (src/identification).
+  libceres-dev
 )
 
 missing=()

@@ -1,0 +1,375 @@
+#include "seaforce/identification/identification.hpp"
+
+#include <ceres/ceres.h>
+#include <ceres/covariance.h>
+#include <ceres/dynamic_numeric_diff_cost_function.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "output_error.hpp"
+#include "seaforce/config/field_table.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/numeric.hpp"
+#include "seaforce/core/validation.hpp"
+
+namespace seaforce {
+
+namespace {
+
+using identification_detail::OutputError;
+
+constexpr double kZ95 = 1.959963984540054;  // two-sided 95 % quantile of the normal
+
+// The solver works on u = value / scale, so that an inertia of 4e-4 kg m^2 and a stiffness of
+// 10 Nm/rad are both of order one for the trust region and the difference steps.
+double scale_of(const FittedParameter& p) {
+  if (p.initial != 0.0) return std::fabs(p.initial);
+  const double width = p.upper - p.lower;
+  return width > 0.0 && width < 1.0 ? width : 1.0;
+}
+
+struct ScaledResiduals {
+  const OutputError* model;
+  std::vector<double> scales;
+  bool operator()(double const* const* u, double* residuals) const {
+    std::vector<double> values(scales.size());
+    for (std::size_t i = 0; i < scales.size(); ++i) values[i] = u[i][0] * scales[i];
+    return model->residuals(values, residuals);
+  }
+};
+
+double rms(const std::vector<double>& a, const std::vector<double>& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+double spread(const std::vector<double>& x) {
+  double mean = 0.0;
+  for (const double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  double sum = 0.0;
+  for (const double v : x) sum += (v - mean) * (v - mean);
+  return std::sqrt(sum / static_cast<double>(x.size()));
+}
+
+void check_log(const Scenario& scenario, const LoggedRun& log) {
+  const double period = scenario.sim.control_period();
+  if (std::fabs(log.t.front()) > 0.5 * period) {
+    throw ConfigError("the log starts at t = " + format_number(log.t.front()) +
+                      " s: the replay starts at rest at t = 0 (cut the log to start at 0)");
+  }
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    const double step = log.t[i] - log.t[i - 1];
+    if (std::fabs(step - period) > 1.0e-3 * period) {
+      throw ConfigError("sim.control_rate = " + format_number(scenario.sim.control_rate) +
+                        " Hz does not match the log: rows " + std::to_string(i - 1) + " and " +
+                        std::to_string(i) + " are " + format_number(step) +
+                        " s apart, the control period is " + format_number(period) + " s");
+    }
+  }
+}
+
+// Column norms of the Jacobian per unit of relative change, and its dense form.
+Eigen::MatrixXd dense_jacobian(ceres::Problem& problem, const std::vector<double*>& blocks) {
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.parameter_blocks = blocks;
+  ceres::CRSMatrix crs;
+  problem.Evaluate(evaluate, nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r) {
+    for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) j(r, crs.cols[k]) = crs.values[k];
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string_view to_string(IdentificationOutput output) noexcept {
+  return output == IdentificationOutput::kAngles ? "angles" : "spring_torque";
+}
+
+IdentificationOutput identification_output(std::string_view name) {
+  for (const auto o : {IdentificationOutput::kAngles, IdentificationOutput::kSpringTorque}) {
+    if (name == to_string(o)) return o;
+  }
+  throw ConfigError("--output '" + std::string(name) + "': expected one of angles, spring_torque");
+}
+
+std::string_view to_string(Identifiability identifiability) noexcept {
+  switch (identifiability) {
+    case Identifiability::kIdentified:
+      return "identified";
+    case Identifiability::kNoEffect:
+      return "no_effect";
+    case Identifiability::kRankDeficient:
+      return "rank_deficient";
+    case Identifiability::kBelowResolution:
+      return "below_resolution";
+    case Identifiability::kUncertain:
+      return "uncertain";
+  }
+  return "?";
+}
+
+IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
+                              std::span<const FittedParameter> parameters,
+                              const IdentificationOptions& options) {
+  if (parameters.empty()) throw ConfigError("identify: no parameter to fit (give --param FIELD)");
+  check_log(scenario, log);
+  OutputError model(scenario, log, parameters, options.output);
+  const std::size_t n = parameters.size();
+  const std::size_t m = model.residual_count();
+
+  std::vector<double> scales(n);
+  std::vector<double> u(n);
+  std::vector<double> start(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    scales[i] = scale_of(parameters[i]);
+    start[i] = parameters[i].initial;
+    u[i] = start[i] / scales[i];
+  }
+
+  ceres::Problem::Options problem_options;
+  ceres::Problem problem(problem_options);
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<ScaledResiduals, ceres::CENTRAL>(
+      new ScaledResiduals{&model, scales});
+  std::vector<double*> blocks;
+  for (std::size_t i = 0; i < n; ++i) {
+    cost->AddParameterBlock(1);
+    blocks.push_back(&u[i]);
+  }
+  cost->SetNumResiduals(static_cast<int>(m));
+  problem.AddResidualBlock(cost, nullptr, blocks);
+  for (std::size_t i = 0; i < n; ++i) {
+    problem.SetParameterLowerBound(blocks[i], 0, parameters[i].lower / scales[i]);
+    problem.SetParameterUpperBound(blocks[i], 0, parameters[i].upper / scales[i]);
+  }
+
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.logging_type = ceres::SILENT;
+  solver.function_tolerance = 1.0e-10;
+  solver.parameter_tolerance = 1.0e-10;
+
+  IdentificationResult result;
+  result.t = log.t;
+  std::vector<std::vector<double>> initial_signals;
+  const bool start_runs = model.predict(start, initial_signals);
+
+  // Pass 1: each signal weighted by the inverse spread of its measurement.
+  std::vector<double> weights(model.signal_count());
+  for (std::size_t s = 0; s < weights.size(); ++s) {
+    const double d = spread(model.measured(s));
+    weights[s] = d > 0.0 ? 1.0 / d : 1.0;
+  }
+  model.set_weights(weights);
+  ceres::Solver::Summary first;
+  ceres::Solve(solver, &problem, &first);
+
+  // Pass 2: weighted by the inverse RMS of the first pass's residual, from its optimum.
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i) values[i] = u[i] * scales[i];
+  std::vector<std::vector<double>> signals;
+  if (model.predict(values, signals)) {
+    for (std::size_t s = 0; s < weights.size(); ++s) {
+      const double r = rms(signals[s], model.measured(s));
+      if (r > 0.0 && std::isfinite(r)) weights[s] = 1.0 / r;
+    }
+  }
+  model.set_weights(weights);
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+
+  SolverReport& report = result.solver;
+  report.termination = ceres::TerminationTypeToString(summary.termination_type);
+  report.message = summary.message;
+  report.iterations = static_cast<int>(first.iterations.size() + summary.iterations.size());
+  report.initial_cost = summary.initial_cost;
+  report.final_cost = summary.final_cost;
+  report.residuals = m;
+  report.converged = summary.termination_type == ceres::CONVERGENCE &&
+                     std::isfinite(summary.final_cost) && start_runs;
+  if (!start_runs) report.message = "the model cannot be simulated at the starting values";
+
+  for (std::size_t i = 0; i < n; ++i) values[i] = u[i] * scales[i];
+  const bool optimum_runs = model.predict(values, signals);
+  for (std::size_t s = 0; s < model.signal_count(); ++s) {
+    SignalFit fit;
+    fit.name = model.name(s);
+    fit.unit = model.unit(s);
+    fit.measured = model.measured(s);
+    if (start_runs) fit.initial = initial_signals[s];
+    if (optimum_runs) fit.fitted = signals[s];
+    fit.rms_initial = start_runs ? rms(fit.initial, fit.measured) : kNaN;
+    fit.rms_fitted = optimum_runs ? rms(fit.fitted, fit.measured) : kNaN;
+    result.signals.push_back(std::move(fit));
+  }
+  if (!optimum_runs) report.converged = false;
+
+  std::vector<ParameterEstimate>& estimates = result.estimates;
+  for (std::size_t i = 0; i < n; ++i) {
+    ParameterEstimate e;
+    e.parameter = parameters[i];
+    e.estimate = values[i];
+    e.standard_error = e.interval_lower = e.interval_upper = kNaN;
+    const double span = 1.0e-6 * (parameters[i].upper - parameters[i].lower);
+    e.at_bound = values[i] - parameters[i].lower <= span || parameters[i].upper - values[i] <= span;
+    estimates.push_back(std::move(e));
+  }
+
+  if (report.converged) {
+    // Sensitivities per unit of relative change of each estimate (per its scale at zero).
+    const Eigen::MatrixXd j = dense_jacobian(problem, blocks);
+    std::vector<double> column(n);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double relative = values[i] != 0.0 ? std::fabs(values[i]) / scales[i] : 1.0;
+      column[i] = j.col(static_cast<Eigen::Index>(i)).norm() * relative;
+      largest = std::max(largest, column[i]);
+    }
+    std::vector<std::size_t> free;
+    for (std::size_t i = 0; i < n; ++i) {
+      estimates[i].relative_sensitivity = largest > 0.0 ? column[i] / largest : 0.0;
+      if (!(column[i] > options.null_column_tolerance * largest)) {
+        estimates[i].identifiability = Identifiability::kNoEffect;
+        estimates[i].reason = "the log does not depend on it: its Jacobian column is " +
+                              format_number(estimates[i].relative_sensitivity) + " of the largest";
+      } else {
+        free.push_back(i);
+      }
+    }
+
+    // The largest change of a reading, in counts, for a change of max_relative_half_width.
+    const std::size_t rows = model.rows();
+    for (std::size_t i = 0; i < n; ++i) {
+      ParameterEstimate& e = estimates[i];
+      e.effect_counts = kNaN;
+      const double step = options.max_relative_half_width *
+                          (values[i] != 0.0 ? std::fabs(values[i]) : scales[i]) / scales[i];
+      for (std::size_t s = 0; s < model.signal_count(); ++s) {
+        if (!(model.resolution(s) > 0.0)) continue;
+        const auto block =
+            j.block(static_cast<Eigen::Index>(s * rows), static_cast<Eigen::Index>(i),
+                    static_cast<Eigen::Index>(rows), 1);
+        const double counts =
+            block.cwiseAbs().maxCoeff() * step / model.weights()[s] / model.resolution(s);
+        e.effect_counts = std::isnan(e.effect_counts) ? counts : std::max(e.effect_counts, counts);
+      }
+      if (e.identifiability == Identifiability::kIdentified && e.effect_counts < 1.0) {
+        e.identifiability = Identifiability::kBelowResolution;
+        e.reason = "a " + format_number(options.max_relative_half_width * 100.0) +
+                   " % change moves no reading by more than " +
+                   format_number(std::round(e.effect_counts * 1000.0) / 1000.0) +
+                   " encoder counts: only the quantisation error depends on it";
+      }
+    }
+    free.erase(std::remove_if(free.begin(), free.end(),
+                              [&](std::size_t i) {
+                                return estimates[i].identifiability != Identifiability::kIdentified;
+                              }),
+               free.end());
+
+    // Null directions among the others: singular vectors of the column-normalised Jacobian.
+    if (free.size() > 1) {
+      Eigen::MatrixXd normalised(j.rows(), static_cast<Eigen::Index>(free.size()));
+      for (std::size_t k = 0; k < free.size(); ++k) {
+        const auto c = j.col(static_cast<Eigen::Index>(free[k]));
+        normalised.col(static_cast<Eigen::Index>(k)) = c / c.norm();
+      }
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(normalised, Eigen::ComputeThinV);
+      const Eigen::VectorXd& sigma = svd.singularValues();
+      std::vector<std::size_t> kept;
+      std::vector<bool> deficient(free.size(), false);
+      for (Eigen::Index d = 0; d < sigma.size(); ++d) {
+        if (sigma(d) >= options.rank_tolerance * sigma(0)) continue;
+        for (std::size_t k = 0; k < free.size(); ++k) {
+          if (std::fabs(svd.matrixV()(static_cast<Eigen::Index>(k), d)) > 0.1) deficient[k] = true;
+        }
+      }
+      std::string group;
+      for (std::size_t k = 0; k < free.size(); ++k) {
+        if (deficient[k]) group += (group.empty() ? "" : ", ") + parameters[free[k]].path;
+      }
+      for (std::size_t k = 0; k < free.size(); ++k) {
+        if (!deficient[k]) {
+          kept.push_back(free[k]);
+          continue;
+        }
+        estimates[free[k]].identifiability = Identifiability::kRankDeficient;
+        estimates[free[k]].reason = "only a combination of {" + group +
+                                    "} changes the outputs (a null direction of "
+                                    "the Jacobian)";
+      }
+      free = kept;
+    }
+
+    // Covariance of the rest, the others held at their estimates.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::find(free.begin(), free.end(), i) == free.end()) {
+        problem.SetParameterBlockConstant(blocks[i]);
+      }
+    }
+    ceres::Covariance::Options covariance_options;
+    covariance_options.algorithm_type = ceres::DENSE_SVD;
+    ceres::Covariance covariance(covariance_options);
+    std::vector<std::pair<const double*, const double*>> pairs;
+    for (const std::size_t i : free) pairs.emplace_back(blocks[i], blocks[i]);
+    const bool computed = !free.empty() && covariance.Compute(pairs, &problem);
+    const double dof = static_cast<double>(m) - static_cast<double>(free.size());
+    const double variance = dof > 0.0 ? 2.0 * summary.final_cost / dof : kNaN;
+    for (const std::size_t i : free) {
+      ParameterEstimate& e = estimates[i];
+      double c = kNaN;
+      if (computed) covariance.GetCovarianceBlock(blocks[i], blocks[i], &c);
+      e.standard_error = std::sqrt(c * variance) * scales[i];
+      if (!std::isfinite(e.standard_error)) {
+        e.identifiability = Identifiability::kUncertain;
+        e.reason = "no covariance: the Jacobian is rank-deficient at the optimum";
+        e.standard_error = kNaN;
+        continue;
+      }
+      e.interval_lower = e.estimate - kZ95 * e.standard_error;
+      e.interval_upper = e.estimate + kZ95 * e.standard_error;
+      const double reference = e.estimate != 0.0 ? std::fabs(e.estimate) : scales[i];
+      const double relative = kZ95 * e.standard_error / reference;
+      if (relative > options.max_relative_half_width) {
+        e.identifiability = Identifiability::kUncertain;
+        e.reason = "the 95 % interval is +-" + format_number(std::round(relative * 1000.0) / 10.0) +
+                   " % of the estimate (more than +-" +
+                   format_number(options.max_relative_half_width * 100.0) + " %)";
+      }
+    }
+  }
+  report.simulations = model.simulations();
+
+  result.identified = scenario;
+  for (const ParameterEstimate& e : estimates) {
+    if (report.converged && e.identifiability == Identifiability::kIdentified) {
+      set_field(result.identified, e.parameter.path, format_number(e.estimate));
+    }
+  }
+  return result;
+}
+
+std::vector<std::string> update_nominal_model(Scenario& scenario,
+                                              std::span<const ParameterEstimate> estimates) {
+  std::vector<std::string> set;
+  constexpr std::string_view kPlant = "plant.";
+  for (const ParameterEstimate& e : estimates) {
+    if (e.identifiability != Identifiability::kIdentified) continue;
+    if (e.parameter.path.rfind(kPlant, 0) != 0) continue;
+    const std::string nominal = "controller.nominal." + e.parameter.path.substr(kPlant.size());
+    if (find_field(nominal) == nullptr) continue;
+    set_field(scenario, nominal, format_number(e.estimate));
+    set.push_back(nominal);
+  }
+  return set;
+}
+
+}  // namespace seaforce

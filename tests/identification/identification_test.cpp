@@ -1,0 +1,151 @@
+// Identification recovers the plant and the hand that made a log, from the log alone, and says so
+// when a log cannot tell a parameter.
+
+#include "seaforce/identification/identification.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "seaforce/config/field_table.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/identification/simulated_log.hpp"
+
+namespace seaforce {
+namespace {
+
+// A held hand, a chirp from 1 to 15 Hz, the prototype's encoders (0.018 deg) with 2e-5 rad of
+// noise on top: what a bench log of two seconds would hold.
+Scenario truth() {
+  Scenario s;
+  for (const auto& [path, value] : std::vector<std::pair<std::string, std::string>>{
+           {"human.schedule", "held"},
+           {"plant.spring_stiffness", "1.2"},
+           {"plant.motor_inertia", "0.00045"},
+           {"plant.motor_friction", "0.05"},
+           {"plant.torque_constant", "0.4"},
+           {"human.stiffness", "8"},
+           {"human.damping", "0.12"},
+           {"human.inertia", "0.002"},
+           {"reference.kind", "chirp"},
+           {"reference.amplitude", "0.2"},
+           {"reference.frequency", "1"},
+           {"reference.frequency_end", "15"},
+           {"sensors.encoder_resolution_deg", "0.018"},
+           {"sensors.angle_noise", "2e-5"},
+           {"sim.duration", "2"},
+       }) {
+    set_field(s, path, value);
+  }
+  s.validate_or_throw();
+  return s;
+}
+
+double value(const Scenario& s, const std::string& path) { return std::stod(get_field(s, path)); }
+
+// The starting guesses: every fitted field off by the given factor.
+Scenario perturbed(const Scenario& s, const std::vector<std::pair<std::string, double>>& factors) {
+  Scenario start = s;
+  for (const auto& [path, factor] : factors) {
+    set_field(start, path, std::to_string(value(s, path) * factor));
+  }
+  return start;
+}
+
+std::vector<FittedParameter> parameters(const Scenario& start,
+                                        const std::vector<std::string>& specs) {
+  std::vector<FittedParameter> p;
+  for (const std::string& spec : specs) p.push_back(fitted_parameter(start, spec));
+  return p;
+}
+
+TEST(Identification, RecoversThePlantFromAQuantisedNoisyLog) {
+  const Scenario real = truth();
+  const LoggedRun log = simulate_logged_run(real);
+  const Scenario start = perturbed(real, {{"plant.spring_stiffness", 1.3},
+                                          {"plant.motor_inertia", 0.75},
+                                          {"plant.motor_friction", 1.6},
+                                          {"plant.torque_constant", 1.15}});
+  const auto p = parameters(start, {"plant.spring_stiffness=0.3:3", "plant.motor_inertia",
+                                    "plant.motor_friction=0:0.5", "plant.torque_constant"});
+  const IdentificationResult r = identify(start, log, p);
+  ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  for (const ParameterEstimate& e : r.estimates) {
+    const double truth_value = value(real, e.parameter.path);
+    EXPECT_EQ(e.identifiability, Identifiability::kIdentified) << e.parameter.path << e.reason;
+    // 1 % for the spring, inertia and torque constant, 5 % for the Coulomb friction.
+    const double tolerance = e.parameter.path == "plant.motor_friction" ? 0.05 : 0.01;
+    EXPECT_NEAR(e.estimate, truth_value, tolerance * truth_value) << e.parameter.path;
+    EXPECT_NEAR(value(r.identified, e.parameter.path), e.estimate, 1e-12 * truth_value);
+  }
+  // The fit leaves the encoder's quantisation and the noise: 0.018 deg / sqrt(12) = 9.1e-5 rad
+  // and 2e-5 rad.
+  for (const SignalFit& s : r.signals) {
+    EXPECT_LT(s.rms_fitted, 1.0e-4) << s.name;
+    EXPECT_GT(s.rms_initial, 3.0 * s.rms_fitted) << s.name;
+  }
+}
+
+TEST(Identification, RecoversTheHandFromAQuantisedNoisyLog) {
+  const Scenario real = truth();
+  const LoggedRun log = simulate_logged_run(real);
+  const Scenario start =
+      perturbed(real, {{"human.stiffness", 0.7}, {"human.damping", 1.4}, {"human.inertia", 0.6}});
+  const auto p = parameters(start, {"human.stiffness", "human.damping", "human.inertia"});
+  const IdentificationResult r = identify(start, log, p);
+  ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  for (const ParameterEstimate& e : r.estimates) {
+    const double truth_value = value(real, e.parameter.path);
+    EXPECT_EQ(e.identifiability, Identifiability::kIdentified) << e.parameter.path << e.reason;
+    EXPECT_NEAR(e.estimate, truth_value, 0.01 * truth_value) << e.parameter.path;
+    EXPECT_LT(e.interval_upper - e.interval_lower, 0.02 * truth_value) << e.parameter.path;
+    EXPECT_GT(e.effect_counts, 1.0) << e.parameter.path;
+  }
+}
+
+TEST(Identification, HandInertiaOfALinkThatNeverMovesIsNotGivenANumber) {
+  // The hand holds the link rigidly (K = 10^4 Nm/rad): the link moves less than one encoder
+  // count, so nothing in the log depends on the hand's inertia; the spring still is.
+  Scenario real = truth();
+  set_field(real, "human.stiffness", "10000");
+  const LoggedRun log = simulate_logged_run(real);
+  const Scenario start = perturbed(real, {{"plant.spring_stiffness", 1.2}, {"human.inertia", 2.0}});
+  const auto p = parameters(start, {"plant.spring_stiffness", "human.inertia"});
+  const IdentificationResult r = identify(start, log, p);
+  ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  EXPECT_EQ(r.estimates[0].identifiability, Identifiability::kIdentified) << r.estimates[0].reason;
+  EXPECT_NEAR(r.estimates[0].estimate, 1.2, 0.012);
+  EXPECT_EQ(r.estimates[1].identifiability, Identifiability::kBelowResolution)
+      << r.estimates[1].reason;
+  EXPECT_LT(r.estimates[1].effect_counts, 1.0);
+  EXPECT_TRUE(std::isnan(r.estimates[1].standard_error));
+  // Not written as if it were known: identified.yaml keeps the starting value.
+  EXPECT_EQ(get_field(r.identified, "human.inertia"), get_field(start, "human.inertia"));
+}
+
+TEST(Identification, ARunWithoutMotionIdentifiesNothing) {
+  Scenario real = truth();
+  set_field(real, "reference.kind", "zero");
+  set_field(real, "sensors.angle_noise", "0");
+  const LoggedRun log = simulate_logged_run(real);
+  const auto p = parameters(real, {"human.inertia", "plant.motor_inertia"});
+  const IdentificationResult r = identify(real, log, p);
+  for (const ParameterEstimate& e : r.estimates) {
+    EXPECT_EQ(e.identifiability, Identifiability::kNoEffect) << e.parameter.path;
+    EXPECT_TRUE(std::isnan(e.standard_error));
+  }
+}
+
+TEST(Identification, RejectsALogOfAnotherRate) {
+  const Scenario real = truth();
+  const LoggedRun log = simulate_logged_run(real);
+  Scenario other = real;
+  set_field(other, "sim.control_rate", "1000");
+  const auto p = parameters(other, {"human.inertia"});
+  EXPECT_THROW((void)identify(other, log, p), ConfigError);
+}
+
+}  // namespace
+}  // namespace seaforce
