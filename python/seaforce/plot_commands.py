@@ -4,6 +4,7 @@
     python3 python/seaforce/plot_commands.py reproduce DIR    every figure of DIR/manifest.json
     python3 python/seaforce/plot_commands.py simulate DIR [--release-time S] [--title TEXT]
     python3 python/seaforce/plot_commands.py sweep DIR [--metric NAME]
+    python3 python/seaforce/plot_commands.py identify DIR
 
 The seaforce CLI runs it (apps/seaforce/python_plot.hpp) in ONE process per command with the Agg
 backend, because importing matplotlib costs more than drawing a figure. A new command with
@@ -186,6 +187,41 @@ def sweep(directory: str, metric: str = "") -> List[str]:
     return written
 
 
+# --- identify: replay.csv of `seaforce identify` ---------------------------------------------
+
+def identify(directory: str) -> List[str]:
+    """DIR/identify_fit.png from DIR/replay.csv: per fitted signal, the measured one and the model
+    at the starting values and at the optimum, and below it the residual of each. Returns the
+    files written."""
+    trace = plot.load_trace(os.path.join(directory, "replay.csv"))
+    names = [c[: -len("_measured")] for c in trace if c.endswith("_measured")]
+    if not names:
+        raise ValueError("replay.csv has no *_measured column")
+    t = trace["t"]
+    fig, axes = plot.plt.subplots(2, len(names), figsize=(6.0 * len(names), 6.0), sharex=True,
+                                  squeeze=False)
+    for k, name in enumerate(names):
+        top, bottom = axes[0][k], axes[1][k]
+        measured = trace[f"{name}_measured"]
+        top.plot(t, measured, color="0.2", lw=1.0, label="measured")
+        top.plot(t, trace[f"{name}_initial"], color="tab:orange", lw=0.8, ls="--",
+                 label="model, start")
+        top.plot(t, trace[f"{name}_fitted"], color="tab:blue", lw=0.8, label="model, identified")
+        top.set_ylabel(name)
+        top.legend(loc="upper right", fontsize="small")
+        bottom.plot(t, trace[f"{name}_initial"] - measured, color="tab:orange", lw=0.6,
+                    label="start")
+        bottom.plot(t, trace[f"{name}_fitted"] - measured, color="tab:blue", lw=0.6,
+                    label="identified")
+        bottom.set_ylabel(f"{name} residual")
+        bottom.set_xlabel("t [s]")
+        bottom.legend(loc="upper right", fontsize="small")
+    fig.suptitle("measured vs re-simulated (seaforce identify)")
+    path = os.path.join(directory, "identify_fit.png")
+    plot.save(fig, path)
+    return [path]
+
+
 # --- the command line --------------------------------------------------------------------------
 
 def _reproduce_command(args) -> None:
@@ -198,6 +234,10 @@ def _simulate_command(args) -> None:
 
 def _sweep_command(args) -> None:
     sweep(args.directory, metric=args.metric)
+
+
+def _identify_command(args) -> None:
+    identify(args.directory)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -216,6 +256,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("directory", metavar="DIR")
     p.add_argument("--metric", default="", help="a sweep.csv metric (default: sweep.json's)")
     p.set_defaults(run=_sweep_command)
+    p = commands.add_parser("identify", help="DIR/identify_fit.png from DIR/replay.csv")
+    p.add_argument("directory", metavar="DIR")
+    p.set_defaults(run=_identify_command)
     return parser
 
 

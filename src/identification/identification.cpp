@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
+#include <glog/logging.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -32,12 +33,19 @@ double scale_of(const FittedParameter& p) {
   return width > 0.0 && width < 1.0 ? width : 1.0;
 }
 
+// The difference steps of the Jacobian are not bounded by Ceres: a value is clamped to its
+// bounds, so that a parameter at the edge of its allowed range is never tried beyond it (its
+// difference there is one-sided; ParameterEstimate::at_bound says so).
 struct ScaledResiduals {
   const OutputError* model;
   std::vector<double> scales;
+  std::vector<double> lower;
+  std::vector<double> upper;
   bool operator()(double const* const* u, double* residuals) const {
     std::vector<double> values(scales.size());
-    for (std::size_t i = 0; i < scales.size(); ++i) values[i] = u[i][0] * scales[i];
+    for (std::size_t i = 0; i < scales.size(); ++i) {
+      values[i] = std::clamp(u[i][0] * scales[i], lower[i], upper[i]);
+    }
     return model->residuals(values, residuals);
   }
 };
@@ -128,7 +136,11 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
   std::vector<double> scales(n);
   std::vector<double> u(n);
   std::vector<double> start(n);
+  std::vector<double> lower(n);
+  std::vector<double> upper(n);
   for (std::size_t i = 0; i < n; ++i) {
+    lower[i] = parameters[i].lower;
+    upper[i] = parameters[i].upper;
     scales[i] = scale_of(parameters[i]);
     start[i] = parameters[i].initial;
     u[i] = start[i] / scales[i];
@@ -137,7 +149,7 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
   ceres::Problem::Options problem_options;
   ceres::Problem problem(problem_options);
   auto* cost = new ceres::DynamicNumericDiffCostFunction<ScaledResiduals, ceres::CENTRAL>(
-      new ScaledResiduals{&model, scales});
+      new ScaledResiduals{&model, scales, lower, upper});
   std::vector<double*> blocks;
   for (std::size_t i = 0; i < n; ++i) {
     cost->AddParameterBlock(1);
@@ -169,6 +181,9 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
     weights[s] = d > 0.0 ? 1.0 / d : 1.0;
   }
   model.set_weights(weights);
+  // Ceres reports a failed evaluation through glog on stderr; SolverReport carries it instead.
+  const int log_level = FLAGS_minloglevel;
+  FLAGS_minloglevel = google::GLOG_FATAL;
   ceres::Solver::Summary first;
   ceres::Solve(solver, &problem, &first);
 
@@ -185,6 +200,7 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
   model.set_weights(weights);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
+  FLAGS_minloglevel = log_level;
 
   SolverReport& report = result.solver;
   report.termination = ceres::TerminationTypeToString(summary.termination_type);

@@ -63,7 +63,10 @@ LoggedRun read_logged_run_csv(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot open the trace");
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(file.string() + ": empty trace");
+  // seaforce's traces open with '#' lines (format, units, the scenario): not data.
+  while (std::getline(in, line) && line.starts_with('#')) {
+  }
+  if (line.empty()) throw std::runtime_error(file.string() + ": no header line");
   const std::vector<std::string_view> header = split(line);
   const std::string header_text = line;
 
@@ -94,7 +97,7 @@ LoggedRun read_logged_run_csv(const std::filesystem::path& file) {
   std::size_t row = 0;
   while (std::getline(in, line)) {
     ++row;
-    if (line.empty() || line == "\r") continue;
+    if (line.empty() || line == "\r" || line.starts_with('#')) continue;
     const std::vector<std::string_view> cells = split(line);
     for (std::size_t q = 0; q < kColumns.size(); ++q) {
       if (source[q] == kAbsent) continue;
