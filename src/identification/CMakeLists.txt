@@ -25,3 +25,9 @@ add_library(seaforce_identification ${SEAFORCE_IDENTIFICATION_SOURCES})
 add_library(seaforce::identification ALIAS seaforce_identification)
 target_link_libraries(seaforce_identification PUBLIC seaforce seaforce_config
                                               PRIVATE ${SEAFORCE_CERES_TARGET} seaforce_warnings)
+
+# The program that writes the simulated hardware log of docs/identification.md.
+if(SEAFORCE_BUILD_EXAMPLES)
+  add_executable(seaforce_identification_log ${PROJECT_SOURCE_DIR}/examples/identification_log.cpp)
+  target_link_libraries(seaforce_identification_log PRIVATE seaforce_identification seaforce_warnings)
+endif()

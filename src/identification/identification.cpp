@@ -250,6 +250,7 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
       largest = std::max(largest, column[i]);
     }
     std::vector<std::size_t> free;
+    report.jacobian_condition = kNaN;
     for (std::size_t i = 0; i < n; ++i) {
       estimates[i].relative_sensitivity = largest > 0.0 ? column[i] / largest : 0.0;
       if (!(column[i] > options.null_column_tolerance * largest)) {
@@ -300,6 +301,7 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
       }
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(normalised, Eigen::ComputeThinV);
       const Eigen::VectorXd& sigma = svd.singularValues();
+      report.jacobian_condition = sigma(0) / sigma(sigma.size() - 1);
       std::vector<std::size_t> kept;
       std::vector<bool> deficient(free.size(), false);
       for (Eigen::Index d = 0; d < sigma.size(); ++d) {

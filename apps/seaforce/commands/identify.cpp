@@ -57,6 +57,7 @@ nlohmann::json report_json(const IdentifyOptions& options, const IdentificationR
         {"standard_error", number_or_null(e.standard_error)},
         {"interval_95", {number_or_null(e.interval_lower), number_or_null(e.interval_upper)}},
         {"relative_sensitivity", number_or_null(e.relative_sensitivity)},
+        {"effect_counts", number_or_null(e.effect_counts)},
         {"at_bound", e.at_bound},
         {"identifiability", std::string(to_string(e.identifiability))},
         {"reason", e.reason},
@@ -88,7 +89,8 @@ nlohmann::json report_json(const IdentifyOptions& options, const IdentificationR
         {"initial_cost", number_or_null(solver.initial_cost)},
         {"final_cost", number_or_null(solver.final_cost)},
         {"residuals", solver.residuals},
-        {"simulations", solver.simulations}}},
+        {"simulations", solver.simulations},
+        {"jacobian_condition", number_or_null(solver.jacobian_condition)}}},
       {"nominal_model_updated", nominal_set},
       {"build", build_info_json()},
   };
@@ -114,6 +116,7 @@ std::string replay_csv(const IdentificationResult& r) {
 }
 
 std::string rounded(double value) {
+  if (std::isnan(value)) return "n/a";
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.6g", value);
   return buffer;
@@ -179,7 +182,8 @@ void run(const IdentifyOptions& options) {
   }
   if (options.quiet) return;
   std::cout << "seaforce: identify: " << result.t.size() << " rows, " << solver.iterations
-            << " iterations, " << solver.simulations << " replays; " << solver.termination << "\n";
+            << " iterations, " << solver.simulations << " replays; " << solver.termination
+            << ", Jacobian condition " << rounded(solver.jacobian_condition) << "\n";
   for (const ParameterEstimate& e : result.estimates) std::cout << estimate_line(e) << "\n";
   for (const SignalFit& s : result.signals) {
     std::cout << "  residual RMS " << s.name << ": " << rounded(s.rms_initial) << " -> "

@@ -111,6 +111,11 @@ struct SolverReport {
   double final_cost = 0.0;
   std::size_t residuals = 0;
   std::size_t simulations = 0;  ///< replays of the log
+  /// Largest over smallest singular value of the column-normalised Jacobian of the parameters
+  /// with an effect (1: independent effects; large: some combination is poorly determined, and
+  /// the intervals, which assume independent noise, are then the first to be too optimistic).
+  /// NaN when fewer than two parameters have an effect.
+  double jacobian_condition = 0.0;
 };
 
 struct IdentificationResult {
