@@ -86,6 +86,9 @@ FittedParameter fitted_parameter(const Scenario& scenario, std::string_view spec
     p.lower =
         range->lower_open ? range->lower + kOpenBoundFraction * std::fabs(p.initial) : range->lower;
     p.upper = range->upper;
+    // A cross-field rule may narrow the field's own range (a release time within the run).
+    check_in_allowed_range(scenario, path, p.lower, spec);
+    check_in_allowed_range(scenario, path, p.upper, spec);
   } else {
     const std::string_view bounds = spec.substr(equals + 1);
     const std::size_t colon = bounds.find(':');

@@ -67,8 +67,9 @@ LoggedRun read_logged_run_csv(const std::filesystem::path& file) {
   while (std::getline(in, line) && line.starts_with('#')) {
   }
   if (line.empty()) throw std::runtime_error(file.string() + ": no header line");
-  const std::vector<std::string_view> header = split(line);
   const std::string header_text = line;
+  std::vector<std::string> header;
+  for (const std::string_view name : split(header_text)) header.emplace_back(name);
 
   // The CSV column of each quantity, or npos when the file has none of its names.
   constexpr std::size_t kAbsent = std::numeric_limits<std::size_t>::max();

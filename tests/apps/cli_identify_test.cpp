@@ -92,6 +92,25 @@ TEST(CliIdentify, FitsASimulatedLogBackToItsValues) {
   EXPECT_NE(r.out.find("identified"), std::string::npos) << r.out;
 }
 
+TEST(CliIdentify, DrawsMeasuredAgainstReSimulated) {
+  const Bench bench;
+  const CommandResult r =
+      run_seaforce({"identify", "--config", bench.config.string(), "--trace", bench.trace.string(),
+                    "--set", "sensors.encoder_resolution_deg=0", "--set", "human.damping=0.2",
+                    "--param", "human.damping", "-q", "--out", (bench.dir.path() / "fit").string()},
+                   bench.dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const auto png = bench.dir.path() / "fit" / "identify_fit.png";
+  ASSERT_TRUE(std::filesystem::exists(png));
+  EXPECT_GT(std::filesystem::file_size(png), 10000u);
+  const Csv replay = read_csv(bench.dir.path() / "fit" / "replay.csv");
+  for (const char* column : {"t", "theta_m_measured", "theta_m_initial", "theta_m_fitted",
+                             "theta_h_measured", "theta_h_initial", "theta_h_fitted"}) {
+    EXPECT_LT(replay.column(column), replay.header.size()) << column;
+  }
+}
+
 TEST(CliIdentify, ALogWithoutMotionDoesNotGiveAConfidentNumber) {
   const Bench bench;
   const CommandResult zero =

@@ -32,7 +32,7 @@ struct FittedParameter {
 
 /// Parses "FIELD" or "FIELD=LO:HI". Throws ConfigError naming the field, the value and the allowed
 /// range: an unknown or non-numeric field, one outside plant.* and human.*, LO >= HI, a bound
-/// outside the field's allowed range, or a start outside [LO, HI].
+/// (given, or the field's own) that the scenario rejects, or a start outside [LO, HI].
 [[nodiscard]] FittedParameter fitted_parameter(const Scenario& scenario, std::string_view spec);
 
 }  // namespace seaforce
