@@ -127,6 +127,8 @@ struct IdentificationResult {
   Scenario identified;
 };
 
+/// One call at a time per process: glog's level is raised during the solve so that Ceres' report
+/// of a failed evaluation goes into SolverReport instead of stderr.
 /// Throws ConfigError when the log does not fit the scenario (its period is not the scenario's
 /// control period, it does not start at t = 0) or when no parameter is given; the fit itself does
 /// not throw: see SolverReport::converged.
