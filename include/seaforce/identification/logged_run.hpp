@@ -39,8 +39,9 @@ struct LoggedColumn {
 [[nodiscard]] std::span<const LoggedColumn> logged_run_columns() noexcept;
 
 /// Reads a CSV trace (a header line of column names, then one row per period; lines starting
-/// with '#' are comments, as in seaforce's traces; `nan` and empty cells read as NaN). Throws std::runtime_error naming the file, and the row and column, when it
-/// cannot be read, lacks a required column or holds a non-finite value in one.
+/// with '#' are comments, as in seaforce's traces; `nan` and empty cells read as NaN). Throws
+/// std::runtime_error naming the file, and the row and column, when it cannot be read, lacks a
+/// required column or holds a non-finite value in one.
 [[nodiscard]] LoggedRun read_logged_run_csv(const std::filesystem::path& file);
 
 }  // namespace seaforce
