@@ -9,6 +9,9 @@
 ///   4  a simulation produced NaN or Inf (simulate, sweep, reproduce), or a claim of reproduce
 ///      rests on one: the outputs are written and kept for inspection, but the result is not to
 ///      be trusted
+///   5  a fit or a search found no result to trust: `seaforce identify` did not converge, or
+///      `seaforce tune` found no feasible candidate (or its choice diverged on the held-out
+///      samples); the JSON says why, and no identified.yaml / tuned.yaml is written
 
 #include <stdexcept>
 #include <string>
@@ -20,6 +23,7 @@ inline constexpr int kExitRuntime = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitFault = 3;
 inline constexpr int kExitNonFinite = 4;
+inline constexpr int kExitNoResult = 5;
 
 /// A verb that finished but whose result must not pass for a success: main() prints the message
 /// as an error line and exits with `code`.
