@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seaforce/analysis/metric_accumulators.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 #include "signal_checks.hpp"
@@ -21,28 +22,6 @@ double wrap_pi(double angle) {
   double wrapped = std::remainder(angle, 2.0 * kPi);
   if (wrapped <= -kPi) wrapped += 2.0 * kPi;
   return wrapped;
-}
-
-struct MeanStd {
-  double mean = kNaN;
-  double std = kNaN;
-};
-MeanStd mean_std(const std::vector<double>& x) {
-  MeanStd r;
-  if (x.empty()) return r;
-  double sum = 0.0;
-  for (double v : x) sum += v;
-  r.mean = sum / static_cast<double>(x.size());
-  if (x.size() < 2) return r;
-  double squares = 0.0;
-  for (double v : x) squares += (v - r.mean) * (v - r.mean);
-  r.std = std::sqrt(squares / static_cast<double>(x.size() - 1));
-  return r;
-}
-
-// max(m, |v|) that keeps a NaN: a signal with a NaN sample has no maximum.
-double max_abs_with_nan(double m, double v) {
-  return std::isnan(m) || std::isnan(v) ? kNaN : std::max(m, std::abs(v));
 }
 
 // Linear interpolation of the time at which a signal going from y0 (at t0) to y1 (at t1) meets
@@ -75,7 +54,7 @@ double rms(std::span<const double> x) {
 double max_abs(std::span<const double> x) {
   if (x.empty()) return kNaN;
   double m = 0.0;
-  for (double v : x) m = max_abs_with_nan(m, v);
+  for (double v : x) m = max_abs_keeping_nan(m, v);
   return m;
 }
 
@@ -85,21 +64,9 @@ ErrorSummary error_summary(std::span<const double> t, std::span<const double> ta
   check_length(t, tau_d, "tau_d", "error_summary");
   check_length(t, tau_s, "tau_s", "error_summary");
   const IndexRange r = select(t, window);
-  ErrorSummary s;
-  s.samples = r.size();
-  if (s.samples == 0) return s;
-  double squares = 0.0;
-  double sum = 0.0;
-  s.max_abs = 0.0;
-  for (std::size_t i = r.first; i < r.last; ++i) {
-    const double e = tau_s[i] - tau_d[i];
-    squares += e * e;
-    sum += e;
-    s.max_abs = max_abs_with_nan(s.max_abs, e);
-  }
-  s.rms = std::sqrt(squares / static_cast<double>(s.samples));
-  s.mean = sum / static_cast<double>(s.samples);
-  return s;
+  ErrorAccumulator e;
+  for (std::size_t i = r.first; i < r.last; ++i) e.add(tau_s[i] - tau_d[i]);
+  return e.summary();
 }
 
 PeriodicErrorStatistics periodic_error_statistics(std::span<const double> t,
@@ -111,34 +78,14 @@ PeriodicErrorStatistics periodic_error_statistics(std::span<const double> t,
   check_length(t, tau_d, "tau_d", "periodic_error_statistics");
   check_length(t, tau_s, "tau_s", "periodic_error_statistics");
 
-  PeriodicErrorStatistics s;
-  s.periods = grid.count;
-  std::vector<double> squares(grid.count, 0.0);
-  std::vector<std::size_t> counts(grid.count, 0);
-  s.max_abs.assign(grid.count, 0.0);
+  PeriodicErrorAccumulator periods;
+  periods.reset(grid.count, grid.start, grid.period);
   const IndexRange r = select(t, window);
   for (std::size_t i = r.first; i < r.last; ++i) {
     const std::size_t k = grid.index(t[i]);
-    if (k >= grid.count) continue;
-    const double e = tau_s[i] - tau_d[i];
-    squares[k] += e * e;
-    ++counts[k];
-    s.max_abs[k] = max_abs_with_nan(s.max_abs[k], e);
+    if (k < grid.count) periods.add(k, tau_s[i] - tau_d[i]);
   }
-  s.period_start.resize(grid.count);
-  s.rms.resize(grid.count);
-  for (std::size_t k = 0; k < grid.count; ++k) {
-    s.period_start[k] = grid.start + static_cast<double>(k) * grid.period;
-    s.rms[k] = counts[k] == 0 ? kNaN : std::sqrt(squares[k] / static_cast<double>(counts[k]));
-    if (counts[k] == 0) s.max_abs[k] = kNaN;
-  }
-  const MeanStd rms_stats = mean_std(s.rms);
-  const MeanStd max_stats = mean_std(s.max_abs);
-  s.rms_mean = rms_stats.mean;
-  s.rms_std = rms_stats.std;
-  s.max_mean = max_stats.mean;
-  s.max_std = max_stats.std;
-  return s;
+  return periods.statistics();
 }
 
 StepMetrics step_metrics(std::span<const double> t, std::span<const double> tau_d,
@@ -294,8 +241,9 @@ ControlEffort control_effort(std::span<const double> t, std::span<const double> 
   check_time(t, 1, "control_effort");
   check_length(t, tau_m, "tau_m", "control_effort");
   const IndexRange r = select(t, window);
-  const std::span<const double> part = tau_m.subspan(r.first, r.size());
-  return {rms(part), max_abs(part)};
+  ErrorAccumulator effort;
+  for (std::size_t i = r.first; i < r.last; ++i) effort.add(tau_m[i]);
+  return effort.effort();
 }
 
 const char* to_string(DivergenceReason reason) noexcept {
@@ -321,76 +269,10 @@ DivergenceReport detect_divergence(std::span<const double> t, std::span<const do
   check_length(t, tau_d, "tau_d", "detect_divergence");
   check_length(t, tau_s, "tau_s", "detect_divergence");
   check_length(t, tau_m, "tau_m", "detect_divergence");
-  Validator v("divergence");
-  v.positive("error_bound", settings.error_bound, kInf, "Nm")
-      .positive("segment_duration", settings.segment_duration, 1.0e9, "s")
-      .positive("growth_factor", settings.growth_factor, 1.0e12)
-      .positive("envelope_floor", settings.envelope_floor, 1.0e9, "Nm")
-      .in_range_int("rising_segments", settings.rising_segments, 1, 1000000)
-      .require(settings.torque_limit > 0.0, "torque_limit",
-               "= " + format_number(settings.torque_limit) + " Nm must be > 0 (inf: not checked)")
-      .in_range("saturated_fraction", settings.saturated_fraction, 0.0, 1.0)
-      .positive("error_to_reference", settings.error_to_reference, 1.0e12)
-      .positive("reference_floor", settings.reference_floor, 1.0e9, "Nm")
-      .throw_if_invalid();
-
-  DivergenceReport report;
-  const auto flag = [&](DivergenceReason reason, double time) {
-    if (!report.diverged || time < report.time) {
-      report.diverged = true;
-      report.reason = reason;
-      report.time = time;
-    }
-  };
-
-  // Sample checks, per-segment envelopes and the saturation statistics in one pass.
-  const double saturated_level = (1.0 - 1.0e-9) * settings.torque_limit;
-  std::size_t saturated = 0;
-  double error_squares = 0.0;
-  double reference_squares = 0.0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double e = tau_s[i] - tau_d[i];
-    if (!all_finite(tau_d[i], tau_s[i], tau_m[i])) {
-      flag(DivergenceReason::kNonFinite, t[i]);
-      continue;
-    }
-    saturated += std::abs(tau_m[i]) >= saturated_level ? 1 : 0;
-    error_squares += e * e;
-    reference_squares += tau_d[i] * tau_d[i];
-    if (std::abs(e) > settings.error_bound) flag(DivergenceReason::kErrorBound, t[i]);
-    const auto k = static_cast<std::size_t>(
-        std::floor((t[i] - t.front()) / settings.segment_duration + 1.0e-9));
-    if (k >= report.envelope.size()) report.envelope.resize(k + 1, 0.0);
-    report.envelope[k] = std::max(report.envelope[k], std::abs(e));
-  }
-
-  const auto rises = static_cast<std::size_t>(settings.rising_segments);
-  double smallest = kInf;  // smallest envelope before segment k
-  for (std::size_t k = 0; k < report.envelope.size(); ++k) {
-    const double reference = std::max(settings.envelope_floor, smallest);
-    if (k >= 1) report.growth_ratio = report.envelope[k] / reference;
-    if (k >= rises && report.envelope[k] > settings.growth_factor * reference) {
-      bool rising = true;
-      for (std::size_t j = k - rises + 1; j <= k; ++j) {
-        rising = rising && report.envelope[j] > report.envelope[j - 1];
-      }
-      if (rising) {
-        const double end = t.front() + static_cast<double>(k + 1) * settings.segment_duration;
-        flag(DivergenceReason::kEnvelopeGrowth, std::min(end, t.back()));
-      }
-    }
-    smallest = std::min(smallest, report.envelope[k]);
-  }
-
-  const auto n = static_cast<double>(t.size());
-  report.saturated_share = static_cast<double>(saturated) / n;
-  report.error_to_reference = std::sqrt(error_squares / n) /
-                              std::max(std::sqrt(reference_squares / n), settings.reference_floor);
-  if (is_finite(settings.torque_limit) && report.saturated_share >= settings.saturated_fraction &&
-      report.error_to_reference >= settings.error_to_reference) {
-    flag(DivergenceReason::kSaturatedOscillation, t.back());
-  }
-  return report;
+  DivergenceAccumulator divergence(settings);
+  divergence.reset(t.front());
+  for (std::size_t i = 0; i < t.size(); ++i) divergence.add(t[i], tau_d[i], tau_s[i], tau_m[i]);
+  return divergence.report(t.back(), t.size());
 }
 
 RunMetrics summarize_run(const RunSignals& signals, const RunMetricsSettings& settings) {

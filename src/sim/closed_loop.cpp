@@ -6,17 +6,23 @@
 
 namespace seaforce {
 
+std::array<bool, Trace::kDoubleColumns> defined_columns(ControllerKind kind) noexcept {
+  std::array<bool, Trace::kDoubleColumns> defined{};
+  defined.fill(true);
+  defined[Trace::column_index("w")] = outputs_sliding_variable(kind);
+  defined[Trace::column_index("tau_r")] = outputs_reference_model_torque(kind);
+  return defined;
+}
+
 SimulationResult simulate(const Scenario& scenario) {
   scenario.validate_or_throw();
   SimulatedSea sea(scenario);
   const ReferenceGenerator reference(scenario.reference, scenario.sim.duration);
   AnyController controller = make_controller(scenario.controller, scenario.sim.control_period());
   Trace trace(scenario.sim);
-  if (!outputs_sliding_variable(scenario.controller.kind)) {
-    trace.mark_undefined(Trace::column_index("w"));
-  }
-  if (!outputs_reference_model_torque(scenario.controller.kind)) {
-    trace.mark_undefined(Trace::column_index("tau_r"));
+  const std::array<bool, Trace::kDoubleColumns> defined = defined_columns(scenario.controller.kind);
+  for (std::size_t c = 0; c < defined.size(); ++c) {
+    if (!defined[c]) trace.mark_undefined(c);
   }
   sea.reset();
   controller.reset();

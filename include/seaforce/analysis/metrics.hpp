@@ -32,6 +32,7 @@ namespace seaforce {
 struct TimeWindow {
   double begin = -kInf;  ///< [s]
   double end = kInf;     ///< [s]
+  bool operator==(const TimeWindow&) const = default;
 };
 
 /// e = tau_s - tau_d, sample by sample.
@@ -77,6 +78,7 @@ struct ChatteringSettings {
   double cutoff_frequency = 50.0;  ///< power above this counts as chattering [Hz]
   SpectralWindow taper = SpectralWindow::kHann;
   TimeWindow window;
+  bool operator==(const ChatteringSettings&) const = default;
 };
 /// Chattering of the command tau_m: the power of the linearly detrended signal above a cut-off
 /// (periodogram by FFT, zero-padded to a 2-3-5 size, Hann-tapered and rescaled so that a sine's
@@ -183,6 +185,7 @@ struct DivergenceSettings {
   double saturated_fraction = 0.5;  ///< share of saturated samples that counts as "mostly" [-]
   double error_to_reference = 3.0;  ///< error RMS / reference RMS that counts as lost [-]
   double reference_floor = 0.01;    ///< reference RMS below this counts as this [Nm]
+  bool operator==(const DivergenceSettings&) const = default;
 };
 enum class DivergenceReason : std::uint8_t {
   kNone,

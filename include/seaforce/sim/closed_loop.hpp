@@ -12,6 +12,10 @@
 ///   SimulationResult r = simulate(scenario);   // throws ConfigError
 ///   std::span<const double> e = r.trace.column("tau_s");
 
+#include <array>
+#include <concepts>
+#include <cstddef>
+
 #include "seaforce/control/controller.hpp"
 #include "seaforce/sim/reference.hpp"
 #include "seaforce/sim/scenario.hpp"
@@ -20,9 +24,18 @@
 
 namespace seaforce {
 
-template <Controller C>
+/// Where run_closed_loop() puts its rows: a Trace, or anything that takes rows the same way
+/// (a metrics stream, sim/streamed_run.hpp). record() must be real-time safe.
+template <class S>
+concept TraceSink = requires(S sink, const TraceRow& row) {
+  sink.record(row);
+  { sink.size() } -> std::convertible_to<std::size_t>;
+  { sink.capacity() } -> std::convertible_to<std::size_t>;
+};
+
+template <Controller C, TraceSink S>
 void run_closed_loop(SimulatedSea& sea, C& controller, const ReferenceGenerator& reference,
-                     Trace& trace) noexcept {
+                     S& trace) noexcept {
   const std::size_t periods = trace.capacity() - trace.size();
   for (std::size_t i = 0; i < periods; ++i) {
     const double t = sea.time();
@@ -67,6 +80,10 @@ void run_closed_loop(SimulatedSea& sea, C& controller, const ReferenceGenerator&
 [[nodiscard]] constexpr bool outputs_reference_model_torque(ControllerKind kind) noexcept {
   return kind == ControllerKind::kAdaptive;
 }
+
+/// Which trace columns a controller kind defines (simulate() marks the others undefined): w
+/// only for outputs_sliding_variable(), tau_r only for outputs_reference_model_torque().
+[[nodiscard]] std::array<bool, Trace::kDoubleColumns> defined_columns(ControllerKind kind) noexcept;
 
 struct SimulationResult {
   Scenario scenario;  ///< what was run

@@ -71,14 +71,20 @@ class Trace {
   bool record(const TraceRow& row) noexcept {
     if (size_ == capacity_) return false;
     double* base = values_.data() + size_;
-    const double fields[kDoubleColumns] = {
-        row.t,           row.tau_d,    row.tau_s,   row.tau_s_meas, row.tau_m, row.tau_m_delivered,
-        row.theta_m,     row.theta_h,  row.omega_m, row.omega_h,    row.w,     row.tau_r,
-        row.tau_contact, row.tau_human};
+    const std::array<double, kDoubleColumns> fields = double_values(row);
     for (std::size_t c = 0; c < kDoubleColumns; ++c) base[c * capacity_] = fields[c];
     status_[size_] = row.status;
     ++size_;
     return true;
+  }
+
+  /// A row's double columns, in column order.
+  [[nodiscard]] static std::array<double, kDoubleColumns> double_values(
+      const TraceRow& row) noexcept {
+    return {row.t,           row.tau_d,           row.tau_s,   row.tau_s_meas,
+            row.tau_m,       row.tau_m_delivered, row.theta_m, row.theta_h,
+            row.omega_m,     row.omega_h,         row.w,       row.tau_r,
+            row.tau_contact, row.tau_human};
   }
 
   [[nodiscard]] std::size_t size() const noexcept { return size_; }

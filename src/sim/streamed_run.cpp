@@ -1,0 +1,37 @@
+#include "seaforce/sim/streamed_run.hpp"
+
+#include "seaforce/control/any_controller.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
+
+namespace seaforce {
+
+const StreamedRun& StreamedRunner::run(const Scenario& scenario,
+                                       const RunMetricsStreamSettings& settings) {
+  if (settings.samples != scenario.sim.control_steps() ||
+      settings.sample_period != scenario.sim.control_period()) {
+    throw ConfigError("streamed run: the metric settings are for " +
+                      std::to_string(settings.samples) + " samples every " +
+                      format_number(settings.sample_period) + " s, the scenario runs " +
+                      std::to_string(scenario.sim.control_steps()) + " every " +
+                      format_number(scenario.sim.control_period()) + " s");
+  }
+  // SimulatedSea validates the scenario.
+  SimulatedSea sea(scenario);
+  const ReferenceGenerator reference(scenario.reference, scenario.sim.duration);
+  AnyController controller = make_controller(scenario.controller, scenario.sim.control_period());
+  if (!stream_ || !(stream_->settings() == settings)) {
+    stream_.reset();
+    stream_.emplace(settings);
+  }
+  stream_->reset();
+  StreamingTraceSink sink(*stream_, defined_columns(scenario.controller.kind),
+                          scenario.controller.boundary_layer);
+  controller.reset();
+  run_closed_loop(sea, controller, reference, sink);
+  sink.counts(result_);
+  result_.metrics = stream_->finish();
+  return result_;
+}
+
+}  // namespace seaforce
