@@ -3,6 +3,7 @@
 #include <complex>
 #include <unsupported/Eigen/FFT>
 
+#include "seaforce/analysis/chattering_spectrum.hpp"
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
@@ -26,8 +27,28 @@ std::size_t fast_size(std::size_t n) {
 
 }  // namespace
 
+struct ChatteringSpectrum::Workspace {
+  Eigen::FFT<double> fft;  // keeps the plan (twiddle factors) of each size it has seen
+  std::vector<double> windowed;
+  std::vector<std::complex<double>> spectrum;
+  // The taper of the last length and kind, and the mean of its square.
+  std::vector<double> taper;
+  SpectralWindow taper_kind = SpectralWindow::kHann;
+  double taper_power = 0.0;
+};
+
+ChatteringSpectrum::ChatteringSpectrum() : workspace_(std::make_unique<Workspace>()) {}
+ChatteringSpectrum::ChatteringSpectrum(ChatteringSpectrum&&) noexcept = default;
+ChatteringSpectrum& ChatteringSpectrum::operator=(ChatteringSpectrum&&) noexcept = default;
+ChatteringSpectrum::~ChatteringSpectrum() = default;
+
 ChatteringIndex chattering_index(std::span<const double> t, std::span<const double> tau_m,
                                  const ChatteringSettings& settings) {
+  return ChatteringSpectrum().index(t, tau_m, settings);
+}
+
+ChatteringIndex ChatteringSpectrum::index(std::span<const double> t, std::span<const double> tau_m,
+                                          const ChatteringSettings& settings) {
   detail::check_time(t, 1, "chattering_index");
   detail::check_length(t, tau_m, "tau_m", "chattering_index");
   Validator("chattering")
@@ -74,22 +95,31 @@ ChatteringIndex chattering_index(std::span<const double> t, std::span<const doub
   }
   const double slope = sxy / sxx;
 
-  const std::size_t nfft = fast_size(n);
-  std::vector<double> windowed(nfft, 0.0);
-  double taper_power = 0.0;  // mean of the squared taper
-  for (std::size_t i = 0; i < n; ++i) {
-    const double taper =
-        settings.taper == SpectralWindow::kHann
-            ? 0.5 * (1.0 - std::cos(2.0 * kPi * static_cast<double>(i) / static_cast<double>(n)))
-            : 1.0;
-    taper_power += taper * taper;
-    windowed[i] = taper * (x[i] - x_mean - slope * (time[i] - t_mean));
+  Workspace& w = *workspace_;
+  if (w.taper.size() != n || w.taper_kind != settings.taper) {
+    w.taper.resize(n);
+    w.taper_kind = settings.taper;
+    double taper_power = 0.0;  // mean of the squared taper
+    for (std::size_t i = 0; i < n; ++i) {
+      const double taper =
+          settings.taper == SpectralWindow::kHann
+              ? 0.5 * (1.0 - std::cos(2.0 * kPi * static_cast<double>(i) / static_cast<double>(n)))
+              : 1.0;
+      taper_power += taper * taper;
+      w.taper[i] = taper;
+    }
+    w.taper_power = taper_power / static_cast<double>(n);
   }
-  taper_power /= static_cast<double>(n);
+  const double taper_power = w.taper_power;
 
-  Eigen::FFT<double> fft;
-  std::vector<std::complex<double>> spectrum;
-  fft.fwd(spectrum, windowed);
+  const std::size_t nfft = fast_size(n);
+  w.windowed.assign(nfft, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    w.windowed[i] = w.taper[i] * (x[i] - x_mean - slope * (time[i] - t_mean));
+  }
+
+  std::vector<std::complex<double>>& spectrum = w.spectrum;
+  w.fft.fwd(spectrum, w.windowed);
 
   // Parseval: sum_k |X_k|^2 = nfft sum_i x_i^2, so |X_k|^2 / (nfft n) sums to the mean square,
   // and dividing by the taper's mean square undoes its attenuation.

@@ -81,7 +81,7 @@ void RunMetricsStream::reset() noexcept {
   off_grid_ = false;
 }
 
-StreamedMetrics RunMetricsStream::finish() const {
+StreamedMetrics RunMetricsStream::finish() {
   if (off_grid_ || added_ != times_.size()) {
     throw ConfigError("run metrics stream: " + std::to_string(added_) + " samples added, " +
                       std::to_string(times_.size()) + " expected at t = i * " +
@@ -97,7 +97,7 @@ StreamedMetrics RunMetricsStream::finish() const {
   m.effort = effort_.effort();
   ChatteringSettings chattering = settings_.chattering;
   chattering.window = settings_.command_window;
-  m.chattering = chattering_index(times_, command_, chattering);
+  m.chattering = spectrum_.index(times_, command_, chattering);
   m.divergence = divergence_.report(times_.back(), times_.size());
   return m;
 }

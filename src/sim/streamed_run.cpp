@@ -18,7 +18,8 @@ const StreamedRun& StreamedRunner::run(const Scenario& scenario,
   }
   // SimulatedSea validates the scenario.
   SimulatedSea sea(scenario);
-  const ReferenceGenerator reference(scenario.reference, scenario.sim.duration);
+  reference_.tabulate(scenario.reference, scenario.sim.duration, settings.sample_period,
+                      settings.samples);
   AnyController controller = make_controller(scenario.controller, scenario.sim.control_period());
   if (!stream_ || !(stream_->settings() == settings)) {
     stream_.reset();
@@ -28,7 +29,7 @@ const StreamedRun& StreamedRunner::run(const Scenario& scenario,
   StreamingTraceSink sink(*stream_, defined_columns(scenario.controller.kind),
                           scenario.controller.boundary_layer);
   controller.reset();
-  run_closed_loop(sea, controller, reference, sink);
+  run_closed_loop(sea, controller, reference_, sink);
   sink.counts(result_);
   result_.metrics = stream_->finish();
   return result_;

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "seaforce/analysis/chattering_spectrum.hpp"
 #include "seaforce/analysis/metric_accumulators.hpp"
 #include "seaforce/analysis/metrics.hpp"
 
@@ -79,7 +80,7 @@ class RunMetricsStream {
 
   /// The metrics of the samples added. Throws ConfigError unless exactly settings.samples
   /// samples were added on the grid.
-  [[nodiscard]] StreamedMetrics finish() const;
+  [[nodiscard]] StreamedMetrics finish();
 
  private:
   struct Window {
@@ -101,6 +102,7 @@ class RunMetricsStream {
   std::size_t command_first_ = 0;
   std::size_t command_last_ = 0;
   std::vector<double> command_;  // tau_m, for the chattering spectrum
+  ChatteringSpectrum spectrum_;
   ErrorAccumulator effort_;
   DivergenceAccumulator divergence_;
   std::size_t added_ = 0;

@@ -33,9 +33,16 @@ concept TraceSink = requires(S sink, const TraceRow& row) {
   { sink.capacity() } -> std::convertible_to<std::size_t>;
 };
 
-template <Controller C, TraceSink S>
-void run_closed_loop(SimulatedSea& sea, C& controller, const ReferenceGenerator& reference,
-                     S& trace) noexcept {
+/// What run_closed_loop() reads the reference from: a ReferenceGenerator, or a table of its
+/// samples (sim/tabulated_reference.hpp).
+template <class R>
+concept ReferenceSource = requires(const R reference, double t) {
+  { reference.sample(t) }
+  noexcept->std::same_as<ReferenceSample>;
+};
+
+template <Controller C, TraceSink S, ReferenceSource R = ReferenceGenerator>
+void run_closed_loop(SimulatedSea& sea, C& controller, const R& reference, S& trace) noexcept {
   const std::size_t periods = trace.capacity() - trace.size();
   for (std::size_t i = 0; i < periods; ++i) {
     const double t = sea.time();

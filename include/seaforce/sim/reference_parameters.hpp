@@ -24,6 +24,7 @@ struct ReferenceParameters {
   double start_time = 0.0;      ///< [s]
 
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "reference") const;
+  bool operator==(const ReferenceParameters&) const = default;
 };
 
 }  // namespace seaforce

@@ -7,8 +7,9 @@
 /// (the earliest row, then the leftmost column, as Trace::first_non_finite()).
 ///
 /// A StreamedRunner is a per-thread workspace: the stream, its buffers and its window plan are
-/// kept from run to run and rebuilt only when the metric settings change, so a Monte Carlo
-/// sample costs the simulation and one spectrum, not an allocation of the whole trace.
+/// kept from run to run and rebuilt only when the metric settings change, and so is the
+/// reference, sampled once (tabulated_reference.hpp): a Monte Carlo sample costs the simulation
+/// and one spectrum, not an allocation of the whole trace.
 ///
 ///   StreamedRunner runner;                                // one per thread
 ///   const StreamedRun& r = runner.run(scenario, settings); // ConfigError on a bad scenario
@@ -23,6 +24,7 @@
 #include "seaforce/analysis/run_metrics_stream.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 #include "seaforce/sim/scenario.hpp"
+#include "seaforce/sim/tabulated_reference.hpp"
 #include "seaforce/sim/trace.hpp"
 
 namespace seaforce {
@@ -99,6 +101,7 @@ class StreamedRunner {
 
  private:
   std::optional<RunMetricsStream> stream_;
+  TabulatedReference reference_;
   StreamedRun result_;
 };
 
