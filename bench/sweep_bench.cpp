@@ -4,6 +4,7 @@
 // each run a different plant (spring stiffness +-5 %), every sweep metric on.
 //   StoredTrace: what a sweep run did before: simulate() into a whole trace, then the metrics of
 //                every window from the stored columns (analysis/metrics.hpp summarize_run).
+//   LoopOnly:    the closed loop alone into a trace allocated once, no metrics: the bound.
 //   Streamed:    sim/streamed_run.hpp: the metrics computed while the run goes, one runner
 //                (its stream and buffers) reused from run to run.
 
@@ -15,6 +16,7 @@
 #include "bench_support.hpp"
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
+#include "seaforce/control/any_controller.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 #include "seaforce/sim/streamed_run.hpp"
 
@@ -87,6 +89,33 @@ void BM_SweepRunStreamed(benchmark::State& state) {
   report(state, plants.front());
 }
 
+// The lower bound: the same runs' closed loop alone, into a trace allocated once, no metrics.
+void BM_SweepRunLoopOnly(benchmark::State& state) {
+  const std::vector<Scenario> plants = perturbed_plants();
+  std::vector<seaforce::SimulatedSea> seas;
+  for (const Scenario& s : plants) seas.emplace_back(s);
+  const seaforce::ReferenceGenerator reference(plants.front().reference,
+                                               plants.front().sim.duration);
+  auto controller =
+      seaforce::make_controller(plants.front().controller, plants.front().sim.control_period());
+  seaforce::Trace trace(plants.front().sim);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    seaforce::SimulatedSea& sea = seas[i++ % kPlants];
+    sea.reset();
+    controller.reset();
+    trace.clear();
+    seaforce::run_closed_loop(sea, controller, reference, trace);
+    benchmark::DoNotOptimize(trace.column(2).data());
+  }
+  report(state, plants.front());
+}
+
+BENCHMARK(BM_SweepRunLoopOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ComputeStatistics("max", seaforce::bench::max_of)
+    ->ComputeStatistics("min", seaforce::bench::min_of);
 BENCHMARK(BM_SweepRunStoredTrace)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)

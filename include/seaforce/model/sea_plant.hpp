@@ -72,7 +72,7 @@ class SeaPlant {
                                    double h) noexcept {
     const double tau = clamp_symmetric(motor_torque_delivered, p_.motor_torque_limit);
     last_torque_ = tau;
-    last_load_ = load;
+    remember_load(load);
     const double theta_m0 = x_.theta_m;
     const double omega_m0 = x_.omega_m;
     if (omega_m0 == 0.0 && p_.motor_friction > 0.0 &&
@@ -117,6 +117,17 @@ class SeaPlant {
     return (spring_torque(x) - load.stiffness * (x.theta_h - load.rest_angle) -
             (load.damping + p_.link_viscous_friction) * x.omega_h - load.torque) *
            inv_link;
+  }
+
+  // Field by field, not as one block copy: the load was just built in scalar registers, and a
+  // block copy through 16-byte moves stalls on store forwarding (a quarter of a sub-step's time
+  // under perf).
+  void remember_load(const LinkLoad& load) noexcept {
+    last_load_.stiffness = load.stiffness;
+    last_load_.damping = load.damping;
+    last_load_.inertia = load.inertia;
+    last_load_.rest_angle = load.rest_angle;
+    last_load_.torque = load.torque;
   }
 
   void step_linear(double tau, const LinkLoad& load, double h) noexcept {
