@@ -85,10 +85,13 @@ ScenarioRunMetrics evaluate_run_metrics(const Scenario& s, const Trace& trace) {
 std::optional<std::string> describe_non_finite(const Trace& trace) {
   const auto bad = trace.first_non_finite();
   if (!bad) return std::nullopt;
-  const std::string value = std::isnan(bad->value) ? "nan" : (bad->value > 0.0 ? "inf" : "-inf");
-  return std::string(Trace::column_names()[bad->column]) + " = " + value +
-         " at t = " + format_number(trace.column(std::size_t{0})[bad->row]) + " s (row " +
-         std::to_string(bad->row) + ")";
+  return describe_non_finite(*bad, trace.column(std::size_t{0})[bad->row]);
+}
+
+std::string describe_non_finite(const Trace::NonFiniteValue& bad, double t) {
+  const std::string value = std::isnan(bad.value) ? "nan" : (bad.value > 0.0 ? "inf" : "-inf");
+  return std::string(Trace::column_names()[bad.column]) + " = " + value +
+         " at t = " + format_number(t) + " s (row " + std::to_string(bad.row) + ")";
 }
 
 }  // namespace seaforce

@@ -102,6 +102,64 @@ RunSummary summarize_for_sweep(const Scenario& s, const Trace& trace) {
   return r;
 }
 
+RunMetricsStreamSettings sweep_stream_settings(const Scenario& s) {
+  RunMetricsStreamSettings settings;
+  settings.sample_period = s.sim.control_period();
+  settings.samples = s.sim.control_steps();
+  settings.reference_frequency = has_periodic_reference(s.reference) ? s.reference.frequency : 0.0;
+  for (const MetricWindow& w : metric_windows(s)) settings.windows.push_back(w.window);
+  settings.command_window = settings.windows.front();  // whole_run
+  settings.divergence.torque_limit = s.controller.torque_limit;
+  return settings;
+}
+
+RunSummary summarize_for_sweep(const Scenario& s, const StreamedRun& run) {
+  // The order and the rules of summarize_for_sweep(scenario, trace) above, from the streamed
+  // numbers; every window has its metrics (the stream has at least 2 samples).
+  const StreamedMetrics& m = run.metrics;
+  const bool periodic = has_periodic_reference(s.reference);
+  RunSummary r;
+  add(r, m.error.front().rms);
+  add(r, m.error.front().max_abs);
+  for (std::size_t i = 1; i < m.error.size(); ++i) {
+    if (periodic) {
+      add(r, m.periodic[i].rms_mean);
+      add(r, m.periodic[i].rms_std);
+      add(r, m.periodic[i].max_mean);
+      add(r, m.periodic[i].max_std);
+    } else {
+      add(r, m.error[i].rms);
+      add(r, m.error[i].max_abs);
+    }
+  }
+  add(r, m.chattering.rms_above_cutoff);
+  add(r, m.chattering.total_variation_rate);
+  add(r, m.effort.rms);
+  add(r, m.effort.max_abs);
+  const auto samples = static_cast<double>(run.samples);
+  add(r, run.samples > 0 ? std::optional<double>(static_cast<double>(run.saturated) / samples)
+                         : std::nullopt);
+  const bool has_w = outputs_sliding_variable(s.controller.kind) && run.samples > 0;
+  add(r, has_w ? std::optional<double>(run.max_abs_w) : std::nullopt);
+  add(r, has_w && has_boundary_layer(s.controller.kind)
+             ? std::optional<double>(static_cast<double>(run.inside_boundary) / samples)
+             : std::nullopt);
+
+  if (run.first_non_finite) {
+    const double t = static_cast<double>(run.first_non_finite->row) * s.sim.control_period();
+    r.non_finite = describe_non_finite(*run.first_non_finite, t);
+  }
+  const DivergenceReport& d = m.divergence;
+  r.diverged = d.diverged;
+  r.divergence_reason = std::string(to_string(d.reason));
+  r.divergence_time = d.diverged ? d.time : kNaN;
+  if (r.non_finite && r.divergence_reason != "non_finite") {
+    r.diverged = true;
+    r.divergence_reason = "non_finite";
+  }
+  return r;
+}
+
 std::string metric_unit(std::string_view name) {
   if (name == "saturated_fraction" || name == "sliding.inside_boundary") return "-";
   if (name == "chattering.total_variation_rate" || name == "sliding.max_abs_w") return "Nm/s";

@@ -4,7 +4,9 @@
 #include <string>
 
 #include "seaforce/sim/closed_loop.hpp"
+#include "seaforce/sim/streamed_run.hpp"
 #include "seaforce/sweep/parallel_runner.hpp"
+#include "seaforce/sweep/run_summary.hpp"
 
 namespace seaforce {
 
@@ -12,8 +14,18 @@ SweepRow run_sweep_run(const SweepPlan& plan, std::size_t run) {
   SweepRow row;
   row.run = run;
   row.perturbed = plan.perturbed_values(run);
-  const SimulationResult result = simulate(plan.scenario(run));
-  row.summary = summarize_for_sweep(result.scenario, result.trace);
+  const Scenario scenario = plan.scenario(run);
+  if (scenario.sim.control_steps() < 2) {
+    // Too short for the metrics: only the stored trace's summary says why each one failed.
+    const SimulationResult result = simulate(scenario);
+    row.summary = summarize_for_sweep(result.scenario, result.trace);
+    return row;
+  }
+  // One runner per thread: its stream, buffers and reference table serve every run the thread
+  // does, and the summary equals the stored trace's (sim/streamed_run.hpp).
+  thread_local StreamedRunner runner;
+  row.summary =
+      summarize_for_sweep(scenario, runner.run(scenario, sweep_stream_settings(scenario)));
   return row;
 }
 

@@ -63,5 +63,7 @@ struct ScenarioRunMetrics {
 /// "tau_s = nan at t = 0.0123 s (row 37)" for the first non-finite value of a trace's defined
 /// columns, or nullopt when there is none.
 [[nodiscard]] std::optional<std::string> describe_non_finite(const Trace& trace);
+/// The same for a value found elsewhere (a streamed run), at time t [s] of its row.
+[[nodiscard]] std::string describe_non_finite(const Trace::NonFiniteValue& value, double t);
 
 }  // namespace seaforce

@@ -26,7 +26,9 @@
 #include <string_view>
 #include <vector>
 
+#include "seaforce/analysis/run_metrics_stream.hpp"
 #include "seaforce/sim/scenario.hpp"
+#include "seaforce/sim/streamed_run.hpp"
 #include "seaforce/sim/trace.hpp"
 
 namespace seaforce {
@@ -50,6 +52,15 @@ struct RunSummary {
 
 /// The metrics of one run, in the order of summary_metric_names(scenario).
 [[nodiscard]] RunSummary summarize_for_sweep(const Scenario& scenario, const Trace& trace);
+
+/// What a streamed run (sim/streamed_run.hpp) must compute for summarize_for_sweep(scenario,
+/// run): the error statistics of metric_windows(scenario), effort and chattering over the whole
+/// run, divergence with the controller's torque limit. Needs at least 2 control periods
+/// (ConfigError otherwise: such a run's metrics fail, and only the stored trace says how).
+[[nodiscard]] RunMetricsStreamSettings sweep_stream_settings(const Scenario& scenario);
+/// The same summary as from the run's stored trace, to the last bit (tested), from a run
+/// streamed with sweep_stream_settings(scenario).
+[[nodiscard]] RunSummary summarize_for_sweep(const Scenario& scenario, const StreamedRun& run);
 
 /// The unit of a metric, for printing ("Nm", "Nm/s", "-").
 [[nodiscard]] std::string metric_unit(std::string_view name);
