@@ -75,6 +75,16 @@ if(SEAFORCE_SWEEP_SOURCES AND TARGET seaforce_config)
   target_compile_options(seaforce_sweep PRIVATE -ffp-contract=off)
 endif()
 
+# Robust tuning over the sweep's Monte Carlo samples, with pagmo's CMA-ES (libpagmo-dev): for the
+# CLI and users' own programs.
+file(GLOB SEAFORCE_TUNE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tune/*.cpp)
+if(SEAFORCE_TUNE_SOURCES AND TARGET seaforce_sweep)
+  find_package(pagmo CONFIG REQUIRED)
+  add_library(seaforce_tune ${SEAFORCE_TUNE_SOURCES})
+  add_library(seaforce::tune ALIAS seaforce_tune)
+  target_link_libraries(seaforce_tune PUBLIC seaforce_sweep PRIVATE Pagmo::pagmo seaforce_warnings)
+endif()
+
 add_subdirectory(src/io)
 
 if(SEAFORCE_WITH_MUJOCO)

@@ -24,6 +24,8 @@ packages=(
   # libc++ for the portability check: seeded runs give the same numbers with libstdc++ and libc++
   # (tests/portable/check_libcxx.sh, run by .ci/run).
   libc++-14-dev libc++abi-14-dev
+  # pagmo's CMA-ES for `seaforce tune` (src/tune; it brings Boost.Serialization and TBB).
+  libpagmo-dev
   clang-format
 )
 

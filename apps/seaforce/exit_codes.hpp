@@ -8,6 +8,8 @@
 ///   3  `seaforce run` ended with the safety supervisor in fault (unless --allow-fault-exit-zero)
 ///   4  a simulation produced NaN or Inf (simulate, sweep, reproduce): the outputs are written
 ///      and kept for inspection, but the result is not to be trusted
+///   5  `seaforce tune` found no feasible candidate, or its choice diverged on the held-out
+///      samples: tune.json says why, and no tuned.yaml is written
 
 #include <stdexcept>
 #include <string>
@@ -19,6 +21,7 @@ inline constexpr int kExitRuntime = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitFault = 3;
 inline constexpr int kExitNonFinite = 4;
+inline constexpr int kExitNoFeasible = 5;
 
 /// A verb that finished but whose result must not pass for a success: main() prints the message
 /// as an error line and exits with `code`.

@@ -4,6 +4,7 @@
     python3 python/seaforce/plot_commands.py reproduce DIR    every figure of DIR/manifest.json
     python3 python/seaforce/plot_commands.py simulate DIR [--release-time S] [--title TEXT]
     python3 python/seaforce/plot_commands.py sweep DIR [--metric NAME]
+    python3 python/seaforce/plot_commands.py tune DIR         DIR/tune_convergence.png
 
 The seaforce CLI runs it (apps/seaforce/python_plot.hpp) in ONE process per command with the Agg
 backend, because importing matplotlib costs more than drawing a figure. A new command with
@@ -186,6 +187,41 @@ def sweep(directory: str, metric: str = "") -> List[str]:
     return written
 
 
+def tune(directory: str) -> List[str]:
+    """DIR/tune_convergence.png: every candidate's objective in evaluation order (infeasible
+    ones as crosses at the bottom), the best so far, and the held-out start and tuned values."""
+    with open(os.path.join(directory, "tune.json"), "r", encoding="utf-8") as f:
+        data = json.load(f)
+    evaluations = data["evaluations"]
+    index = np.array([e["index"] + 1 for e in evaluations])
+    feasible = np.array([bool(e["feasible"]) for e in evaluations])
+    objective = np.array([np.nan if e["objective"] is None else float(e["objective"])
+                          for e in evaluations])
+    # json_number() writes NaN (no feasible candidate yet) as the string "nan".
+    best = np.array([np.nan if e["best_so_far"] is None else float(e["best_so_far"])
+                     for e in evaluations])
+    fig, ax = plot.plt.subplots(figsize=(6.4, 3.8))
+    ax.plot(index[feasible], objective[feasible], ".", color="0.55", label="candidate")
+    ax.step(index, best, where="post", color="C0", label="best so far (training)")
+    if (~feasible).any():
+        floor = np.nanmin(objective) if feasible.any() else 0.0
+        ax.plot(index[~feasible], np.full((~feasible).sum(), floor), "x", color="C3",
+                label="infeasible")
+    held = data["held_out"]
+    for key, color in (("start", "C1"), ("tuned", "C2")):
+        if held.get(key) and held[key]["objective"] is not None:
+            ax.axhline(float(held[key]["objective"]), color=color, linestyle="--",
+                       label=f"held-out {key} (seed {held['seed']})")
+    ax.set_xlabel("evaluation")
+    ax.set_ylabel(f"{data['metric']} {data['statistic']} [{data['metric_unit']}]")
+    ax.set_title(f"tune: {data['controller']}, {len(evaluations)} candidates")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    written = [os.path.join(directory, "tune_convergence.png")]
+    plot.save(fig, written[0])
+    return written
+
+
 # --- the command line --------------------------------------------------------------------------
 
 def _reproduce_command(args) -> None:
@@ -198,6 +234,10 @@ def _simulate_command(args) -> None:
 
 def _sweep_command(args) -> None:
     sweep(args.directory, metric=args.metric)
+
+
+def _tune_command(args) -> None:
+    tune(args.directory)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -216,6 +256,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("directory", metavar="DIR")
     p.add_argument("--metric", default="", help="a sweep.csv metric (default: sweep.json's)")
     p.set_defaults(run=_sweep_command)
+    p = commands.add_parser("tune", help="DIR/tune_convergence.png from DIR/tune.json")
+    p.add_argument("directory", metavar="DIR")
+    p.set_defaults(run=_tune_command)
     return parser
 
 

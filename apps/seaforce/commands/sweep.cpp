@@ -30,6 +30,7 @@
 
 #include "command_registry.hpp"
 #include "exit_codes.hpp"
+#include "monte_carlo_options.hpp"
 #include "output_directory.hpp"
 #include "progress_reporter.hpp"
 #include "python_plot.hpp"
@@ -49,10 +50,7 @@ struct SweepOptions {
   std::string metric = "whole_run.rms";
   std::string out;
   unsigned threads = 2;
-  std::size_t monte_carlo = 0;
-  std::vector<std::string> perturb;
-  std::string distribution = "uniform";
-  std::uint64_t seed = 1;
+  MonteCarloOptions monte_carlo;
   std::string shard;
   bool quiet = false;
   bool plot = false;
@@ -75,10 +73,7 @@ SweepSpec sweep_spec(const SweepOptions& o) {
   if (!o.scenario.controller.empty()) spec.controllers = split_list(o.scenario.controller);
   spec.overrides = o.scenario.overrides;
   spec.parameters = o.params;
-  spec.monte_carlo = o.monte_carlo;
-  spec.perturbations = o.perturb;
-  spec.distribution = parse_distribution(o.distribution);
-  spec.seed = o.seed;
+  apply_monte_carlo_options(o.monte_carlo, spec);
   return spec;
 }
 
@@ -133,8 +128,8 @@ void print_done(const SweepOptions& o, const SweepLayout& layout, std::size_t ru
             << (layout.controllers.size() == 1 ? " controller x " : " controllers x ")
             << layout.grid.size() << (layout.grid.size() == 1 ? " grid point" : " grid points");
   if (layout.is_monte_carlo()) {
-    std::cout << " x " << o.monte_carlo << " samples, " << to_string(layout.distribution)
-              << ", seed " << o.seed;
+    std::cout << " x " << o.monte_carlo.samples << " samples, " << to_string(layout.distribution)
+              << ", seed " << o.monte_carlo.seed;
   }
   char timing[64];
   std::snprintf(timing, sizeof(timing), "%.2f", seconds);
@@ -241,17 +236,7 @@ void add_sweep(CLI::App& app) {
       ->required();
   cmd->add_option("-j,--threads", options->threads, "Simulation threads (default 2)")
       ->check(CLI::Range(1u, 256u));
-  cmd->add_option("--monte-carlo", options->monte_carlo,
-                  "Perturbed samples per controller and grid point (needs --perturb)");
-  cmd->add_option("--perturb", options->perturb,
-                  "Perturb a real field by a relative amount around its value, e.g. "
-                  "plant.spring_stiffness=5% (repeatable); the controller keeps its nominal model")
-      ->take_all()
-      ->allow_extra_args(false);
-  cmd->add_option("--distribution", options->distribution,
-                  "Perturbation distribution: uniform in +-REL (default) or normal with std REL, "
-                  "truncated at 3 std");
-  cmd->add_option("--seed", options->seed, "Seed of the perturbations (default 1)");
+  add_monte_carlo_options(*cmd, options->monte_carlo, "controller and grid point");
   cmd->add_option("--shard", options->shard,
                   "Run only part K of N (1 <= K <= N) of the runs, e.g. 2/8; join the parts "
                   "with `seaforce merge`");

@@ -1,0 +1,314 @@
+#include "seaforce/tune/tuner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/types.hpp>
+
+#include "seaforce/analysis/analytic_limits.hpp"
+#include "seaforce/config/field_table.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
+#include "seaforce/sweep/run_summary.hpp"
+#include "seaforce/sweep/sweep.hpp"
+#include "seaforce/sweep/sweep_plan.hpp"
+
+namespace seaforce {
+namespace {
+
+// Penalties of infeasible candidates, far above any metric, ordered by how far from feasible.
+constexpr double kLimitPenalty = 1.0e6;
+constexpr double kDivergencePenalty = 2.0e6;
+constexpr double kAnalyticPenalty = 3.0e6;
+constexpr double kInvalidPenalty = 4.0e6;
+constexpr double kInitialStep = 0.3;  // CMA-ES sigma0 on the unit box
+constexpr std::size_t kMaxBudget = 100000;
+
+double field_number(const Scenario& s, const std::string& key) {
+  const std::string text = get_field(s, key);
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  return kNaN;
+}
+
+// The usual CMA-ES lambda, and at least the six individuals that give pagmo's CMA-ES (which
+// needs five) a usable first generation in one dimension.
+std::size_t population_size(std::size_t parameters) {
+  const auto usual =
+      4 + static_cast<std::size_t>(std::floor(3.0 * std::log(static_cast<double>(parameters))));
+  return std::max<std::size_t>(usual, 6);
+}
+
+// The value the optimiser ranks: the objective, oriented so that lower is better, or a penalty.
+double ranked_value(const CandidateOutcome& c, bool higher_is_better) {
+  if (c.feasible) return higher_is_better ? -c.objective : c.objective;
+  if (!c.simulated) {
+    return c.infeasible_reason.rfind("configuration", 0) == 0 ? kInvalidPenalty : kAnalyticPenalty;
+  }
+  if (c.diverged > 0) {
+    return kDivergencePenalty + static_cast<double>(c.diverged) / static_cast<double>(c.samples);
+  }
+  return kLimitPenalty + std::min(c.limit_violation, 1.0e5);
+}
+
+struct SearchLog {
+  const Tuner* tuner = nullptr;
+  std::vector<TuneEvaluation>* evaluations = nullptr;
+  const std::function<void(const TuneEvaluation&)>* on_evaluation = nullptr;
+  double best = kNaN;
+
+  double record(CandidateOutcome outcome) {
+    TuneEvaluation e;
+    e.index = evaluations->size();
+    if (outcome.feasible) {
+      const bool better =
+          tuner->higher_is_better() ? !(outcome.objective <= best) : !(outcome.objective >= best);
+      if (std::isnan(best) || better) best = outcome.objective;
+    }
+    e.best_so_far = best;
+    e.outcome = std::move(outcome);
+    const double ranked = ranked_value(e.outcome, tuner->higher_is_better());
+    evaluations->push_back(e);
+    if (*on_evaluation) (*on_evaluation)(evaluations->back());
+    return ranked;
+  }
+};
+
+// pagmo's user-defined problem: the unit box, one objective.
+struct UnitBoxProblem {
+  SearchLog* log = nullptr;
+  std::size_t dimension = 1;
+
+  [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& unit) const {
+    const std::vector<TunedParameter>& p = log->tuner->parameters();
+    std::vector<double> values(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) values[i] = p[i].from_unit(unit[i]);
+    return {log->record(log->tuner->evaluate(values, log->tuner->spec().seed))};
+  }
+  [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {pagmo::vector_double(dimension, 0.0), pagmo::vector_double(dimension, 1.0)};
+  }
+};
+
+}  // namespace
+
+Tuner::Tuner(const ScenarioBuilder& base, TuneSpec spec) : base_(base), spec_(std::move(spec)) {
+  if (spec_.parameters.empty()) {
+    throw ConfigError(
+        "--param: give at least one field to tune, e.g. controller.boundary_layer=5:40");
+  }
+  for (const std::string& text : spec_.parameters) {
+    TunedParameter p = parse_tuned_parameter(text);
+    for (const TunedParameter& q : parameters_) {
+      if (q.key == p.key) throw ConfigError("--param '" + text + "': " + p.key + " is tuned twice");
+    }
+    for (const std::string& perturbed : spec_.perturbations) {
+      if (parse_perturbation(perturbed).key == p.key) {
+        throw ConfigError("--param '" + text + "': " + p.key +
+                          " is also perturbed by --perturb: tune another field");
+      }
+    }
+    parameters_.push_back(std::move(p));
+  }
+  for (const std::string& text : spec_.limits) limits_.push_back(parse_metric_limit(text));
+  if (spec_.monte_carlo > 0 && spec_.held_out_seed == spec_.seed) {
+    throw ConfigError(
+        "--held-out-seed " + std::to_string(spec_.held_out_seed) +
+        " equals --seed: the held-out samples must be independent of the training ones");
+  }
+  const std::size_t lambda = population();
+  if (spec_.budget < 2 * lambda || spec_.budget > kMaxBudget) {
+    throw ConfigError("--budget " + std::to_string(spec_.budget) + " is out of range: allowed " +
+                      std::to_string(2 * lambda) + " (two CMA-ES generations of " +
+                      std::to_string(lambda) + ") to " + std::to_string(kMaxBudget));
+  }
+
+  // The start: the configured values, which must be numbers inside the bounds.
+  std::vector<double> nothing;
+  const Scenario configured = scenario_at(nothing);
+  for (const TunedParameter& p : parameters_) {
+    const double v = field_number(configured, p.key);
+    if (!std::isfinite(v)) {
+      throw ConfigError("--param '" + p.spec + "': the start value of " + p.key + " is " +
+                        get_field(configured, p.key) + ", not a number: give one with --set");
+    }
+    if (v < p.lower || v > p.upper) {
+      throw ConfigError("--param '" + p.spec + "': the start value " + p.key + " = " +
+                        format_number(v) + " is outside [" + format_number(p.lower) + ", " +
+                        format_number(p.upper) + "]: widen the range or --set another start");
+    }
+    start_.push_back(v);
+  }
+  // Both ends of every range must be valid values of their field.
+  for (std::size_t i = 0; i < parameters_.size(); ++i) {
+    for (const double end : {parameters_[i].lower, parameters_[i].upper}) {
+      std::vector<double> values = start_;
+      values[i] = end;
+      try {
+        (void)scenario_at(values);
+      } catch (const ConfigError& e) {
+        throw ConfigError("--param '" + parameters_[i].spec + "': " + format_number(end) +
+                          " is not allowed: " + e.what());
+      }
+    }
+  }
+
+  SweepSpec sweep;
+  if (!spec_.controller.empty()) sweep.controllers = {spec_.controller};
+  sweep.overrides = spec_.overrides;
+  sweep.monte_carlo = spec_.monte_carlo;
+  sweep.perturbations = spec_.perturbations;
+  sweep.distribution = spec_.distribution;
+  sweep.seed = spec_.seed;
+  const SweepPlan plan(base_, sweep);
+  const std::vector<std::string>& metrics = plan.layout().metrics;
+  const auto known = [&](const std::string& name, const std::string& option) {
+    if (std::find(metrics.begin(), metrics.end(), name) != metrics.end()) return;
+    std::string names;
+    for (const std::string& m : metrics) names += (names.empty() ? "" : ", ") + m;
+    throw ConfigError(option + ": unknown metric '" + name +
+                      "' for this scenario; one of: " + names);
+  };
+  known(spec_.metric, "--metric '" + spec_.metric + "'");
+  for (const MetricLimit& l : limits_) known(l.metric, "--limit '" + l.spec + "'");
+  higher_is_better_ = seaforce::higher_is_better(spec_.metric);
+}
+
+std::uint64_t Tuner::held_out_seed() const noexcept {
+  return spec_.held_out_seed == 0 ? spec_.seed + 1 : spec_.held_out_seed;
+}
+std::size_t Tuner::population() const noexcept {
+  return population_size(std::max<std::size_t>(spec_.parameters.size(), 1));
+}
+std::size_t Tuner::generations() const noexcept {
+  return (spec_.budget - population()) / population();
+}
+
+Scenario Tuner::scenario_at(std::span<const double> values) const {
+  ScenarioBuilder b = base_;
+  if (!spec_.controller.empty()) b.set("controller.kind", spec_.controller, "--controller");
+  for (const std::string& assignment : spec_.overrides) b.apply_override(assignment);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    b.set(parameters_[i].key, format_number(values[i]), "--param '" + parameters_[i].spec + "'");
+  }
+  return b.build();
+}
+
+CandidateOutcome Tuner::evaluate(std::span<const double> values, std::uint64_t seed) const {
+  CandidateOutcome c;
+  c.values.assign(values.begin(), values.end());
+  SweepSpec sweep;
+  if (!spec_.controller.empty()) sweep.controllers = {spec_.controller};
+  sweep.overrides = spec_.overrides;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    sweep.overrides.push_back(parameters_[i].key + "=" + format_number(values[i]));
+  }
+  sweep.monte_carlo = spec_.monte_carlo;
+  sweep.perturbations = spec_.perturbations;
+  sweep.distribution = spec_.distribution;
+  sweep.seed = seed;
+  std::optional<SweepPlan> plan;
+  try {
+    plan.emplace(base_, sweep);
+  } catch (const ConfigError& e) {
+    c.infeasible_reason = std::string("configuration: ") + e.what();
+    return c;
+  }
+  const std::size_t runs = plan->runs();
+  for (std::size_t i = 0; i < runs; ++i) {
+    if (auto why = analytic_rejection(plan->scenario(i))) {
+      c.infeasible_reason =
+          "analytic: " + *why + (runs > 1 ? " (sample " + std::to_string(i) + ")" : "");
+      return c;
+    }
+  }
+  const std::vector<SweepRow> rows = run_sweep(*plan, {0, runs}, spec_.threads);
+  c.simulated = true;
+  c.samples = runs;
+  const std::size_t metric = plan->layout().metric_index(spec_.metric);
+  std::string diverged_first;
+  std::string limit_first;
+  for (std::size_t i = 0; i < runs; ++i) {
+    const RunSummary& s = rows[i].summary;
+    c.sample_values.push_back(s.values[metric]);
+    const std::string sample = runs > 1 ? "sample " + std::to_string(i) : "the run";
+    if (s.diverged) {
+      ++c.diverged;
+      if (diverged_first.empty()) diverged_first = sample + ": " + s.divergence_reason;
+      continue;
+    }
+    for (const MetricLimit& l : limits_) {
+      const double v = s.values[plan->layout().metric_index(l.metric)];
+      c.limit_violation += l.violation(v);
+      if (!l.holds(v) && limit_first.empty()) {
+        limit_first =
+            "limit " + l.spec + " broken on " + sample + ": " + l.metric + " = " + format_number(v);
+      }
+    }
+  }
+  if (c.diverged > 0) {
+    c.infeasible_reason = "diverged on " + std::to_string(c.diverged) + " of " +
+                          std::to_string(runs) + " samples (first: " + diverged_first + ")";
+    return c;
+  }
+  // A candidate that only breaks a limit keeps its objective (for the record and the held-out
+  // report) but is not feasible.
+  c.objective = sample_statistic(c.sample_values, spec_.statistic, higher_is_better_);
+  if (!std::isfinite(c.objective)) {
+    c.infeasible_reason = spec_.metric + " is not finite on every sample";
+  } else {
+    c.infeasible_reason = limit_first;
+  }
+  c.feasible = c.infeasible_reason.empty();
+  return c;
+}
+
+TuneResult Tuner::run(const std::function<void(const TuneEvaluation&)>& on_evaluation) const {
+  TuneResult result;
+  result.start = start_;
+  result.held_out_seed = held_out_seed();
+  result.population = population();
+  result.generations = generations();
+
+  SearchLog log{this, &result.evaluations, &on_evaluation, kNaN};
+  const pagmo::problem problem{UnitBoxProblem{&log, parameters_.size()}};
+  // The configured gains are the first individual; the population seed draws the others.
+  const auto seed = static_cast<unsigned>(spec_.seed & 0xffffffffu);
+  pagmo::population population(problem, 0u, seed);
+  pagmo::vector_double start_unit(parameters_.size());
+  for (std::size_t i = 0; i < parameters_.size(); ++i)
+    start_unit[i] = parameters_[i].to_unit(start_[i]);
+  population.push_back(start_unit);
+  while (population.size() < result.population) {
+    population.push_back(population.random_decision_vector());
+  }
+  const pagmo::cmaes cmaes(static_cast<unsigned>(result.generations), -1, -1, -1, -1, kInitialStep,
+                           1e-9, 1e-9, false, true, seed);
+  (void)cmaes.evolve(population);
+
+  for (const TuneEvaluation& e : result.evaluations) {
+    if (!e.outcome.feasible) continue;
+    if (!result.best) {
+      result.best = e.index;
+      continue;
+    }
+    const double best = result.evaluations[*result.best].outcome.objective;
+    if (higher_is_better_ ? e.outcome.objective > best : e.outcome.objective < best) {
+      result.best = e.index;
+    }
+  }
+  result.held_out_start = evaluate(start_, result.held_out_seed);
+  if (result.best) {
+    result.held_out_tuned =
+        evaluate(result.evaluations[*result.best].outcome.values, result.held_out_seed);
+  }
+  return result;
+}
+
+}  // namespace seaforce
