@@ -60,15 +60,16 @@ file(GLOB_RECURSE SEAFORCE_CONFIG_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR
 if(SEAFORCE_CONFIG_SOURCES)
   add_library(seaforce_config ${SEAFORCE_CONFIG_SOURCES})
   add_library(seaforce::config ALIAS seaforce_config)
-  target_link_libraries(seaforce_config PUBLIC seaforce PRIVATE yaml-cpp seaforce_warnings)
+  target_link_libraries(seaforce_config PUBLIC seaforce PRIVATE yaml-cpp
+                                                                $<BUILD_INTERFACE:seaforce_warnings>)
+  set_target_properties(seaforce_config PROPERTIES EXPORT_NAME config)
 endif()
 
 add_subdirectory(src/io)
 
 if(SEAFORCE_WITH_MUJOCO)
-  find_library(MUJOCO_LIBRARY NAMES mujoco)
-  find_path(MUJOCO_INCLUDE_DIR NAMES mujoco/mujoco.h)
-  if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
+  include(cmake/seaforceFindMujoco.cmake)
+  if(seaforce_libmujoco_FOUND)
     add_subdirectory(src/mujoco)
   else()
     message(WARNING "MuJoCo not found (apt-get install libmujoco-dev): MuJoCo backend disabled")
@@ -95,17 +96,39 @@ if(SEAFORCE_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
-# Installation and package export: find_package(seaforce) gives seaforce::seaforce.
+# Installation and package export (cmake/seaforceConfig.cmake.in): find_package(seaforce) gives
+# seaforce::seaforce, seaforce::config, seaforce::io, seaforce::build_info and, when built,
+# seaforce::rt; find_package(seaforce COMPONENTS mujoco) adds seaforce::mujoco. Every library
+# whose headers are installed is exported. pkg-config users get the same libraries from seaforce.pc.
 include(CMakePackageConfigHelpers)
-install(TARGETS seaforce seaforce_build_info EXPORT seaforceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(seaforce_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
+install(TARGETS seaforce seaforce_build_info seaforce_config seaforce_io EXPORT seaforceTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT seaforceTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})
+# The optional libraries have export sets of their own, which the package config loads when they
+# were installed (rt) or asked for (mujoco).
+set(SEAFORCE_PACKAGE_HAS_RT OFF)
+if(TARGET seaforce_rt)
+  set(SEAFORCE_PACKAGE_HAS_RT ON)
+  install(TARGETS seaforce_rt EXPORT seaforceRtTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT seaforceRtTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})
+endif()
+set(SEAFORCE_PACKAGE_HAS_MUJOCO OFF)
+if(TARGET seaforce_mujoco)
+  set(SEAFORCE_PACKAGE_HAS_MUJOCO ON)
+  install(TARGETS seaforce_mujoco EXPORT seaforceMujocoTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT seaforceMujocoTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})
+  install(FILES cmake/seaforceFindMujoco.cmake DESTINATION ${seaforce_package_dir})
+endif()
 install(DIRECTORY include/seaforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT seaforceTargets NAMESPACE seaforce:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
 configure_package_config_file(cmake/seaforceConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/seaforceConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
+                              INSTALL_DESTINATION ${seaforce_package_dir})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/seaforceConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/seaforceConfig.cmake
               ${PROJECT_BINARY_DIR}/seaforceConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
+        DESTINATION ${seaforce_package_dir})
+include(cmake/seaforce_pkgconfig.cmake)

@@ -52,6 +52,7 @@ Scenario paper_scenario(PlantEngineKind engine, bool contact) {
 }
 
 void closed_loop(benchmark::State& state, PlantEngineKind engine, bool contact) {
+  seaforce::register_mujoco_plant_engine();
   const Scenario s = paper_scenario(engine, contact);  // the engine comes from sim.engine
   seaforce::bench::measure_closed_loop(
       state, seaforce::make_controller(s.controller, s.sim.control_period()), s);

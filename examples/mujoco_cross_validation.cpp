@@ -259,6 +259,7 @@ void integrator_study() {
 }  // namespace
 
 int main() {
+  register_mujoco_plant_engine();  // simulate() honours sim.engine = mujoco
   std::printf("builtin / mujoco (%s)\n\n", resolve_mjcf_path("", "sim.mujoco_model").c_str());
   free_response();
   closed_loop();

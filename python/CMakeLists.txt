@@ -32,10 +32,11 @@ set_target_properties(seaforce_python PROPERTIES OUTPUT_NAME _seaforce
 target_include_directories(seaforce_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(seaforce_python PRIVATE seaforce::seaforce seaforce::config Python::NumPy
                                               seaforce::build_info seaforce_warnings)
-# With the MuJoCo backend linked in (an object library that registers its engine factory),
+# With the MuJoCo backend linked in (the module registers its engine factory at import),
 # scenarios with sim.engine = mujoco run from Python as from the CLI.
 if(TARGET seaforce_mujoco)
   target_link_libraries(seaforce_python PRIVATE seaforce_mujoco)
+  target_compile_definitions(seaforce_python PRIVATE SEAFORCE_MUJOCO_AVAILABLE=1)
 endif()
 
 # The pure-Python modules are copied next to the extension at build time, so that an edit is

@@ -11,6 +11,9 @@
 #include "exit_codes.hpp"
 #include "seaforce/core/build_info.hpp"
 #include "seaforce/core/config_error.hpp"
+#ifdef SEAFORCE_MUJOCO_AVAILABLE
+#include "seaforce/mujoco/mujoco_plant_engine.hpp"
+#endif
 
 namespace {
 
@@ -29,6 +32,9 @@ int report(const std::string& message, int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef SEAFORCE_MUJOCO_AVAILABLE
+  seaforce::register_mujoco_plant_engine();  // sim.engine = mujoco in every verb
+#endif
   CLI::App app{
       "seaforce: robust force control of series elastic actuators (Calanca, Capisani, "
       "Fiorini). Run `seaforce VERB --help` for a verb's options.",

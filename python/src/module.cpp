@@ -6,9 +6,15 @@
 
 #include "bindings.hpp"
 #include "seaforce/core/build_info.hpp"
+#ifdef SEAFORCE_MUJOCO_AVAILABLE
+#include "seaforce/mujoco/mujoco_plant_engine.hpp"
+#endif
 
 PYBIND11_MODULE(_seaforce, m) {
   m.doc() = "seaforce: robust force control of series elastic actuators (compiled core)";
+#ifdef SEAFORCE_MUJOCO_AVAILABLE
+  seaforce::register_mujoco_plant_engine();  // sim.engine = "mujoco" from Python
+#endif
   const seaforce::BuildInfo build = seaforce::build_info();
   m.attr("__version__") = std::string(build.version);
   m.def(

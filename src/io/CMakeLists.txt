@@ -8,4 +8,6 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET GLOBAL hdf5)  # GLOBAL: tests/io
 find_package(ZLIB REQUIRED)
 add_library(seaforce_io trace_writer.cpp trace_csv.cpp trace_hdf5.cpp)
 add_library(seaforce::io ALIAS seaforce_io)
-target_link_libraries(seaforce_io PUBLIC seaforce PRIVATE PkgConfig::HDF5 ZLIB::ZLIB seaforce_warnings)
+target_link_libraries(seaforce_io PUBLIC seaforce PRIVATE PkgConfig::HDF5 ZLIB::ZLIB
+                                                          $<BUILD_INTERFACE:seaforce_warnings>)
+set_target_properties(seaforce_io PROPERTIES EXPORT_NAME io)

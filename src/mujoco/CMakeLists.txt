@@ -1,15 +1,15 @@
 # The MuJoCo plant backend (docs/mujoco.md): a PlantEngine on libmujoco for sim.engine = mujoco.
 #
-# An OBJECT library, so that every program linking it gets all of its objects, including the
-# static registration of the engine's factory (plant_engine.hpp): SimulatedSea(scenario) then
-# honours sim.engine = mujoco without the program calling anything. Usage requirements (the
-# core library, libmujoco, the include paths) propagate as for any library.
+# A library like the others, installed as the package's optional component `mujoco`. A program
+# that wants SimulatedSea(scenario) to honour sim.engine = mujoco calls
+# register_mujoco_plant_engine() once: a registration by a static initialiser would be dropped by
+# the linker whenever nothing else of the archive's object is referenced.
 file(GLOB SEAFORCE_MUJOCO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(seaforce_mujoco OBJECT ${SEAFORCE_MUJOCO_SOURCES})
+add_library(seaforce_mujoco ${SEAFORCE_MUJOCO_SOURCES})
 add_library(seaforce::mujoco ALIAS seaforce_mujoco)
-target_include_directories(seaforce_mujoco PUBLIC ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(seaforce_mujoco PUBLIC seaforce ${MUJOCO_LIBRARY}
-                                      PRIVATE seaforce_warnings)
+set_target_properties(seaforce_mujoco PROPERTIES EXPORT_NAME mujoco)
+target_link_libraries(seaforce_mujoco PUBLIC seaforce mujoco::mujoco
+                                      PRIVATE $<BUILD_INTERFACE:seaforce_warnings>)
 target_compile_definitions(
   seaforce_mujoco
   PUBLIC SEAFORCE_HAS_MUJOCO_ENGINE=1

@@ -304,9 +304,6 @@ namespace {
 std::unique_ptr<PlantEngine> make_mujoco_engine(const Scenario& scenario) {
   return std::make_unique<MujocoPlantEngine>(scenario);
 }
-// Registers the factory when this library is linked in (it is an object library, so every
-// program that links it runs this).
-[[maybe_unused]] const bool kRegistered = (register_mujoco_plant_engine(), true);
 }  // namespace
 
 void register_mujoco_plant_engine() noexcept {

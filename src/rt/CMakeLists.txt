@@ -8,7 +8,8 @@ add_library(seaforce::rt ALIAS seaforce_rt)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 target_link_libraries(seaforce_rt PUBLIC seaforce::seaforce Threads::Threads PkgConfig::SODIUM
-                                  PRIVATE seaforce_warnings)
+                                  PRIVATE $<BUILD_INTERFACE:seaforce_warnings>)
+set_target_properties(seaforce_rt PROPERTIES EXPORT_NAME rt)
 
 if(BUILD_TESTING)
   # libFuzzer targets and their CTest test (fuzz/CMakeLists.txt).

@@ -130,8 +130,8 @@ class MujocoPlantEngine final : public PlantEngine {
 };
 
 /// Makes SimulatedSea(scenario) (and so simulate(), the CLI and Python) build a
-/// MujocoPlantEngine when scenario.sim.engine = mujoco. Runs automatically when seaforce_mujoco
-/// is linked in; calling it again is harmless.
+/// MujocoPlantEngine when scenario.sim.engine = mujoco. Call it once, before the first
+/// simulation (the CLI and the Python module do at start); calling it again is harmless.
 void register_mujoco_plant_engine() noexcept;
 
 /// The engine for a scenario whatever its sim.engine: builtin or MuJoCo (ConfigError).

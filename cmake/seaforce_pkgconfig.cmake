@@ -1,0 +1,17 @@
+# seaforce.pc: the installed libraries for pkg-config users (`pkg-config --cflags --libs
+# seaforce`). The libraries are static archives, so every library they use is listed under
+# Requires (not Requires.private), and an archive comes before the ones it depends on. MuJoCo is
+# left out: its Debian package ships no .pc file (link -lseaforce_mujoco -lmujoco by hand).
+set(SEAFORCE_PC_REQUIRES "eigen3 yaml-cpp hdf5 zlib")
+set(SEAFORCE_PC_LIBS "-lseaforce_config -lseaforce_io -lseaforce -lseaforce_build_info")
+if(TARGET seaforce_rt)
+  string(APPEND SEAFORCE_PC_REQUIRES " libsodium")
+  set(SEAFORCE_PC_LIBS "-lseaforce_rt ${SEAFORCE_PC_LIBS} -pthread")
+endif()
+# The prefix is found from the .pc file's own place, so that an install with
+# `cmake --install --prefix` elsewhere (tests/install) is found where it landed (with the
+# relative CMAKE_INSTALL_LIBDIR that GNUInstallDirs gives).
+file(RELATIVE_PATH SEAFORCE_PC_UP /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
+set(SEAFORCE_PC_PREFIX "\${pcfiledir}/${SEAFORCE_PC_UP}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/seaforce.pc.in ${PROJECT_BINARY_DIR}/seaforce.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/seaforce.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
