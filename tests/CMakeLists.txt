@@ -73,6 +73,11 @@ elseif(tsan_sources)
   message(WARNING "${CMAKE_CXX_COMPILER} cannot build or run a -fsanitize=thread program: the "
                   "ThreadSanitizer tests of tests/rt/*_tsan.cpp are not added")
 endif()
+# The folders are layers (core <- model <- control <- sim, analysis): an include that points
+# upwards fails this test, so that the layering cannot rot.
+add_test(NAME layering.includes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering.includes PROPERTIES LABELS layering)
 add_subdirectory(install)
 add_subdirectory(portable)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)

@@ -82,7 +82,7 @@ std::string rounded(double value) {
 }  // namespace
 
 PlantStability plant_stability(const SeaParameters& plant, const HumanParameters& human,
-                               const ContactParameters& contact, const SimulationParameters& sim) {
+                               const ContactParameters& contact, const PlantIntegration& sim) {
   std::vector<std::complex<double>> modes;
   PlantStability s;
   for (const LoadCase& c : load_cases(plant, human, contact)) {
@@ -104,8 +104,8 @@ PlantStability plant_stability(const SeaParameters& plant, const HumanParameters
     return amplification;
   };
   s.amplification = worst(sim.substep(), sim.integrator == PlantIntegrator::kRk4);
-  for (int n = 1; n <= SimulationParameters::kMaxPlantSubsteps; ++n) {
-    if (worst(sim.control_period() / n, true) <= 1.0 + PlantStability::kTolerance) {
+  for (int n = 1; n <= PlantIntegration::kMaxSubsteps; ++n) {
+    if (worst(sim.control_period / n, true) <= 1.0 + PlantStability::kTolerance) {
       s.rk4_substeps_needed = n;
       break;
     }
@@ -116,13 +116,13 @@ PlantStability plant_stability(const SeaParameters& plant, const HumanParameters
 std::optional<std::string> integrator_stability_error(const SeaParameters& plant,
                                                       const HumanParameters& human,
                                                       const ContactParameters& contact,
-                                                      const SimulationParameters& sim) {
+                                                      const PlantIntegration& sim) {
   if (sim.engine != PlantEngineKind::kBuiltin) return std::nullopt;
   const PlantStability s = plant_stability(plant, human, contact, sim);
   if (s.stable()) return std::nullopt;
   const double rate = std::abs(s.fastest_mode);
   std::string message =
-      "sim.plant_substeps = " + std::to_string(sim.plant_substeps) + ": the " +
+      "sim.plant_substeps = " + std::to_string(sim.substeps) + ": the " +
       (sim.integrator == PlantIntegrator::kRk4 ? "RK4" : "exact") +
       " plant integrator (sim.integrator) is unstable for this plant at the sub-step h = " +
       rounded(sim.substep()) + " s: its fastest mode, |lambda| = " + rounded(rate) + " 1/s (" +
@@ -133,7 +133,7 @@ std::optional<std::string> integrator_stability_error(const SeaParameters& plant
                " or sim.integrator = exact";
   } else {
     message += "use sim.integrator = exact (RK4 would need more than " +
-               std::to_string(SimulationParameters::kMaxPlantSubsteps) + " sub-steps)";
+               std::to_string(PlantIntegration::kMaxSubsteps) + " sub-steps)";
   }
   return message + " (docs/model.md, Integration)";
 }

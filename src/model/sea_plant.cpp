@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "seaforce/core/assert.hpp"
 #include "seaforce/core/config_error.hpp"
 
 namespace seaforce {
@@ -10,9 +11,8 @@ namespace seaforce {
 SeaPlant::SeaPlant(const SeaParameters& parameters, PlantIntegrator integrator)
     : p_(parameters), integrator_(integrator), inv_motor_inertia_(0.0) {
   if (const auto error = parameters.validate()) throw ConfigError(*error);
-  if (integrator != PlantIntegrator::kRk4 && integrator != PlantIntegrator::kExact) {
-    throw ConfigError("sim.integrator: unknown plant integrator");
-  }
+  SEAFORCE_DEMAND(integrator == PlantIntegrator::kRk4 || integrator == PlantIntegrator::kExact,
+                  "SeaPlant: unknown plant integrator");
   inv_motor_inertia_ = 1.0 / p_.motor_inertia;
   reset({});
 }

@@ -54,7 +54,7 @@ std::optional<std::string> Scenario::validate_model() const {
     }
   }
   // Last: a bad plant integrator is refused here, before a run that would end in NaN.
-  return integrator_stability_error(plant, human, contact, sim);
+  return integrator_stability_error(plant, human, contact, sim.plant_integration());
 }
 
 void Scenario::validate_or_throw() const {

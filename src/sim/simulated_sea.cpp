@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "seaforce/core/assert.hpp"
 #include "seaforce/core/config_error.hpp"
 
 namespace seaforce {
@@ -14,13 +15,13 @@ const Scenario& validated(const Scenario& scenario) {
 
 std::unique_ptr<PlantEngine> builtin_or_throw(const Scenario& scenario) {
   if (scenario.sim.engine == PlantEngineKind::kMujoco) {
-    // Registered by seaforce_mujoco when it is linked in (plant_engine.hpp).
+    // Registered by register_mujoco_plant_engine() of seaforce_mujoco (plant_engine_factory.hpp).
     if (const PlantEngineFactory factory = registered_plant_engine_factory(scenario.sim.engine)) {
       return factory(scenario);
     }
     throw ConfigError(
-        "sim.engine = mujoco: the core library has only the builtin engine; construct "
-        "SimulatedSea(scenario, engine) with the MuJoCo engine of seaforce_mujoco");
+        "sim.engine = mujoco: no MuJoCo engine is registered in this program (link seaforce_mujoco "
+        "and call register_mujoco_plant_engine(), or construct SimulatedSea(scenario, engine))");
   }
   return make_builtin_engine(scenario);
 }
@@ -56,7 +57,7 @@ SimulatedSea::SimulatedSea(const Scenario& scenario, std::unique_ptr<PlantEngine
       use_true_velocity_(scenario.sensors.velocity_estimator ==
                              VelocityEstimatorKind::kPulseTiming &&
                          !quantizer_.enabled()) {
-  if (!engine_) throw ConfigError("sim.engine: no plant engine given");
+  SEAFORCE_DEMAND(engine_ != nullptr, "SimulatedSea(scenario, engine) needs an engine");
   builtin_ = dynamic_cast<BuiltinPlantEngine*>(engine_.get());
   reset();
 }

@@ -40,7 +40,7 @@ TEST(PlantStability, TheTable1PlantIsStableWithFourRk4SubSteps) {
 }
 
 TEST(PlantStability, PredictsTheRk4BlowUpOfAStiffSpringAndTheSubStepsThatCureIt) {
-  SimulationParameters sim;  // 3 kHz, 4 RK4 sub-steps
+  const PlantIntegration sim;  // 3 kHz, 4 RK4 sub-steps
   const PlantStability s = plant_stability(stiff_plant(), {}, {}, sim);
   // The twist mode sqrt(k (1/Jm + 1/Jl)) of the released frame dominates.
   const SeaParameters p = stiff_plant();
@@ -49,13 +49,13 @@ TEST(PlantStability, PredictsTheRk4BlowUpOfAStiffSpringAndTheSubStepsThatCureIt)
   EXPECT_EQ(s.fastest_load, "released human");
   EXPECT_NEAR(std::abs(s.fastest_mode), twist, 0.01 * twist);
   EXPECT_FALSE(s.stable());
-  ASSERT_GT(s.rk4_substeps_needed, sim.plant_substeps);
+  ASSERT_GT(s.rk4_substeps_needed, sim.substeps);
 
   // The prediction is the integrator's behaviour: it grows without bound below the count and
   // stays at the initial twist's scale from it on.
   const int steps = 12000;
-  const double h_short = sim.control_period() / s.rk4_substeps_needed;
-  const double h_long = sim.control_period() / (s.rk4_substeps_needed - 1);
+  const double h_short = sim.control_period / s.rk4_substeps_needed;
+  const double h_long = sim.control_period / (s.rk4_substeps_needed - 1);
   EXPECT_LT(largest_excursion(p, PlantIntegrator::kRk4, h_short, steps), 1.0e-5);
   EXPECT_GT(largest_excursion(p, PlantIntegrator::kRk4, h_long, steps), 1.0);
 }
@@ -65,7 +65,7 @@ TEST(PlantStability, TheExactIntegratorStaysBoundedForTheStiffestSpringEvenWithA
   // sqrt(k / Jl) is also far beyond RK4's limit at h = 1/12000 s.
   SeaParameters p = stiff_plant();
   p.motor_friction = 100.0;
-  SimulationParameters sim;
+  PlantIntegration sim;
   sim.integrator = PlantIntegrator::kExact;
   EXPECT_TRUE(plant_stability(p, {}, {}, sim).stable());
   EXPECT_LT(largest_excursion(p, PlantIntegrator::kExact, sim.substep(), 12000), 1.0e-5);
@@ -85,8 +85,8 @@ TEST(PlantStability, TheRefusalNamesTheIntegratorTheModeAndTheRemedies) {
   // A damping whose mode no sub-step count within the range can follow: exact is the remedy.
   SeaParameters damped;
   damped.spring_damping = 1.0e3;
-  SimulationParameters slow;
-  slow.control_rate = 100.0;
+  PlantIntegration slow;
+  slow.control_period = 1.0 / 100.0;
   const auto only_exact = integrator_stability_error(damped, {}, {}, slow);
   ASSERT_TRUE(only_exact.has_value());
   EXPECT_NE(only_exact->find("more than 1000 sub-steps"), std::string::npos) << *only_exact;

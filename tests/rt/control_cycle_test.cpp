@@ -15,6 +15,15 @@ namespace {
 using testing::Backend;
 using testing::Rig;
 
+// One controller concept: what the loop runs is a Controller (parameters, state, configure)
+// that can also be handed over by value. reset() and update() alone are not enough.
+struct UpdateOnly {
+  void reset() noexcept {}
+  ControllerOutput update(const ControllerInput&) noexcept { return {}; }
+};
+static_assert(RealtimeController<AnyController>);
+static_assert(!Controller<UpdateOnly> && !RealtimeController<UpdateOnly>);
+
 class ControlCycleOn : public ::testing::TestWithParam<Backend> {};
 
 TEST_P(ControlCycleOn, APeriodNeverAllocates) {

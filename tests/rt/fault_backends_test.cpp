@@ -31,8 +31,14 @@ constexpr double kDampingTime = 0.05;  // [s]: 150 periods, so that the tests se
 /// (they finalise their output), but the supervisor wraps *any* controller.
 class NanAfter {
  public:
+  using Parameters = AnyController::Parameters;
+  using State = AnyController::State;
+
   NanAfter(AnyController inner, int after) : inner_(std::move(inner)), after_(after) {}
+  void configure(const Parameters& parameters, double dt) { inner_.configure(parameters, dt); }
   void reset() noexcept { inner_.reset(); }
+  [[nodiscard]] State state() const noexcept { return inner_.state(); }
+  [[nodiscard]] const Parameters& parameters() const noexcept { return inner_.parameters(); }
   ControllerOutput update(const ControllerInput& in) noexcept {
     ControllerOutput out = inner_.update(in);
     if (++updates_ > after_) out.tau_m = kNaN;

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 
+#include "seaforce/core/assert.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/model/builtin_plant_engine.hpp"
 #include "seaforce/sim/closed_loop.hpp"
@@ -186,7 +187,7 @@ TEST(SimulatedSea, AcceptsAnyPlantEngine) {
   sea.step(0.5);  // delivered one period later, above the 0.1 Nm of Coulomb friction
   sea.step(0.5);
   EXPECT_GT(sea.true_state().omega_m, 0.0);
-  EXPECT_THROW(SimulatedSea(s, nullptr), ConfigError);
+  EXPECT_THROW(SimulatedSea(s, nullptr), InvariantError);  // a caller's mistake, not a setting
 }
 
 TEST(SimulatedSea, MujocoEngineMustBeGivenExplicitly) {

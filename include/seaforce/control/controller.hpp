@@ -14,6 +14,7 @@
 
 #include <concepts>
 #include <cstdint>
+#include <type_traits>
 
 #include "seaforce/core/numeric.hpp"
 
@@ -100,5 +101,11 @@ concept Controller = requires(C c, const C cc, const ControllerInput& in,
   { cc.parameters() } noexcept -> std::convertible_to<const typename C::Parameters&>;
 };
 // clang-format on
+
+/// A Controller that the real-time loop can run (rt/control_cycle.hpp, rt/runner.hpp): it is
+/// built and configured off the real-time thread and handed over by value through the triple
+/// buffer's slots, so it must be movable, and its destruction must not throw.
+template <class C>
+concept RealtimeController = Controller<C> && std::movable<C> && std::is_nothrow_destructible_v<C>;
 
 }  // namespace seaforce

@@ -7,7 +7,7 @@
 #include "seaforce/model/sea_parameters.hpp"
 #include "seaforce/model/sea_plant.hpp"
 #include "seaforce/model/unilateral_contact.hpp"
-#include "seaforce/sim/simulation_parameters.hpp"
+#include "seaforce/model/plant_integration.hpp"
 
 namespace seaforce {
 

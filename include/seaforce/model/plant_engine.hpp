@@ -9,12 +9,10 @@
 /// one per sub-step cost a few ns against the ~40 ns budget of a sub-step, and let an engine from
 /// another library plug in without templates. All calls after construction are real-time safe.
 
-#include <atomic>
-#include <memory>
 
 #include "seaforce/model/link_load.hpp"
+#include "seaforce/model/plant_integration.hpp"
 #include "seaforce/model/sea_state.hpp"
-#include "seaforce/sim/simulation_parameters.hpp"
 
 namespace seaforce {
 
@@ -54,32 +52,5 @@ class PlantEngine {
   /// True link acceleration [rad/s^2].
   [[nodiscard]] virtual double link_acceleration() const noexcept = 0;
 };
-
-struct Scenario;
-
-/// Builds an engine of another library for a scenario (throws ConfigError). The core library
-/// cannot depend on such a library, so it registers its factory here: seaforce_mujoco does so
-/// for PlantEngineKind::kMujoco when it is linked in (register_mujoco_plant_engine()), and
-/// SimulatedSea(scenario) then honours sim.engine = mujoco.
-using PlantEngineFactory = std::unique_ptr<PlantEngine> (*)(const Scenario& scenario);
-
-namespace detail {
-inline std::atomic<PlantEngineFactory>& plant_engine_factory_slot(PlantEngineKind kind) noexcept {
-  static std::atomic<PlantEngineFactory> slots[2] = {nullptr, nullptr};
-  return slots[kind == PlantEngineKind::kMujoco ? 1 : 0];
-}
-}  // namespace detail
-
-/// Sets (or, with nullptr, clears) the factory of an engine kind other than kBuiltin.
-inline void register_plant_engine_factory(PlantEngineKind kind,
-                                          PlantEngineFactory factory) noexcept {
-  if (kind != PlantEngineKind::kBuiltin) detail::plant_engine_factory_slot(kind).store(factory);
-}
-/// The registered factory, or nullptr when no library provides that engine in this program.
-[[nodiscard]] inline PlantEngineFactory registered_plant_engine_factory(
-    PlantEngineKind kind) noexcept {
-  return kind == PlantEngineKind::kBuiltin ? nullptr
-                                           : detail::plant_engine_factory_slot(kind).load();
-}
 
 }  // namespace seaforce

@@ -12,7 +12,7 @@
 /// NaN, whatever the controller does.
 ///
 ///   const PlantStability s = plant_stability(scenario.plant, scenario.human, scenario.contact,
-///                                            scenario.sim);
+///                                            scenario.sim.plant_integration());
 ///   if (auto problem = integrator_stability_error(...)) throw ConfigError(*problem);
 
 #include <complex>
@@ -20,8 +20,8 @@
 #include <string>
 
 #include "seaforce/model/human_parameters.hpp"
+#include "seaforce/model/plant_integration.hpp"
 #include "seaforce/model/sea_parameters.hpp"
-#include "seaforce/sim/simulation_parameters.hpp"
 
 namespace seaforce {
 
@@ -33,7 +33,7 @@ struct PlantStability {
   /// <= 1 (to round-off) is stable [-].
   double amplification = 0.0;
   /// The smallest sim.plant_substeps at which RK4 is stable at this control rate, or 0 when
-  /// even SimulationParameters::kMaxPlantSubsteps is not enough.
+  /// even PlantIntegration::kMaxSubsteps is not enough.
   int rk4_substeps_needed = 0;
   [[nodiscard]] bool stable() const noexcept { return amplification <= 1.0 + kTolerance; }
 
@@ -41,17 +41,18 @@ struct PlantStability {
   static constexpr double kTolerance = 1.0e-9;
 };
 
-/// The analysis above for the builtin engine with sim.integrator and sim.substep().
+/// The analysis above for the builtin engine with sim.integrator and sim.substep()
+/// (SimulationParameters::plant_integration()).
 [[nodiscard]] PlantStability plant_stability(const SeaParameters& plant,
                                              const HumanParameters& human,
                                              const ContactParameters& contact,
-                                             const SimulationParameters& sim);
+                                             const PlantIntegration& sim);
 
 /// nullopt when the integrator is stable; otherwise the refusal, naming the integrator, the
 /// fastest mode, the sub-step and the remedies (enough sim.plant_substeps, or sim.integrator =
 /// exact). Only the builtin engine is checked (MuJoCo has its own integrator).
 [[nodiscard]] std::optional<std::string> integrator_stability_error(
     const SeaParameters& plant, const HumanParameters& human, const ContactParameters& contact,
-    const SimulationParameters& sim);
+    const PlantIntegration& sim);
 
 }  // namespace seaforce

@@ -46,7 +46,7 @@
 #include "seaforce/model/link_load.hpp"
 #include "seaforce/model/sea_parameters.hpp"
 #include "seaforce/model/sea_state.hpp"
-#include "seaforce/sim/simulation_parameters.hpp"
+#include "seaforce/model/plant_integration.hpp"
 
 namespace seaforce {
 

@@ -33,15 +33,6 @@
 
 namespace seaforce::rt {
 
-/// What the loop needs of a controller (the Controller concept without its parameter types).
-template <class C>
-concept RealtimeController = requires(C c, const ControllerInput& in) {
-  { c.reset() }
-  noexcept;
-  { c.update(in) }
-  noexcept->std::same_as<ControllerOutput>;
-};
-
 /// A controller with the configuration it was built from, as handed over to the loop.
 template <RealtimeController C>
 struct ControllerSlot {

@@ -34,6 +34,7 @@
 #include "seaforce/sim/encoder_quantizer.hpp"
 #include "seaforce/sim/finite_difference_velocity_estimator.hpp"
 #include "seaforce/sim/link_acceleration_estimator.hpp"
+#include "seaforce/sim/plant_engine_factory.hpp"
 #include "seaforce/sim/pulse_timing_velocity_estimator.hpp"
 #include "seaforce/sim/scenario.hpp"
 
@@ -45,7 +46,7 @@ namespace seaforce {
 class SimulatedSea final : private LinkLoadSource {
  public:
   /// The engine of scenario.sim.engine: the builtin one, or the factory registered for mujoco
-  /// (plant_engine.hpp; seaforce_mujoco registers it when linked in), else ConfigError.
+  /// (plant_engine_factory.hpp; register_mujoco_plant_engine()), else ConfigError.
   explicit SimulatedSea(const Scenario& scenario);
   /// Any engine (non-null) for the scenario's plant and contact.
   SimulatedSea(const Scenario& scenario, std::unique_ptr<PlantEngine> engine);

@@ -4,21 +4,13 @@
 #include <optional>
 #include <string>
 
+#include "seaforce/model/plant_integration.hpp"
+
 namespace seaforce {
-
-enum class PlantIntegrator : std::uint8_t {
-  kRk4,    ///< classical Runge-Kutta on each sub-step, friction applied as a velocity impulse
-  kExact,  ///< zero-order-hold exact discretisation of the linear part, friction as for RK4
-};
-
-enum class PlantEngineKind : std::uint8_t {
-  kBuiltin,  ///< seaforce's own plant (model/)
-  kMujoco,   ///< a MuJoCo model (models/), when built with SEAFORCE_WITH_MUJOCO
-};
 
 struct SimulationParameters {
   /// The largest sim.plant_substeps allowed [-].
-  static constexpr int kMaxPlantSubsteps = 1000;
+  static constexpr int kMaxPlantSubsteps = PlantIntegration::kMaxSubsteps;
 
   double duration = 3.0;         ///< [s]
   double control_rate = 3000.0;  ///< controller frequency, zero-order hold [Hz]
@@ -45,6 +37,10 @@ struct SimulationParameters {
   [[nodiscard]] std::size_t control_steps() const noexcept {
     const double n = duration * control_rate + 0.5;
     return n > 0.0 ? static_cast<std::size_t>(n) : 0;
+  }
+  /// What the plant engine needs of these settings.
+  [[nodiscard]] PlantIntegration plant_integration() const noexcept {
+    return {engine, integrator, control_period(), plant_substeps};
   }
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "sim") const;
 };

@@ -1,0 +1,39 @@
+#pragma once
+/// How a plant engine integrates the plant over one control period: the engine, its integrator
+/// and the sub-steps. The model's own description of what sim.engine, sim.integrator,
+/// sim.plant_substeps and sim.control_rate set (SimulationParameters::plant_integration()), so
+/// that model/ needs nothing of sim/.
+
+#include <cstdint>
+
+#include "seaforce/core/assert.hpp"
+
+namespace seaforce {
+
+enum class PlantIntegrator : std::uint8_t {
+  kRk4,    ///< classical Runge-Kutta on each sub-step, friction applied as a velocity impulse
+  kExact,  ///< zero-order-hold exact discretisation of the linear part, friction as for RK4
+};
+
+enum class PlantEngineKind : std::uint8_t {
+  kBuiltin,  ///< seaforce's own plant (model/)
+  kMujoco,   ///< a MuJoCo model (models/), when built with SEAFORCE_WITH_MUJOCO
+};
+
+struct PlantIntegration {
+  /// The most sub-steps per control period allowed [-].
+  static constexpr int kMaxSubsteps = 1000;
+
+  PlantEngineKind engine = PlantEngineKind::kBuiltin;
+  PlantIntegrator integrator = PlantIntegrator::kRk4;
+  double control_period = 1.0 / 3000.0;  ///< [s]
+  int substeps = 4;                      ///< integration steps per control period [-]
+
+  /// The integration step: control_period / substeps [s].
+  [[nodiscard]] double substep() const noexcept {
+    SEAFORCE_ASSERT(substeps > 0);
+    return control_period / substeps;
+  }
+};
+
+}  // namespace seaforce

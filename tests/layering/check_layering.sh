@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The library's folders are layers: a folder includes only itself and the folders below it.
+#   core  <-  model  <-  control  <-  sim, analysis
+# (model is the plant and the human; control the laws, which see only nominal models; sim and
+# analysis run and study both.) Fails listing every include that points upwards or sideways,
+# e.g. a model/ header that includes sim/simulation_parameters.hpp.
+# Usage: check_layering.sh SOURCE_DIR
+set -euo pipefail
+root=$1
+declare -A allowed=(
+  [core]="core"
+  [model]="core model"
+  [control]="core model control"
+  [sim]="core model control sim"
+  [analysis]="core model control analysis"
+)
+status=0
+for area in "${!allowed[@]}"; do
+  for dir in "$root/include/seaforce/$area" "$root/src/$area"; do
+    [[ -d $dir ]] || continue
+    while IFS= read -r hit; do
+      file=${hit%%:*}
+      rest=${hit#*:}
+      line=${rest%%:*}
+      target=$(sed -E 's|.*#include "seaforce/([a-z_]+)/.*|\1|' <<<"$rest")
+      if [[ " ${allowed[$area]} " != *" $target "* ]]; then
+        echo "${file#"$root"/}:$line: $area/ includes $target/ (allowed: ${allowed[$area]})"
+        status=1
+      fi
+    done < <(grep -rnE '#include "seaforce/[a-z_]+/' "$dir" || true)
+  done
+done
+exit $status
