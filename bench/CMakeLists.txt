@@ -16,3 +16,10 @@ foreach(source ${SEAFORCE_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE seaforce_mujoco)
   endif()
 endforeach()
+
+# The NLopt vs pagmo comparison of docs/tuning.md (section 7): a program, not a benchmark.
+find_package(NLopt CONFIG QUIET)
+if(NLopt_FOUND AND TARGET seaforce_tune)
+  add_executable(tune_optimizer_comparison tune_optimizer_comparison.cpp)
+  target_link_libraries(tune_optimizer_comparison PRIVATE seaforce::tune ${NLOPT_LIBRARIES})
+endif()

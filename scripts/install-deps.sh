@@ -28,6 +28,8 @@ packages=(
   libc++-14-dev libc++abi-14-dev
   # pagmo's CMA-ES for `seaforce tune` (src/tune; it brings Boost.Serialization and TBB).
   libpagmo-dev
+  # NLopt, for the optimiser comparison beside it (bench/tune_optimizer_comparison.cpp).
+  libnlopt-cxx-dev
   clang-format
 )
 
