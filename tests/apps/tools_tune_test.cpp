@@ -1,10 +1,12 @@
 // `seaforce tune` end to end: tuned.yaml is a complete scenario that simulate runs and that holds
 // the tuned value, tune.json lists every evaluation and the held-out result (the tuned gains
-// better than the start there), a problem without a feasible candidate exits with 5 and writes
-// no tuned.yaml, and a bad --param exits with 2 naming it.
+// better than the start there), --plot draws the convergence and stderr shows the best value
+// so far, a problem without a feasible candidate exits with 5 and writes no tuned.yaml, and a
+// bad --param exits with 2 naming it.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -76,6 +78,22 @@ TEST(ToolsTune, WritesALoadableTunedScenarioAndEveryEvaluation) {
   const std::size_t at = yaml.find("boundary_layer: ");
   ASSERT_NE(at, std::string::npos) << yaml;
   EXPECT_DOUBLE_EQ(std::stod(yaml.substr(at + 16)), phi);
+}
+
+TEST(ToolsTune, PlotAndProgressShowTheBestValueSoFar) {
+  ScratchDir dir("tune_plot");
+  const auto out = dir.path() / "tune";
+  std::vector<std::string> args = tune_args(out, {"--plot"});
+  args.erase(std::find(args.begin(), args.end(), "--quiet"));
+  const CommandResult r = run_seaforce(args, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string png = read_file(out / "tune_convergence.png");
+  EXPECT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.compare(0, 8, "\x89PNG\r\n\x1a\n"), 0);
+  // One line per candidate on stderr, each with the best so far.
+  EXPECT_NE(r.err.find("seaforce: tune: [1/12] whole_run.rms mean "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("seaforce: tune: [12/12] "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", best "), std::string::npos) << r.err;
 }
 
 TEST(ToolsTune, NoFeasibleCandidateExitsFiveWithoutATunedScenario) {

@@ -198,6 +198,10 @@ void run(const TuneOptions& o) {
             << "; wrote " << (out / "tune.json").string() << (trustworthy ? ", tuned.yaml" : "")
             << (o.plot ? ", tune_convergence.png" : "") << "\n";
   std::cout << "  start: " << assignment_list(tuner, r.start) << "\n";
+  if (spec.monte_carlo == 0) {
+    std::cout << "  without --monte-carlo the training and the held-out run are the same "
+                 "unperturbed scenario\n";
+  }
   if (!r.best) {
     throw ExitFailure("tune: no feasible candidate in " + std::to_string(r.evaluations.size()) +
                           " (the start: " + r.evaluations.front().outcome.infeasible_reason +
