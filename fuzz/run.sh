@@ -29,13 +29,15 @@ done
 
 # What each target links and reads. rt: the protocol, session and supervisor pieces alone (no
 # Eigen, no yaml), with libsodium for the protocol's authentication; config: the scenario loader
-# with everything a Scenario validates against, and yaml-cpp.
+# with everything a Scenario validates against (sim/ includes the streamed run, which needs the
+# metrics of analysis/), and yaml-cpp.
 cd "$root"
 rt_sources=(src/rt/drive_protocol.cpp src/rt/safety_supervisor.cpp src/rt/safety_fault.cpp
             src/rt/oscillation_detector.cpp src/core/validation.cpp
             src/rt/packet_authenticator.cpp src/rt/session_key.cpp src/rt/protocol_key.cpp
             src/rt/drive_session.cpp src/rt/controller_session.cpp src/rt/udp_socket.cpp)
-config_sources=(src/core/*.cpp src/model/*.cpp src/control/*.cpp src/sim/*.cpp src/config/*.cpp)
+config_sources=(src/core/*.cpp src/model/*.cpp src/control/*.cpp src/sim/*.cpp src/analysis/*.cpp
+                src/config/*.cpp)
 declare -A group=([drive_protocol_fuzz]=rt [drive_session_fuzz]=rt [supervisor_input_fuzz]=rt
                   [scenario_yaml_fuzz]=config [scenario_override_fuzz]=config)
 # The longest input: a shipped scenario is about 3 KB; a few --set lines need far less (and an

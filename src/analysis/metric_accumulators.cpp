@@ -88,6 +88,10 @@ void DivergenceAccumulator::reset(double t_first) noexcept {
   envelope_.clear();
 }
 
+void DivergenceAccumulator::reserve(double t_last) {
+  if (t_last >= t_first_) envelope_.reserve(segment(t_last) + 1);
+}
+
 DivergenceReport DivergenceAccumulator::report(double t_last, std::size_t samples) const {
   DivergenceReport report;
   report.diverged = diverged_;

@@ -65,6 +65,8 @@ RunMetricsStream::RunMetricsStream(RunMetricsStreamSettings settings)
   const detail::IndexRange command = detail::select(t, settings_.command_window);
   command_first_ = command.first;
   command_last_ = command.last;
+  divergence_.reset(0.0);
+  divergence_.reserve(times_.back());
   reset();
 }
 
@@ -76,7 +78,7 @@ void RunMetricsStream::reset() noexcept {
       w.periods.reset(w.period_last.size(), w.period_start, w.period_length);
   }
   effort_.reset();
-  divergence_.reset(0.0);
+  divergence_.reset(0.0);  // the grid starts at t = 0
   added_ = 0;
   off_grid_ = false;
 }

@@ -9,6 +9,7 @@
 
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace seaforce {
 namespace {
@@ -187,6 +188,27 @@ TEST(RunMetricsStream, ThrowsWhenTheRunDoesNotFillTheGrid) {
   const StreamedMetrics m = stream.finish();
   EXPECT_DOUBLE_EQ(m.error[0].rms, 0.1);
   EXPECT_EQ(m.error[0].samples, 10u);
+}
+
+TEST(RunMetricsStream, AddsAWholeRunWithoutAllocating) {
+  // 5 s at 3 kHz with divergence envelopes of 0.25 s: every buffer is sized at construction.
+  RunMetricsStreamSettings settings;
+  settings.sample_period = 1.0 / 3000.0;
+  settings.samples = 15000;
+  settings.windows = {{0.0, 5.0}, {0.25, 1.4}, {1.75, 5.0}};
+  settings.reference_frequency = 4.0;
+  settings.command_window = {0.0, 5.0};
+  RunMetricsStream stream(settings);
+  for (int run = 0; run < 2; ++run) {
+    stream.reset();
+    testing::AllocationCounter counter;
+    for (std::size_t i = 0; i < settings.samples; ++i) {
+      const double t = static_cast<double>(i) * settings.sample_period;
+      stream.add(t, 0.2 * std::sin(8.0 * kPi * t), 0.19 * std::sin(8.0 * kPi * t), 0.1);
+    }
+    EXPECT_EQ(counter.allocations(), 0u) << "run " << run;
+    EXPECT_EQ(stream.finish().periodic[0].periods, 20u);
+  }
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 ///
 ///   DivergenceAccumulator d(settings);          // validates (ConfigError)
 ///   d.reset(t_first);
-///   for (...) d.add(t, tau_d, tau_s, tau_m);    // allocates only when a new segment starts
+///   for (...) d.add(t, tau_d, tau_s, tau_m);    // allocates beyond reserve() only
 ///   DivergenceReport r = d.report(t_last, n);
 
 #include <cmath>
@@ -92,8 +92,11 @@ class DivergenceAccumulator {
 
   /// A new run whose first sample is at t_first [s]; keeps the memory of earlier runs.
   void reset(double t_first) noexcept;
+  /// Room for the envelopes of a run that ends at t_last [s]: add() then never allocates.
+  void reserve(double t_last);
   void add(double t, double tau_d, double tau_s, double tau_m) {
     const double e = tau_s - tau_d;
+    // The envelope's segment of t: segment() is the one definition, for reserve() too.
     if (!all_finite(tau_d, tau_s, tau_m)) {
       flag(DivergenceReason::kNonFinite, t);
       return;
@@ -111,6 +114,10 @@ class DivergenceAccumulator {
   [[nodiscard]] DivergenceReport report(double t_last, std::size_t samples) const;
 
  private:
+  [[nodiscard]] std::size_t segment(double t) const noexcept {
+    return static_cast<std::size_t>(
+        std::floor((t - t_first_) / settings_.segment_duration + 1.0e-9));
+  }
   void flag(DivergenceReason reason, double time) noexcept {
     if (!diverged_ || time < time_) {
       diverged_ = true;
