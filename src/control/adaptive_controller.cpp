@@ -7,7 +7,6 @@
 
 #include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
-#include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -57,8 +56,7 @@ std::optional<std::string> adaptive_law_scale_error(const NominalModel& nominal,
          " Hz or use another controller";
 }
 
-std::optional<std::string> AdaptiveController::Parameters::validate(
-    const std::string& prefix) const {
+std::optional<std::string> AdaptiveLaw::Parameters::validate(const std::string& prefix) const {
   if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
   Validator v(prefix);
   control_checks::adaptive(
@@ -70,75 +68,59 @@ std::optional<std::string> AdaptiveController::Parameters::validate(
   return adaptive_law_scale_error(nominal, tracking_bandwidth, prefix);
 }
 
-AdaptiveController::AdaptiveController() { configure(Parameters{}, 1.0 / 3000.0); }
-
-AdaptiveController::AdaptiveController(const Parameters& parameters, double dt) {
-  configure(parameters, dt);
+AdaptiveLaw::Parameters AdaptiveLaw::configure(const Parameters& parameters, double period) {
+  reference.configure(parameters.reference_bandwidth, period);
+  lambda = hz_to_rad_per_s(parameters.tracking_bandwidth);
+  jm_over_k = parameters.nominal.motor_time_constant_sq();
+  dt = period;
+  return parameters;
 }
 
-void AdaptiveController::configure(const Parameters& parameters, double dt) {
-  if (auto error = parameters.validate()) throw ConfigError(*error);
-  ReferenceModel reference;
-  reference.configure(parameters.reference_bandwidth, dt);
-
-  parameters_ = parameters;
-  dt_ = dt;
-  reference_ = reference;
-  lambda_ = hz_to_rad_per_s(parameters.tracking_bandwidth);
-  jm_over_k_ = parameters.nominal.motor_time_constant_sq();
-  reset();
+AdaptiveLaw::State AdaptiveLaw::initial_state(const Parameters& p) const noexcept {
+  State state;
+  state.b_hat = p.initial_b;
+  state.c_hat = p.initial_c;
+  return state;
 }
 
-void AdaptiveController::reset() noexcept {
-  state_ = State{};
-  state_.b_hat = parameters_.initial_b;
-  state_.c_hat = parameters_.initial_c;
-}
-
-ControllerOutput AdaptiveController::update(const ControllerInput& in) noexcept {
-  if (!input_is_finite(in)) return invalid_input_output();
-  const MeasuredSpringTorque measured =
-      measure_spring_torque(in, parameters_.nominal.spring_stiffness);
-  const double envelope = kReferenceEnvelope * parameters_.torque_limit;
-
-  ControllerOutput out;
-  State next = state_;
-  if (!state_.initialized) {
+double AdaptiveLaw::command(const LawStep<Parameters, State>& step) const noexcept {
+  const auto& [p, in, measured, next, out] = step;
+  const State previous = next;
+  const double envelope = kReferenceEnvelope * p.torque_limit;
+  if (!previous.initialized) {
     // Bumpless start: the reference model begins where the spring torque is.
     next.reference.tau_r = commit_bounded(0.0, measured.tau_s, envelope, out.status);
     next.reference.tau_r_dot =
-        commit_bounded(0.0, measured.tau_s_dot, envelope * 2.0 * reference_.lambda1(), out.status);
+        commit_bounded(0.0, measured.tau_s_dot, envelope * 2.0 * reference.lambda1(), out.status);
     next.initialized = true;
   }
   const double r = clamp_symmetric(in.tau_d, envelope);
-  const ReferenceModel::Sample reference = reference_.evaluate(next.reference, r);
+  const ReferenceModel::Sample sample = reference.evaluate(next.reference, r);
 
-  const double e = measured.tau_s - reference.tau_r;
-  const double e_dot = measured.tau_s_dot - reference.tau_r_dot;
-  const double s = e_dot + lambda_ * e;
-  const double delta = parameters_.robust_gain * s * in.omega_h;
+  const double e = measured.tau_s - sample.tau_r;
+  const double e_dot = measured.tau_s_dot - sample.tau_r_dot;
+  const double s = e_dot + lambda * e;
+  const double delta = p.robust_gain * s * in.omega_h;
   // Eq. (27).
-  const double raw =
-      jm_over_k_ * (reference.tau_r_ddot - 2.0 * lambda_ * e_dot - lambda_ * lambda_ * e) +
-      state_.b_hat * measured.tau_s_dot + state_.c_hat * measured.tau_s - delta;
+  const double raw = jm_over_k * (sample.tau_r_ddot - 2.0 * lambda * e_dot - lambda * lambda * e) +
+                     previous.b_hat * measured.tau_s_dot + previous.c_hat * measured.tau_s - delta;
 
   // Eq. (28), then the reference model one sample ahead.
-  const double max_step = kMaxEstimateStep * parameters_.estimate_limit;
-  next.b_hat = adapt(state_.b_hat, parameters_.adaptation_rate_b, s * measured.tau_s_dot,
-                     parameters_.forgetting, dt_, max_step, parameters_.estimate_limit, out.status);
-  next.c_hat = adapt(state_.c_hat, parameters_.adaptation_rate_c, s * measured.tau_s,
-                     parameters_.forgetting, dt_, max_step, parameters_.estimate_limit, out.status);
-  next.reference = reference_.advance(next.reference, r);
+  const double max_step = kMaxEstimateStep * p.estimate_limit;
+  next.b_hat = adapt(previous.b_hat, p.adaptation_rate_b, s * measured.tau_s_dot, p.forgetting, dt,
+                     max_step, p.estimate_limit, out.status);
+  next.c_hat = adapt(previous.c_hat, p.adaptation_rate_c, s * measured.tau_s, p.forgetting, dt,
+                     max_step, p.estimate_limit, out.status);
+  next.reference = reference.advance(next.reference, r);
   next.s = s;
+  out.tau_r = sample.tau_r;
+  return raw;
+}
 
-  out.tau_r = reference.tau_r;
-  if (is_finite(raw) && is_finite(s)) {
-    state_ = next;
-    out.tau_m = finalize_torque(raw, parameters_.torque_limit, out.status);
-  } else {
-    out.tau_m = finalize_torque(kNaN, parameters_.torque_limit, out.status);
-  }
-  return out;
+EquivalentPdGains AdaptiveLaw::equivalent_pd_gains(const Parameters& /*p*/) const noexcept {
+  return no_fixed_pd(
+      "the adaptive law's feedback changes with its estimates b-hat and c-hat: Eq. (17) has no "
+      "fixed PD to analyse");
 }
 
 }  // namespace seaforce

@@ -2,7 +2,6 @@
 
 #include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
-#include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -15,8 +14,7 @@ constexpr double kDerivativeMargin = 10.0;
 constexpr double kUnusedDerivativeLimit = 1.0e9;
 }  // namespace
 
-std::optional<std::string> PassivePidController::Parameters::validate(
-    const std::string& prefix) const {
+std::optional<std::string> PassivePidLaw::Parameters::validate(const std::string& prefix) const {
   if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
   Validator v(prefix);
   control_checks::passive_pid(v, "", p_gain, i_gain, d_gain, integral_rolloff, derivative_cutoff,
@@ -25,59 +23,41 @@ std::optional<std::string> PassivePidController::Parameters::validate(
   return v.error();
 }
 
-PassivePidController::PassivePidController() { configure(Parameters{}, 1.0 / 3000.0); }
-
-PassivePidController::PassivePidController(const Parameters& parameters, double dt) {
-  configure(parameters, dt);
+PassivePidLaw::Parameters PassivePidLaw::configure(const Parameters& parameters, double dt) {
+  integrator = FirstOrderFilter::leaky_integrator(parameters.integral_rolloff, dt);
+  derivative_filter = FirstOrderFilter::low_pass(parameters.derivative_cutoff, dt);
+  integral_limit = parameters.i_gain > 0.0 ? parameters.torque_limit / parameters.i_gain : 0.0;
+  derivative_limit = parameters.d_gain > 0.0
+                         ? kDerivativeMargin * parameters.torque_limit / parameters.d_gain
+                         : kUnusedDerivativeLimit;
+  return parameters;
 }
 
-void PassivePidController::configure(const Parameters& parameters, double dt) {
-  if (auto error = parameters.validate()) throw ConfigError(*error);
-  Validator v("controller");
-  control_checks::period(v, dt);
-  v.throw_if_invalid();
-
-  parameters_ = parameters;
-  dt_ = dt;
-  integrator_ = FirstOrderFilter::leaky_integrator(parameters.integral_rolloff, dt);
-  derivative_filter_ = FirstOrderFilter::low_pass(parameters.derivative_cutoff, dt);
-  integral_limit_ = parameters.i_gain > 0.0 ? parameters.torque_limit / parameters.i_gain : 0.0;
-  derivative_limit_ = parameters.d_gain > 0.0
-                          ? kDerivativeMargin * parameters.torque_limit / parameters.d_gain
-                          : kUnusedDerivativeLimit;
-  reset();
-}
-
-void PassivePidController::reset() noexcept { state_ = State{}; }
-
-ControllerOutput PassivePidController::update(const ControllerInput& in) noexcept {
-  if (!input_is_finite(in)) return invalid_input_output();
-  const MeasuredSpringTorque measured =
-      measure_spring_torque(in, parameters_.nominal.spring_stiffness);
+double PassivePidLaw::command(const LawStep<Parameters, State>& step) const noexcept {
+  const auto& [p, in, measured, next, out] = step;
   const double error = in.tau_d - measured.tau_s;
   // e_p' from the measured velocities: no numerical differentiation.
   const double error_dot = in.tau_d_dot - measured.tau_s_dot;
 
-  ControllerOutput out;
-  State next = state_;
-  const double derivative_input = commit_bounded(0.0, error_dot, derivative_limit_, out.status);
-  next.derivative = state_.initialized
-                        ? derivative_filter_.next(state_.derivative, derivative_input)
+  const State previous = next;
+  const double derivative_input = commit_bounded(0.0, error_dot, derivative_limit, out.status);
+  next.derivative = previous.initialized
+                        ? derivative_filter.next(previous.derivative, derivative_input)
                         : derivative_input;
   // Leaky integral with anti-windup: |I x| <= torque_limit.
-  next.integral = commit_saturated(state_.integral, integrator_.next(state_.integral, error),
-                                   integral_limit_, out.status);
+  next.integral = commit_saturated(previous.integral, integrator.next(previous.integral, error),
+                                   integral_limit, out.status);
   next.initialized = true;
 
-  const double raw = parameters_.feedforward_gain * in.tau_d + parameters_.p_gain * error +
-                     parameters_.d_gain * next.derivative + parameters_.i_gain * next.integral;
-  if (is_finite(raw)) {
-    state_ = next;
-    out.tau_m = finalize_torque(raw, parameters_.torque_limit, out.status);
-  } else {
-    out.tau_m = finalize_torque(kNaN, parameters_.torque_limit, out.status);
-  }
-  return out;
+  return p.feedforward_gain * in.tau_d + p.p_gain * error + p.d_gain * next.derivative +
+         p.i_gain * next.integral;
+}
+
+EquivalentPdGains PassivePidLaw::equivalent_pd_gains(const Parameters& p) const noexcept {
+  return fixed_pd(p.p_gain, p.d_gain,
+                  p.i_gain == 0.0 ? "passive PD: P and D"
+                                  : "passive PID: P and D only (the rolled-off integral and the "
+                                    "derivative filter are left out)");
 }
 
 }  // namespace seaforce

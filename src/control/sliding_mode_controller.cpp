@@ -3,13 +3,11 @@
 #include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/control/surface_gains.hpp"
-#include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
 
-std::optional<std::string> SlidingModeController::Parameters::validate(
-    const std::string& prefix) const {
+std::optional<std::string> SlidingModeLaw::Parameters::validate(const std::string& prefix) const {
   if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
   Validator v(prefix);
   control_checks::positive_or_auto(v, "lambda", lambda, control_checks::kMaxLambda1, "rad/s");
@@ -18,53 +16,33 @@ std::optional<std::string> SlidingModeController::Parameters::validate(
   return v.error();
 }
 
-SlidingModeController::SlidingModeController() { configure(Parameters{}, 1.0 / 3000.0); }
-
-SlidingModeController::SlidingModeController(const Parameters& parameters, double dt) {
-  configure(parameters, dt);
-}
-
-void SlidingModeController::configure(const Parameters& parameters, double dt) {
-  if (auto error = parameters.validate()) throw ConfigError(*error);
-  Validator v("controller");
-  control_checks::period(v, dt);
-  v.throw_if_invalid();
-
-  parameters_ = parameters;
-  if (parameters_.lambda != parameters_.lambda) {
-    parameters_.lambda = surface_gains_without_proportional_action(parameters.nominal).lambda1;
+SlidingModeLaw::Parameters SlidingModeLaw::configure(const Parameters& parameters, double /*dt*/) {
+  Parameters resolved = parameters;
+  if (resolved.lambda != resolved.lambda) {
+    resolved.lambda = surface_gains_without_proportional_action(parameters.nominal).lambda1;
   }
-  dt_ = dt;
-  surface_ = SlidingSurface(parameters_.lambda);
-  jm_over_k_ = parameters_.nominal.motor_time_constant_sq();
-  reset();
+  surface = SlidingSurface(resolved.lambda);
+  jm_over_k = resolved.nominal.motor_time_constant_sq();
+  return resolved;
 }
 
-void SlidingModeController::reset() noexcept { state_ = State{}; }
-
-ControllerOutput SlidingModeController::update(const ControllerInput& in) noexcept {
-  if (!input_is_finite(in)) return invalid_input_output();
-  const MeasuredSpringTorque measured =
-      measure_spring_torque(in, parameters_.nominal.spring_stiffness);
+double SlidingModeLaw::command(const LawStep<Parameters, State>& step) const noexcept {
+  const auto& [p, in, measured, next, out] = step;
   const double e = measured.tau_s - in.tau_d;
   const double e_dot = measured.tau_s_dot - in.tau_d_dot;
-
-  ControllerOutput out;
-  out.w = surface_.evaluate(e, e_dot);
+  out.w = surface.evaluate(e, e_dot);
   // Eq. (13): the effort that keeps w' = 0 on the nominal plant (10).
-  double tau_eq = measured.tau_s + jm_over_k_ * (in.tau_d_ddot - parameters_.lambda * e_dot);
-  if (parameters_.acceleration_feedforward) {
-    tau_eq += parameters_.nominal.motor_inertia * in.alpha_h;
-  }
-  const double raw = tau_eq - parameters_.switching_gain * sign(out.w);
-  if (is_finite(raw) && is_finite(out.w)) {
-    state_.w = out.w;
-    state_.tau_eq = tau_eq;
-    out.tau_m = finalize_torque(raw, parameters_.torque_limit, out.status);
-  } else {
-    out.tau_m = finalize_torque(kNaN, parameters_.torque_limit, out.status);
-  }
-  return out;
+  double tau_eq = measured.tau_s + jm_over_k * (in.tau_d_ddot - p.lambda * e_dot);
+  if (p.acceleration_feedforward) tau_eq += p.nominal.motor_inertia * in.alpha_h;
+  next.w = out.w;
+  next.tau_eq = tau_eq;
+  return tau_eq - p.switching_gain * sign(out.w);
+}
+
+EquivalentPdGains SlidingModeLaw::equivalent_pd_gains(const Parameters& p) const noexcept {
+  // tau_eq of Eq. (14) holds tau_s: k_p = -1 on e = tau_d - tau_s; k_d = Jm/k lambda.
+  return fixed_pd(-1.0, p.nominal.motor_inertia / p.nominal.spring_stiffness * p.lambda,
+                  "equivalent control (14)");
 }
 
 }  // namespace seaforce

@@ -4,15 +4,12 @@
 
 #include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
-#include "seaforce/control/integral_equivalent_control.hpp"
-#include "seaforce/core/config_error.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
 
-std::optional<std::string> SuperTwistingController::Parameters::validate(
-    const std::string& prefix) const {
+std::optional<std::string> SuperTwistingLaw::Parameters::validate(const std::string& prefix) const {
   if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
   Validator v(prefix);
   control_checks::surface_gains(v, "lambda1", lambda1, "lambda2", lambda2);
@@ -22,65 +19,29 @@ std::optional<std::string> SuperTwistingController::Parameters::validate(
   return v.error();
 }
 
-SuperTwistingController::SuperTwistingController() { configure(Parameters{}, 1.0 / 3000.0); }
-
-SuperTwistingController::SuperTwistingController(const Parameters& parameters, double dt) {
-  configure(parameters, dt);
-}
-
-void SuperTwistingController::configure(const Parameters& parameters, double dt) {
-  if (auto error = parameters.validate()) throw ConfigError(*error);
+SuperTwistingLaw::Parameters SuperTwistingLaw::configure(const Parameters& parameters,
+                                                         double period) {
   Parameters resolved = parameters;
-  const SurfaceGains gains =
-      resolve_surface_gains(parameters.lambda1, parameters.lambda2, parameters.nominal);
-  resolved.lambda1 = gains.lambda1;
-  resolved.lambda2 = gains.lambda2;
-  IntegralSlidingSurface surface;
-  surface.configure(gains, resolved.reset_threshold, resolved.reinitialize, dt);
-
-  parameters_ = resolved;
-  dt_ = dt;
-  surface_ = surface;
-  pd_ = seaforce::equivalent_control_gains(gains, resolved.nominal);
-  reset();
+  feedback.configure(resolved, period);
+  dt = period;
+  return resolved;
 }
 
-void SuperTwistingController::reset() noexcept { state_ = State{}; }
-
-ControllerOutput SuperTwistingController::update(const ControllerInput& in) noexcept {
-  if (!input_is_finite(in)) return invalid_input_output();
-  const MeasuredSpringTorque measured =
-      measure_spring_torque(in, parameters_.nominal.spring_stiffness);
-  const double e = measured.tau_s - in.tau_d;
-  const double e_dot = measured.tau_s_dot - in.tau_d_dot;
-
-  ControllerOutput out;
-  State next = state_;
-  const IntegralSlidingSurface::Result surface =
-      surface_.update(next.surface, e, e_dot, out.status);
-  const double w = surface.w;
-  out.w = w;
-  if (surface.reinitialized) out.status.set(kStatusSurfaceReset);
-
-  const double tau_eq = integral_equivalent_control(pd_, parameters_.nominal, in, e, e_dot,
-                                                    parameters_.acceleration_feedforward);
+double SuperTwistingLaw::command(const LawStep<Parameters, State>& step) const noexcept {
+  const auto& [p, in, measured, next, out] = step;
+  const double z = next.z;
+  const auto [w, tau_eq] = feedback.update(next.surface, in, measured, out);
   const double sign_w = sign(w);
-  const double raw =
-      tau_eq - parameters_.proportional_gain * std::sqrt(std::abs(w)) * sign_w + state_.z;
   // z' = -beta sign(w), clipped to the amplitude of Table 2. The clip is the law's own
   // anti-windup, not a safety event, so it raises no status flag.
-  next.z = clamp_symmetric(state_.z - parameters_.integral_gain * dt_ * sign_w,
-                           parameters_.integral_limit);
+  next.z = clamp_symmetric(z - p.integral_gain * dt * sign_w, p.integral_limit);
+  next.w = w;
+  next.tau_eq = tau_eq;
+  return tau_eq - p.proportional_gain * std::sqrt(std::abs(w)) * sign_w + z;
+}
 
-  if (is_finite(raw) && is_finite(w)) {
-    next.w = w;
-    next.tau_eq = tau_eq;
-    state_ = next;
-    out.tau_m = finalize_torque(raw, parameters_.torque_limit, out.status);
-  } else {
-    out.tau_m = finalize_torque(kNaN, parameters_.torque_limit, out.status);
-  }
-  return out;
+EquivalentPdGains SuperTwistingLaw::equivalent_pd_gains(const Parameters& /*p*/) const noexcept {
+  return fixed_pd(feedback.gains().k_p, feedback.gains().k_d, "equivalent control (19)");
 }
 
 }  // namespace seaforce

@@ -1,10 +1,14 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
+#include <variant>
 
 #include "seaforce/analysis/boundary_dynamics.hpp"
 #include "seaforce/analysis/transfer_function.hpp"
 #include "seaforce/config/field_table.hpp"
+#include "seaforce/control/any_controller.hpp"
+#include "seaforce/control/equivalent_pd_gains.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
@@ -34,16 +38,14 @@ bool is_periodic(const ReferenceParameters& r) {
   return (r.kind == ReferenceKind::kSine || r.kind == ReferenceKind::kSquare) && r.frequency > 0;
 }
 
-/// The PD on e that Eq. (17) closes the loop with, in the controller's own (nominal) terms.
-struct FeedbackGains {
-  bool defined = false;
-  std::string law;     ///< what the PD is
-  double k_p = 0.0;    ///< on tau_d - tau_s [-]
-  double k_d = 0.0;    ///< [s]
-  std::string reason;  ///< why Eq. (17) does not apply, when !defined
-};
+/// The PD on e that Eq. (17) closes the loop with, as the configured law reports it.
+EquivalentPdGains feedback_gains(const Scenario& s) {
+  const AnyController controller = make_controller(s.controller, s.sim.control_period());
+  return std::visit([](const auto& law) noexcept { return law.equivalent_pd_gains(); },
+                    controller.law());
+}
 
-json surface_section(const Scenario& s, FeedbackGains& feedback) {
+json surface_section(const Scenario& s, const EquivalentPdGains& feedback) {
   const ControllerConfig& c = s.controller;
   const NominalModel& n = c.nominal;
   json j;
@@ -51,30 +53,26 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
   j["law"] = describe(c.kind);
   if (integral_surface(c.kind)) {
     const SurfaceGains g = resolve_surface_gains(c);
-    const EquivalentControlGains e = equivalent_control_gains(g, n);
     j["surface"] = "integral surface (18), w = e' + lambda1 e + lambda2 int(e)";
     j["lambda1"] = num(g.lambda1);
     j["lambda2"] = num(g.lambda2);
     j["lambda1_source"] = std::isnan(c.lambda1) ? "auto" : "configured";
     j["lambda2_source"] = std::isnan(c.lambda2) ? "auto" : "configured";
-    j["k_p"] = num(e.k_p);
-    j["k_d"] = num(e.k_d);
+    j["k_p"] = num(feedback.k_p);
+    j["k_d"] = num(feedback.k_d);
     j["natural_frequency_rad"] = num(g.natural_frequency());
     j["natural_frequency_hz"] = num(g.natural_frequency() / kTwoPi);
     j["damping_ratio"] = num(g.damping_ratio());
     j["k_p_zero_lambda2"] = num(n.spring_stiffness / n.motor_inertia);
-    feedback = {true, "equivalent control (19)", e.k_p, e.k_d, {}};
   } else if (c.kind == ControllerKind::kSm) {
     const double lambda = resolve_surface_gains(c).lambda1;
-    const double k_d = n.motor_inertia / n.spring_stiffness * lambda;
     j["surface"] = "standard surface (12), w = e' + lambda e";
     j["lambda"] = num(lambda);
     j["lambda_source"] = std::isnan(c.lambda1) ? "auto" : "configured";
-    j["k_p"] = -1.0;
-    j["k_d"] = num(k_d);
+    j["k_p"] = feedback.k_p;
+    j["k_d"] = num(feedback.k_d);
     j["corner_frequency_hz"] = num(lambda / kTwoPi);
     j["time_constant"] = num(1.0 / lambda);
-    feedback = {true, "equivalent control (14)", -1.0, k_d, {}};
   } else if (c.kind == ControllerKind::kPd || c.kind == ControllerKind::kPid) {
     const PassivePidConfig& p = c.kind == ControllerKind::kPd ? c.pd : c.pid;
     j["surface"] = nullptr;
@@ -83,23 +81,12 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
     j["i_gain"] = num(p.i_gain);
     j["integral_rolloff_hz"] = num(p.integral_rolloff);
     j["feedforward_gain"] = num(p.feedforward_gain);
-    j["k_p"] = num(p.p_gain);
-    j["k_d"] = num(p.d_gain);
-    feedback = {true,
-                c.kind == ControllerKind::kPd
-                    ? "passive PD: P and D"
-                    : "passive PID: P and D only (the rolled-off integral and the derivative "
-                      "filter are left out)",
-                p.p_gain,
-                p.d_gain,
-                {}};
+    j["k_p"] = num(feedback.k_p);
+    j["k_d"] = num(feedback.k_d);
   } else {
     j["surface"] = nullptr;
     j["reference_bandwidth_hz"] = num(c.adaptive.reference_bandwidth);
     j["tracking_bandwidth_hz"] = num(c.adaptive.tracking_bandwidth);
-    feedback.reason =
-        "the adaptive law's feedback changes with its estimates b-hat and c-hat: Eq. (17) has no "
-        "fixed PD to analyse";
   }
   return j;
 }
@@ -120,7 +107,7 @@ json switching_section(const Scenario& s) {
   return j;
 }
 
-json margin_point(const Scenario& s, const FeedbackGains& f, const AnalyzeSettings& settings,
+json margin_point(const Scenario& s, const EquivalentPdGains& f, const AnalyzeSettings& settings,
                   const SampledLoopSettings& sampling, double human_inertia) {
   const SeaParameters& plant = s.plant;
   const NominalModel& n = s.controller.nominal;
@@ -153,17 +140,18 @@ json margin_point(const Scenario& s, const FeedbackGains& f, const AnalyzeSettin
           {"sampled_gain_margin", num(m.sampled_gain_margin)}};
 }
 
-json margins_section(const Scenario& s, const FeedbackGains& f, const AnalyzeSettings& settings) {
+json margins_section(const Scenario& s, const EquivalentPdGains& f,
+                     const AnalyzeSettings& settings) {
   json j;
   j["applies"] = f.defined;
   if (!f.defined) {
-    j["reason"] = f.reason;
+    j["reason"] = std::string(f.reason);
     return j;
   }
   const SeaParameters& plant = s.plant;
   const NominalModel& n = s.controller.nominal;
   const double actuation = plant.torque_constant / n.torque_constant;
-  j["loop"] = f.law;
+  j["loop"] = std::string(f.law);
   j["human_model"] = "pure inertia J_h, Eq. (15) (its stiffness and damping are left out)";
   j["controller_k_p"] = num(f.k_p);
   j["controller_k_d"] = num(f.k_d);
@@ -309,7 +297,7 @@ json analyze_scenario(const Scenario& s, const AnalyzeSettings& settings) {
                 {"boundary_layer", "Nm/s"},
                 {"acceleration_error_covered", "rad/s^2"},
                 {"error_gain", "Nm / (Nm/s^2)"}};
-  FeedbackGains feedback;
+  const EquivalentPdGains feedback = feedback_gains(s);
   j["surface"] = surface_section(s, feedback);
   j["switching"] = switching_section(s);
   j["margins"] = margins_section(s, feedback, settings);

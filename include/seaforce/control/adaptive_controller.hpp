@@ -36,6 +36,7 @@
 #include <string>
 
 #include "seaforce/control/controller.hpp"
+#include "seaforce/control/law_controller.hpp"
 #include "seaforce/control/reference_model.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
@@ -52,8 +53,8 @@ inline constexpr double kMinTrackingBandwidthRatio = 0.9;
     const NominalModel& nominal, double tracking_bandwidth,
     const std::string& prefix = "controller");
 
-class AdaptiveController {
- public:
+/// The law of AdaptiveController (law_controller.hpp).
+struct AdaptiveLaw {
   /// |r| entering the reference model is clipped to this times torque_limit [-].
   static constexpr double kReferenceEnvelope = 2.0;
   /// The largest change of an estimate in one sample, as a fraction of estimate_limit [-].
@@ -81,28 +82,26 @@ class AdaptiveController {
     double c_hat = 1.0;               ///< [-]
     double s = 0.0;                   ///< last tracking measure s = e' + lambda e [Nm/s]
     bool initialized = false;         ///< false until the first update after reset
+    [[nodiscard]] bool finite() const noexcept { return is_finite(s); }
   };
 
-  AdaptiveController();
-  AdaptiveController(const Parameters& parameters, double dt);
+  Parameters configure(const Parameters& parameters, double dt);
+  /// The estimates start from initial_b and initial_c.
+  [[nodiscard]] State initial_state(const Parameters& p) const noexcept;
+  double command(const LawStep<Parameters, State>& step) const noexcept;
+  /// The PD of Eq. (17) that this law closes the force loop with.
+  [[nodiscard]] EquivalentPdGains equivalent_pd_gains(const Parameters& p) const noexcept;
 
-  void configure(const Parameters& parameters, double dt);
-  void reset() noexcept;
-  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
-  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+  ReferenceModel reference;
+  double lambda = 0.0;
+  double jm_over_k = 0.0;
+  double dt = kDefaultControlPeriod;
+};
 
-  [[nodiscard]] const State& state() const noexcept { return state_; }
-  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
-  [[nodiscard]] double dt() const noexcept { return dt_; }
-  [[nodiscard]] const ReferenceModel& reference_model() const noexcept { return reference_; }
-
- private:
-  Parameters parameters_;
-  double dt_ = 1.0 / 3000.0;
-  ReferenceModel reference_;
-  double lambda_ = 0.0;
-  double jm_over_k_ = 0.0;
-  State state_;
+class AdaptiveController final : public LawController<AdaptiveLaw> {
+ public:
+  using LawController::LawController;
+  [[nodiscard]] const ReferenceModel& reference_model() const noexcept { return law().reference; }
 };
 
 }  // namespace seaforce

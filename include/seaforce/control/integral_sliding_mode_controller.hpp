@@ -38,14 +38,16 @@
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/controller_config.hpp"
 #include "seaforce/control/integral_sliding_surface.hpp"
+#include "seaforce/control/integral_surface_feedback.hpp"
+#include "seaforce/control/law_controller.hpp"
 #include "seaforce/control/resonator.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
 
-class IntegralSlidingModeController {
- public:
+/// The law of IntegralSlidingModeController (law_controller.hpp).
+struct IntegralSlidingModeLaw {
   struct Parameters {
     NominalModel nominal;
     BoundaryKind boundary = BoundaryKind::kSign;
@@ -68,34 +70,30 @@ class IntegralSlidingModeController {
     double resonator_output = 0.0;          ///< r [Nm/s] (ILAR only)
     double w = 0.0;                         ///< last sliding variable [Nm/s]
     double tau_eq = 0.0;                    ///< last equivalent control [Nm]
+    [[nodiscard]] bool finite() const noexcept {
+      return is_finite(w) && is_finite(resonator_output);
+    }
   };
 
-  IntegralSlidingModeController();
-  IntegralSlidingModeController(const Parameters& parameters, double dt);
+  /// Resolves the lambdas, discretises the resonator.
+  Parameters configure(const Parameters& parameters, double dt);
+  double command(const LawStep<Parameters, State>& step) const noexcept;
+  /// The PD of Eq. (17) that this law closes the force loop with.
+  [[nodiscard]] EquivalentPdGains equivalent_pd_gains(const Parameters& p) const noexcept;
 
-  /// Validates (ConfigError naming the field), resolves the lambdas, discretises the resonator.
-  void configure(const Parameters& parameters, double dt);
-  void reset() noexcept;
-  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
-  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+  IntegralSurfaceFeedback feedback;
+  LinearBoundary linear;
+  Resonator resonator;
+};
 
-  [[nodiscard]] const State& state() const noexcept { return state_; }
-  /// The parameters as configured, with the lambdas resolved.
-  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
-  [[nodiscard]] double dt() const noexcept { return dt_; }
+/// parameters() are the parameters as configured, with the lambdas resolved.
+class IntegralSlidingModeController final : public LawController<IntegralSlidingModeLaw> {
+ public:
+  using LawController::LawController;
   [[nodiscard]] const EquivalentControlGains& equivalent_control_gains() const noexcept {
-    return pd_;
+    return law().feedback.gains();
   }
-  [[nodiscard]] const Resonator& resonator() const noexcept { return resonator_; }
-
- private:
-  Parameters parameters_;
-  double dt_ = 1.0 / 3000.0;
-  IntegralSlidingSurface surface_;
-  LinearBoundary linear_;
-  Resonator resonator_;
-  EquivalentControlGains pd_;
-  State state_;
+  [[nodiscard]] const Resonator& resonator() const noexcept { return law().resonator; }
 };
 
 }  // namespace seaforce

@@ -21,12 +21,13 @@
 
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/first_order_filter.hpp"
+#include "seaforce/control/law_controller.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
 
-class PassivePidController {
- public:
+/// The law of PassivePidController (law_controller.hpp).
+struct PassivePidLaw {
   struct Parameters {
     NominalModel nominal;              ///< only k is used, to measure tau_s
     double p_gain = 10.0;              ///< P [-]
@@ -46,26 +47,20 @@ class PassivePidController {
     bool initialized = false;  ///< the derivative filter starts on the first sample's value
   };
 
-  PassivePidController();
-  PassivePidController(const Parameters& parameters, double dt);
+  Parameters configure(const Parameters& parameters, double dt);
+  double command(const LawStep<Parameters, State>& step) const noexcept;
+  /// The PD of Eq. (17) that this law closes the force loop with.
+  [[nodiscard]] EquivalentPdGains equivalent_pd_gains(const Parameters& p) const noexcept;
 
-  void configure(const Parameters& parameters, double dt);
-  void reset() noexcept;
-  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
-  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+  FirstOrderFilter integrator;
+  FirstOrderFilter derivative_filter;
+  double integral_limit = 0.0;    ///< torque_limit / I [Nm s]
+  double derivative_limit = 0.0;  ///< kDerivativeMargin torque_limit / D [Nm/s]
+};
 
-  [[nodiscard]] const State& state() const noexcept { return state_; }
-  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
-  [[nodiscard]] double dt() const noexcept { return dt_; }
-
- private:
-  Parameters parameters_;
-  double dt_ = 1.0 / 3000.0;
-  FirstOrderFilter integrator_;
-  FirstOrderFilter derivative_filter_;
-  double integral_limit_ = 0.0;    ///< torque_limit / I [Nm s]
-  double derivative_limit_ = 0.0;  ///< kDerivativeMargin torque_limit / D [Nm/s]
-  State state_;
+class PassivePidController final : public LawController<PassivePidLaw> {
+ public:
+  using LawController::LawController;
 };
 
 }  // namespace seaforce

@@ -20,13 +20,14 @@
 #include <string>
 
 #include "seaforce/control/controller.hpp"
+#include "seaforce/control/law_controller.hpp"
 #include "seaforce/control/sliding_surface.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
 
-class SlidingModeController {
- public:
+/// The law of SlidingModeController (law_controller.hpp).
+struct SlidingModeLaw {
   struct Parameters {
     NominalModel nominal;
     double lambda = kNaN;                  ///< [rad/s]; NaN = 2 sqrt(k/Jm)
@@ -41,27 +42,22 @@ class SlidingModeController {
   struct State {
     double w = 0.0;       ///< sliding variable [Nm/s]
     double tau_eq = 0.0;  ///< equivalent control [Nm]
+    [[nodiscard]] bool finite() const noexcept { return is_finite(w); }
   };
 
-  SlidingModeController();
-  SlidingModeController(const Parameters& parameters, double dt);
+  /// Resolves lambda.
+  Parameters configure(const Parameters& parameters, double dt);
+  double command(const LawStep<Parameters, State>& step) const noexcept;
+  /// The PD of Eq. (17) that this law closes the force loop with.
+  [[nodiscard]] EquivalentPdGains equivalent_pd_gains(const Parameters& p) const noexcept;
 
-  /// Validates (ConfigError naming the field) and resolves lambda. dt [s] is the control period.
-  void configure(const Parameters& parameters, double dt);
-  void reset() noexcept;
-  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
-  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+  SlidingSurface surface;
+  double jm_over_k = 0.0;
+};
 
-  [[nodiscard]] const State& state() const noexcept { return state_; }
-  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
-  [[nodiscard]] double dt() const noexcept { return dt_; }
-
- private:
-  Parameters parameters_;
-  double dt_ = 1.0 / 3000.0;
-  SlidingSurface surface_;
-  double jm_over_k_ = 0.0;
-  State state_;
+class SlidingModeController final : public LawController<SlidingModeLaw> {
+ public:
+  using LawController::LawController;
 };
 
 }  // namespace seaforce

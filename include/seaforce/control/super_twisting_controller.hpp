@@ -24,13 +24,15 @@
 
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/integral_sliding_surface.hpp"
+#include "seaforce/control/integral_surface_feedback.hpp"
+#include "seaforce/control/law_controller.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
 
-class SuperTwistingController {
- public:
+/// The law of SuperTwistingController (law_controller.hpp).
+struct SuperTwistingLaw {
   struct Parameters {
     NominalModel nominal;
     double lambda1 = kNaN;                 ///< [rad/s]; NaN = 2 sqrt(lambda2)
@@ -51,29 +53,25 @@ class SuperTwistingController {
     double z = 0.0;                         ///< the integral term [Nm]
     double w = 0.0;                         ///< last sliding variable [Nm/s]
     double tau_eq = 0.0;                    ///< last equivalent control [Nm]
+    [[nodiscard]] bool finite() const noexcept { return is_finite(w); }
   };
 
-  SuperTwistingController();
-  SuperTwistingController(const Parameters& parameters, double dt);
+  /// Resolves lambda1 and lambda2.
+  Parameters configure(const Parameters& parameters, double dt);
+  double command(const LawStep<Parameters, State>& step) const noexcept;
+  /// The PD of Eq. (17) that this law closes the force loop with.
+  [[nodiscard]] EquivalentPdGains equivalent_pd_gains(const Parameters& p) const noexcept;
 
-  void configure(const Parameters& parameters, double dt);
-  void reset() noexcept;
-  /// Real-time safe: no allocation, no exception; finite |tau_m| <= torque_limit.
-  [[nodiscard]] ControllerOutput update(const ControllerInput& in) noexcept;
+  IntegralSurfaceFeedback feedback;
+  double dt = kDefaultControlPeriod;
+};
 
-  [[nodiscard]] const State& state() const noexcept { return state_; }
-  [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
-  [[nodiscard]] double dt() const noexcept { return dt_; }
+class SuperTwistingController final : public LawController<SuperTwistingLaw> {
+ public:
+  using LawController::LawController;
   [[nodiscard]] const EquivalentControlGains& equivalent_control_gains() const noexcept {
-    return pd_;
+    return law().feedback.gains();
   }
-
- private:
-  Parameters parameters_;
-  double dt_ = 1.0 / 3000.0;
-  IntegralSlidingSurface surface_;
-  EquivalentControlGains pd_;
-  State state_;
 };
 
 }  // namespace seaforce
