@@ -40,15 +40,21 @@ void bind_law_methods(py::class_<C>& cls, ParametersFromConfig from_config) {
           },
           py::arg("config"), py::arg("dt"),
           "From a scenario's controller section (or a Scenario, or a dict of controller fields).")
-      .def("configure", &C::configure, py::arg("parameters"), py::arg("dt"))
-      .def("reset", &C::reset)
-      .def("update", &C::update, py::arg("input"),
-           "One control period: finite |tau_m| <= torque_limit, whatever the input.")
+      // Lambdas, not member pointers: the laws inherit these from LawController<Law>, a base
+      // that is not bound itself.
+      .def(
+          "configure", [](C& c, const P& p, double dt) { c.configure(p, dt); },
+          py::arg("parameters"), py::arg("dt"))
+      .def("reset", [](C& c) { c.reset(); })
+      .def(
+          "update", [](C& c, const ControllerInput& in) { return c.update(in); }, py::arg("input"),
+          "One control period: finite |tau_m| <= torque_limit, whatever the input.")
       .def_property_readonly(
           "state", [](const C& c) { return c.state(); }, "a copy")
       .def_property_readonly(
           "parameters", [](const C& c) { return c.parameters(); }, "a copy, as configured")
-      .def_property_readonly("dt", &C::dt, "control period [s]");
+      .def_property_readonly(
+          "dt", [](const C& c) { return c.dt(); }, "control period [s]");
 }
 
 void bind_building_blocks(py::module_& m) {

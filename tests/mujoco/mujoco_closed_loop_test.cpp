@@ -25,7 +25,6 @@ struct Comparison {
 };
 
 Comparison compare(ControllerKind kind, TimeWindow window) {
-  register_mujoco_plant_engine();
   Comparison out;
   for (PlantEngineKind engine : {PlantEngineKind::kBuiltin, PlantEngineKind::kMujoco}) {
     Scenario scenario;  // the hold-and-release defaults: configs/sine_hold_release.yaml

@@ -344,7 +344,6 @@ TEST(MujocoPlantEngine, AdvanceDoesNotAllocate) {
 
 // sim.engine = mujoco through SimulatedSea(scenario): the factory registered by this library.
 TEST(MujocoPlantEngine, SimulatedSeaBuildsItFromTheScenario) {
-  register_mujoco_plant_engine();
   Scenario scenario;
   scenario.sim.engine = PlantEngineKind::kMujoco;
   SimulatedSea sea(scenario);
