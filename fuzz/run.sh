@@ -31,7 +31,7 @@ done
 # Eigen, no yaml), with libsodium for the protocol's authentication; config: the scenario loader
 # with everything a Scenario validates against, and yaml-cpp.
 cd "$root"
-rt_sources=(src/rt/drive_protocol.cpp src/rt/safety_supervisor.cpp src/rt/safety_fault.cpp
+rt_sources=(src/rt/drive_protocol.cpp src/rt/safety_supervisor.cpp src/rt/settings.cpp src/rt/safety_fault.cpp
             src/rt/oscillation_detector.cpp src/core/validation.cpp
             src/rt/packet_authenticator.cpp src/rt/session_key.cpp src/rt/protocol_key.cpp
             src/rt/drive_session.cpp src/rt/controller_session.cpp src/rt/udp_socket.cpp)

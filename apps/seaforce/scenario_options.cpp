@@ -23,12 +23,16 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
 
 Scenario load_scenario_options(const ScenarioOptions& options) {
   ScenarioBuilder builder;
+  return load_scenario_options(options, builder).scenario;
+}
+
+LoadedScenario load_scenario_options(const ScenarioOptions& options, ScenarioBuilder& builder) {
   if (!options.config.empty()) builder.merge_file(options.config);
   if (!options.controller.empty()) {
     builder.set("controller.kind", options.controller, "--controller '" + options.controller + "'");
   }
   for (const std::string& o : options.overrides) builder.apply_override(o);
-  return builder.build();
+  return {builder.build(), builder.section_entries()};
 }
 
 }  // namespace seaforce::cli

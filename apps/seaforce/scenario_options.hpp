@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/sim/scenario.hpp"
 
 namespace seaforce::cli {
@@ -30,5 +31,14 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options);
 /// The file, then --controller, then every --set, then the nominal-model rule and validation
 /// (ScenarioBuilder). Throws ConfigError naming the source and the field.
 [[nodiscard]] Scenario load_scenario_options(const ScenarioOptions& options);
+
+/// A scenario and the entries of the sections its builder accepted (accept_section()).
+struct LoadedScenario {
+  Scenario scenario;
+  std::vector<ScenarioBuilder::SectionEntry> entries;
+};
+/// The same, through a builder prepared by the caller (e.g. with a section accepted).
+[[nodiscard]] LoadedScenario load_scenario_options(const ScenarioOptions& options,
+                                                   ScenarioBuilder& builder);
 
 }  // namespace seaforce::cli

@@ -158,7 +158,24 @@ void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_
       }
       first_line.emplace(key.Scalar(), line);
 
-      if (const FieldInfo* field = find_field(path)) {
+      if (in_accepted_section(path) && !value.IsMap()) {
+        if (path.find('.') == std::string::npos) {
+          fail(where,
+               path + " is a section: expected a map of its sections, got " + describe_node(value));
+        }
+        if (!value.IsScalar() || value.IsNull()) {
+          fail(where, path + ": expected a value, got " + describe_node(value));
+        }
+        if (const auto seen = field_lines.find(path); seen != field_lines.end()) {
+          fail(where, "duplicate field '" + path + "' (first set at line " +
+                          std::to_string(seen->second) +
+                          "; a file sets each field once, nested or dotted)");
+        }
+        field_lines.emplace(path, line);
+        entries_.push_back({path, value.Scalar(), where});
+      } else if (in_accepted_section(path)) {
+        self(self, value, path);
+      } else if (const FieldInfo* field = find_field(path)) {
         if (value.IsNull() && field->type != FieldType::kString) {
           fail(where, path + " has no value: " + expected_value(*field));
         }
@@ -214,7 +231,21 @@ void ScenarioBuilder::apply_override(std::string_view assignment) {
   set(key, trim(assignment.substr(equals + 1)), origin);
 }
 
+void ScenarioBuilder::accept_section(std::string name) {
+  accepted_sections_.push_back(std::move(name));
+}
+
+bool ScenarioBuilder::in_accepted_section(std::string_view path) const {
+  const std::string_view top = path.substr(0, path.find('.'));
+  return std::find(accepted_sections_.begin(), accepted_sections_.end(), top) !=
+         accepted_sections_.end();
+}
+
 void ScenarioBuilder::set(std::string_view path, std::string_view value, std::string_view origin) {
+  if (in_accepted_section(path)) {
+    entries_.push_back({std::string(path), std::string(value), std::string(origin)});
+    return;
+  }
   try {
     set_field(scenario_, path, value);
   } catch (const ConfigError& e) {

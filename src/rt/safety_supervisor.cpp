@@ -6,6 +6,7 @@
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
+#include "seaforce/rt/settings.hpp"
 #include "seaforce/sim/scenario.hpp"
 
 namespace seaforce::rt {
@@ -40,40 +41,17 @@ std::optional<SafeReaction> parse_safe_reaction(std::string_view name) noexcept 
   return std::nullopt;
 }
 
+bool parse_setting(std::string_view name, SafeReaction& out) noexcept {
+  const std::optional<SafeReaction> r = parse_safe_reaction(name);
+  if (r) out = *r;
+  return r.has_value();
+}
+
 std::optional<std::string> SupervisorConfig::validate(const std::string& prefix) const {
-  constexpr long long kMaxSamples = 100'000'000;
+  if (const std::optional<SettingError> e = check_settings(*this, prefix)) return e->message();
   Validator v(prefix);
-  v.positive("encoders.counts_per_revolution", encoders.counts_per_revolution, 1e12, "counts/rev")
-      .in_range_int("encoders.counter_bits", encoders.counter_bits, 8, 32)
-      .in_range_int("sequence_bits", sequence_bits, 8, 32)
-      .positive("torque_limit", torque_limit, 1e3, "Nm")
-      .positive("slew_limit", slew_limit, 1e9, "Nm/s")
-      .in_range("saturation_level", saturation_level, 0.5, 1.0)
-      .in_range_int("saturation_limit", saturation_limit, 0, kMaxSamples)
-      .in_range_int("slew_saturation_limit", slew_saturation_limit, 0, kMaxSamples)
-      .in_range_int("oscillation_window", oscillation_window, 1, OscillationDetector::kMaxWindow)
-      .in_range("oscillation_duty", oscillation_duty, 0.01, 1.0)
-      .in_range_int("oscillation_reversals", oscillation_reversals, 1, oscillation_window)
-      .in_range_int("growth_half_cycles", growth_half_cycles, 0, 1000)
-      .positive("growth_floor", growth_floor, 1e3, "Nm")
-      .in_range_int("missing_limit", missing_limit, 0, kMaxSamples)
-      .in_range_int("repeat_limit", repeat_limit, 0, kMaxSamples)
-      .in_range_int("stale_limit", stale_limit, 0, kMaxSamples)
-      .in_range_int("max_sequence_gap", max_sequence_gap, 0, 1 << 20)
-      .in_range_int("spike_limit", spike_limit, 0, kMaxSamples)
-      .in_range("spike_margin", spike_margin, 1.0, 1e3)
-      .positive("max_motor_velocity", max_motor_velocity, 1e6, "rad/s")
-      .positive("max_link_velocity", max_link_velocity, 1e6, "rad/s")
-      .positive("max_deflection", max_deflection, 1e3, "rad")
-      .positive("watchdog_timeout", watchdog_timeout, 10.0, "s")
-      .in_range_int("overrun_limit", overrun_limit, 0, kMaxSamples)
-      .positive("max_sliding_variable", max_sliding_variable, 1e12, "Nm/s")
-      .in_range_int("anomaly_limit", anomaly_limit, 0, kMaxSamples)
-      .in_range_int("drive_enable_timeout", drive_enable_timeout, 0, kMaxSamples)
-      .in_range("reaction_damping", reaction_damping, 0.0, 1e3, "Nm s/rad")
-      .in_range("reaction_torque_cap", reaction_torque_cap, 0.0, torque_limit, "Nm")
-      .in_range("reaction_damping_time", reaction_damping_time, 0.0, 60.0, "s")
-      .in_range_int("clean_samples", clean_samples, 1, kMaxSamples);
+  v.in_range_int("oscillation_reversals", oscillation_reversals, 1, oscillation_window)
+      .in_range("reaction_torque_cap", reaction_torque_cap, 0.0, torque_limit, "Nm");
   return v.error();
 }
 

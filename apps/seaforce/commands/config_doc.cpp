@@ -1,10 +1,13 @@
-/// seaforce config-doc: the configuration reference (Markdown), generated from the field table.
+/// seaforce config-doc: the configuration reference (Markdown), generated from the field table;
+/// with --realtime, the real-time settings' reference, from their declarations.
 ///   seaforce config-doc > docs/configuration.md
+///   seaforce config-doc --realtime > docs/realtime_settings.md
 
 #include "seaforce/config/config_doc.hpp"
 
 #include "command_registry.hpp"
 #include "output_directory.hpp"
+#include "realtime_options.hpp"
 
 namespace seaforce::cli {
 namespace {
@@ -12,7 +15,17 @@ namespace {
 void add_config_doc(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("config-doc",
                                      "Print the reference of every configuration field (Markdown)");
-  cmd->callback([] { write_standard_output(configuration_markdown()); });
+  auto realtime = std::make_shared<bool>(false);
+#ifdef SEAFORCE_RT_AVAILABLE
+  cmd->add_flag("--realtime", *realtime,
+                "The real-time settings instead (the scenario file's realtime: section)");
+#endif
+  cmd->callback([realtime] {
+#ifdef SEAFORCE_RT_AVAILABLE
+    if (*realtime) return write_standard_output(realtime_settings_markdown());
+#endif
+    write_standard_output(configuration_markdown());
+  });
 }
 
 const CommandRegistration kConfigDoc("config-doc", &add_config_doc);

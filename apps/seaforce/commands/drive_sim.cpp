@@ -21,7 +21,7 @@
 #include "build_info_json.hpp"
 #include "command_registry.hpp"
 #include "output_directory.hpp"
-#include "scenario_options.hpp"
+#include "realtime_options.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/rt/drive_simulator.hpp"
 #include "seaforce/rt/periodic_timer.hpp"
@@ -35,7 +35,7 @@ namespace {
 using namespace seaforce::rt;
 
 struct DriveSimOptions {
-  ScenarioOptions scenario;
+  RealtimeCommandOptions realtime;  // the scenario, the real-time settings, --inject
   std::string bind = "127.0.0.1:" + std::to_string(kDefaultDrivePort);
   bool allow_network = false;
   std::string key_file;
@@ -46,15 +46,6 @@ struct DriveSimOptions {
   LinkFaultOptions command;
   bool seed_given = false;
   std::uint64_t seed = 0;
-  std::vector<std::string> inject;
-  int counter_bits = 32;
-  std::uint32_t counter_offset = 0;
-  int sequence_bits = 32;
-  std::uint32_t sequence_offset = 0;
-  int watchdog_periods = 30;
-  int max_feedback_lag = 30;
-  int priority = 79;
-  int cpu = -2;
   bool quiet = false;
 };
 
@@ -99,28 +90,24 @@ nlohmann::json to_json(const DriveCounters& c) {
 }
 
 void run(DriveSimOptions o) {
-  const Scenario scenario = load_scenario_options(o.scenario);  // ConfigError: exit 2
+  const RealtimeConfig settings = load_realtime(o.realtime, "drive-sim", kDriveSimSections);
+  const Scenario& scenario = settings.scenario;
   DriveSimulatorOptions d;
   d.bind = parse_endpoint(o.bind, "--bind");
   d.allow_non_loopback = o.allow_network;
   d.key = read_key_file(o.key_file, "--key-file");
-  d.watchdog_periods = o.watchdog_periods;
-  d.max_feedback_lag = o.max_feedback_lag;
+  d.watchdog_periods = settings.drive_sim.watchdog_periods;
+  d.max_feedback_lag = settings.drive_sim.max_feedback_lag;
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.sim.seed;
   o.feedback.seed = seed;
   o.command.seed = seed ^ 0x5EAF0C3Eull;  // an independent stream for the other direction
   d.feedback_faults = o.feedback;
   d.command_faults = o.command;
-  d.drive.counter_bits = o.counter_bits;
-  d.drive.counter_offset = o.counter_offset;
-  d.drive.sequence_bits = o.sequence_bits;
-  d.drive.sequence_offset = o.sequence_offset;
-  for (const std::string& spec : o.inject) {
-    if (!d.drive.faults.add(parse_sample_fault(spec, "--inject"))) {
-      throw ConfigError("--inject: at most " + std::to_string(SampleFaultInjector::kMaxEvents) +
-                        " faults");
-    }
-  }
+  d.drive.counter_bits = settings.link.counter_bits;
+  d.drive.counter_offset = settings.link.counter_offset;
+  d.drive.sequence_bits = settings.link.sequence_bits;
+  d.drive.sequence_offset = settings.drive_sim.sequence_offset;
+  d.drive.faults = settings.sensor_faults;
   if (o.duration < 0.0) {
     throw ConfigError("--duration = " + std::to_string(o.duration) +
                       " is out of range: allowed [0, inf) s");
@@ -129,8 +116,8 @@ void run(DriveSimOptions o) {
 
   RealtimeStatus status;
   RealtimeOptions realtime;
-  realtime.priority = o.priority;
-  realtime.cpu = o.cpu;
+  realtime.priority = settings.drive_sim.priority;
+  realtime.cpu = settings.drive_sim.cpu;
   realtime.lock_memory = false;
   make_current_thread_realtime(realtime, status);
   if (!o.port_file.empty()) {
@@ -180,7 +167,7 @@ void add_drive_sim(CLI::App& app) {
   auto o = std::make_shared<DriveSimOptions>();
   CLI::App* cmd = app.add_subcommand(
       "drive-sim", "Play drive + SEA + human over the UDP drive protocol (for run --hardware udp)");
-  add_scenario_options(*cmd, o->scenario);
+  add_realtime_options(*cmd, o->realtime, kDriveSimSections);
   cmd->add_option("--bind", o->bind, "Listen on HOST:PORT (numeric; port 0 = any free port)");
   cmd->add_flag("--allow-network", o->allow_network, "Permit addresses outside 127.0.0.0/8");
   cmd->add_option("--key-file", o->key_file,
@@ -204,19 +191,6 @@ void add_drive_sim(CLI::App& app) {
   cmd->add_option("--command-delay", o->command.delay, "Commands delayed [probability]");
   cmd->add_option("--seed", o->seed, "Seed of the packet faults (default: sim.seed)")
       ->each([o](const std::string&) { o->seed_given = true; });
-  cmd->add_option("--inject", o->inject,
-                  "A sensor fault KIND@START[+LENGTH][=MAGNITUDE] (repeatable)");
-  cmd->add_option("--counter-bits", o->counter_bits, "Encoder counter width [bits]");
-  cmd->add_option("--counter-offset", o->counter_offset, "Raw count at the zero angle [counts]");
-  cmd->add_option("--sequence-bits", o->sequence_bits, "Sample counter width [bits]");
-  cmd->add_option("--sequence-offset", o->sequence_offset, "First sample's sequence number");
-  cmd->add_option("--watchdog-periods", o->watchdog_periods,
-                  "Periods without a command before torque off");
-  cmd->add_option("--max-feedback-lag", o->max_feedback_lag,
-                  "Largest lag of a command's feedback acknowledgement before torque off "
-                  "[datagrams]");
-  cmd->add_option("--priority", o->priority, "SCHED_FIFO priority, 0 = normal scheduling");
-  cmd->add_option("--cpu", o->cpu, "CPU to pin to; -1 = the last CPU; -2 = no pinning");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing");
   cmd->callback([o] {
     if (auto e = o->feedback.validate("drive-sim")) throw ConfigError(*e);

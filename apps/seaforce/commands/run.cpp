@@ -32,7 +32,7 @@
 #include "exit_codes.hpp"
 #include "output_directory.hpp"
 #include "progress_reporter.hpp"
-#include "scenario_options.hpp"
+#include "realtime_options.hpp"
 #include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
@@ -41,8 +41,8 @@
 #include "seaforce/rt/protocol_key.hpp"
 #include "seaforce/rt/runner.hpp"
 #include "seaforce/rt/sample_fault_injector.hpp"
+#include "seaforce/rt/settings.hpp"
 #include "seaforce/rt/sim_actuator.hpp"
-#include "seaforce/rt/supervisor_fields.hpp"
 #include "seaforce/rt/udp_actuator.hpp"
 #include "trace_format_option.hpp"
 
@@ -52,7 +52,7 @@ namespace {
 using namespace seaforce::rt;
 
 struct RunOptions {
-  ScenarioOptions scenario;
+  RealtimeCommandOptions realtime;  // the scenario, the real-time settings, --inject
   std::string hardware;
   std::optional<double> duration;  // not given: the scenario's sim.duration
   std::string out;
@@ -64,22 +64,6 @@ struct RunOptions {
   std::string bind = "127.0.0.1:0";
   bool allow_network = false;
   std::string key_file;
-  // encoders and protocol
-  int counter_bits = 32;
-  std::uint32_t counter_offset = 0;
-  int sequence_bits = 32;
-  std::string mode = "torque";
-  // sim backend faults
-  std::vector<std::string> inject;
-  // supervisor
-  std::vector<std::string> supervisor;
-  std::string reaction;
-  // real time
-  int priority = 80;
-  int cpu = -1;
-  bool no_mlock = false;
-  int trace_every = 1;
-  bool no_enable = false;
   // live changes
   bool watch = false;
   bool commands = false;
@@ -89,12 +73,6 @@ struct RunOptions {
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_signal(int) { g_interrupted.store(true); }
-
-CommandMode parse_mode(const std::string& mode) {
-  if (mode == "torque") return CommandMode::kTorque;
-  if (mode == "current") return CommandMode::kCurrent;
-  throw ConfigError("--mode = '" + mode + "' is not a command mode (allowed: torque, current)");
-}
 
 nlohmann::json to_json(const LatencySummary& s) {
   return {{"count", s.count},   {"mean_us", s.mean_us},  {"p50_us", s.p50_us},
@@ -127,7 +105,7 @@ nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
         r.supervisor.condition_cycles[static_cast<std::size_t>(f)];
   }
   nlohmann::json limits;
-  for (const auto& [key, value] : supervisor_fields(supervisor)) limits[key] = value;
+  for (const SettingValue& v : setting_values(supervisor)) limits[v.path] = v.text;
   nlohmann::json latched = nlohmann::json::array();
   for (const SafetyFault f : kAllSafetyFaults) {
     if (r.latched.has(f)) latched.push_back(std::string(to_string(f)));
@@ -194,23 +172,19 @@ nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
   };
 }
 
-std::unique_ptr<ActuatorInterface> make_hardware(const RunOptions& o, const Scenario& scenario) {
+std::unique_ptr<ActuatorInterface> make_hardware(const RunOptions& o, const RealtimeConfig& c) {
+  const Scenario& scenario = c.scenario;
   if (o.hardware == "sim") {
     if (!o.key_file.empty()) throw UsageError("--key-file is for --hardware udp, not sim");
     SimulatedDriveOptions d;
-    d.counter_bits = o.counter_bits;
-    d.counter_offset = o.counter_offset;
-    d.sequence_bits = o.sequence_bits;
-    for (const std::string& spec : o.inject) {
-      if (!d.faults.add(parse_sample_fault(spec, "--inject"))) {
-        throw ConfigError("--inject: at most " + std::to_string(SampleFaultInjector::kMaxEvents) +
-                          " faults");
-      }
-    }
+    d.counter_bits = c.link.counter_bits;
+    d.counter_offset = c.link.counter_offset;
+    d.sequence_bits = c.link.sequence_bits;
+    d.faults = c.sensor_faults;
     return std::make_unique<SimActuator>(scenario, d);
   }
   if (o.hardware == "udp") {
-    if (!o.inject.empty()) {
+    if (!o.realtime.inject.empty()) {
       throw UsageError("--inject acts on the sim backend; give it to `seaforce drive-sim` for udp");
     }
     UdpActuatorOptions u;
@@ -225,8 +199,8 @@ std::unique_ptr<ActuatorInterface> make_hardware(const RunOptions& o, const Scen
       throw UsageError("--hardware udp needs --key-file PATH, the drive's shared key");
     }
     u.key = read_key_file(o.key_file, "--key-file");
-    u.encoders = encoder_spec_for(scenario, o.counter_bits, o.counter_offset);
-    u.mode = parse_mode(o.mode);
+    u.encoders = encoder_spec_for(scenario, c.link.counter_bits, c.link.counter_offset);
+    u.mode = c.runner.mode;
     return std::make_unique<UdpActuator>(u);
   }
   throw ConfigError("--hardware = '" + o.hardware + "' is not a backend (allowed: sim, udp)");
@@ -275,7 +249,7 @@ bool handle_command(const std::string& line, Runner<AnyController>& runner, Scen
 /// Refuses two of --config, --out and --json naming the same file: one would overwrite the other.
 void check_distinct_files(const RunOptions& o) {
   const std::pair<const char*, const std::string*> files[] = {
-      {"--config", &o.scenario.config}, {"--out", &o.out}, {"--json", &o.json}};
+      {"--config", &o.realtime.scenario.config}, {"--out", &o.out}, {"--json", &o.json}};
   for (std::size_t i = 0; i < std::size(files); ++i) {
     for (std::size_t j = i + 1; j < std::size(files); ++j) {
       if (files[i].second->empty() || files[j].second->empty()) continue;
@@ -296,19 +270,20 @@ void check_distinct_files(const RunOptions& o) {
 /// following an edited plant. nullopt when the controller did not change. ConfigError when the
 /// new controller is invalid (checked against the running plant and settings).
 std::optional<Scenario> reload_controller(const RunOptions& o, const Scenario& live) {
+  const ScenarioOptions& file = o.realtime.scenario;
   ScenarioBuilder builder(live);
-  builder.merge_file(o.scenario.config);
-  if (!o.scenario.controller.empty()) {
-    builder.set("controller.kind", o.scenario.controller,
-                "--controller '" + o.scenario.controller + "'");
+  builder.accept_section("realtime");  // read at the start only, as every section but controller:
+  builder.merge_file(file.config);
+  if (!file.controller.empty()) {
+    builder.set("controller.kind", file.controller, "--controller '" + file.controller + "'");
   }
-  for (const std::string& assignment : o.scenario.overrides) builder.apply_override(assignment);
+  for (const std::string& assignment : file.overrides) builder.apply_override(assignment);
   const Scenario edited = builder.resolve();
 
   Scenario others = edited;
   others.controller = live.controller;
   if (to_yaml(others) != to_yaml(live)) {
-    std::cerr << "seaforce run: " << o.scenario.config
+    std::cerr << "seaforce run: " << file.config
               << ": only the controller: section is applied while running; the changes to the "
                  "other sections are ignored"
               << std::endl;
@@ -316,44 +291,38 @@ std::optional<Scenario> reload_controller(const RunOptions& o, const Scenario& l
   Scenario next = live;
   next.controller = edited.controller;
   if (to_yaml(next) == to_yaml(live)) return std::nullopt;
-  if (auto problem = next.validate()) throw ConfigError(o.scenario.config + ": " + *problem);
+  if (auto problem = next.validate()) throw ConfigError(file.config + ": " + *problem);
   return next;
 }
 
 void run(const RunOptions& o) {
-  Scenario scenario = load_scenario_options(o.scenario);  // ConfigError: exit 2
-  if (o.trace_every < 1)
-    throw ConfigError("--trace-every = " + std::to_string(o.trace_every) +
-                      " is out of range: allowed [1, 1000000]");
+  const RealtimeConfig settings = load_realtime(o.realtime, "run", kRunSections);  // ConfigError
+  const Scenario& scenario = settings.scenario;
   check_distinct_files(o);
   if (o.trace_format_given && o.out.empty()) {
     throw UsageError("--trace-format " + std::string(io::to_string(o.trace_format)) +
                      " needs --out: without it no trace is written");
   }
   const bool hdf5 = o.trace_format == io::TraceFormat::kHdf5;
-  if (o.watch && o.scenario.config.empty()) {
+  if (o.watch && o.realtime.scenario.config.empty()) {
     throw UsageError("--watch needs --config: there is no file to watch");
   }
-  std::unique_ptr<ActuatorInterface> hardware = make_hardware(o, scenario);
-
-  SupervisorConfig supervisor = supervisor_config_for(scenario, hardware->encoders());
-  supervisor.sequence_bits = o.sequence_bits;
-  if (!o.reaction.empty()) set_supervisor_field(supervisor, "reaction=" + o.reaction);
-  for (const std::string& s : o.supervisor) set_supervisor_field(supervisor, s);
+  std::unique_ptr<ActuatorInterface> hardware = make_hardware(o, settings);
+  const SupervisorConfig supervisor = supervisor_for(settings, hardware->encoders());
 
   RunnerOptions options;
   options.duration = o.duration.value_or(scenario.sim.duration);
-  options.realtime.priority = o.priority;
-  options.realtime.cpu = o.cpu;
-  options.realtime.lock_memory = !o.no_mlock;
+  options.realtime.priority = settings.runner.priority;
+  options.realtime.cpu = settings.runner.cpu;
+  options.realtime.lock_memory = settings.runner.lock_memory;
   if (hdf5) {
     options.keep_trace = true;
   } else {
     options.trace_csv = o.out;
   }
-  options.trace_decimation = o.trace_every;
-  options.auto_enable = !o.no_enable;
-  options.mode = parse_mode(o.mode);
+  options.trace_decimation = settings.runner.trace_every;
+  options.auto_enable = settings.runner.enable;
+  options.mode = settings.runner.mode;
   const double dt = scenario.sim.control_period();
   Runner<AnyController> runner(
       *hardware, scenario, supervisor,
@@ -388,7 +357,7 @@ void run(const RunOptions& o) {
   Scenario live = scenario;
   std::filesystem::file_time_type stamp{};
   const bool watching = o.watch;
-  if (watching) stamp = std::filesystem::last_write_time(o.scenario.config);
+  if (watching) stamp = std::filesystem::last_write_time(o.realtime.scenario.config);
   bool stdin_open = o.commands;
   std::string pending;
   auto next_watch = std::chrono::steady_clock::now();
@@ -424,18 +393,18 @@ void run(const RunOptions& o) {
     if (watching && std::chrono::steady_clock::now() >= next_watch) {
       next_watch = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
       std::error_code error;
-      const auto now_stamp = std::filesystem::last_write_time(o.scenario.config, error);
+      const auto now_stamp = std::filesystem::last_write_time(o.realtime.scenario.config, error);
       if (!error && now_stamp != stamp) {
         stamp = now_stamp;
         try {
           if (const std::optional<Scenario> next = reload_controller(o, live)) {
             runner.set_controller_config(next->controller);
             live = *next;
-            std::cout << "seaforce run: reloaded the controller from " << o.scenario.config
+            std::cout << "seaforce run: reloaded the controller from " << o.realtime.scenario.config
                       << std::endl;
           } else {
-            std::cout << "seaforce run: " << o.scenario.config << " changed, the controller did not"
-                      << std::endl;
+            std::cout << "seaforce run: " << o.realtime.scenario.config
+                      << " changed, the controller did not" << std::endl;
           }
         } catch (const ConfigError& e) {
           std::cerr << "seaforce run: reload rejected: " << e.what() << std::endl;
@@ -480,7 +449,7 @@ void add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand(
       "run", "Run the controller in real time against hardware (sim, udp), supervised");
-  add_scenario_options(*cmd, o->scenario);
+  add_realtime_options(*cmd, o->realtime, kRunSections);
   cmd->add_option("--hardware", o->hardware,
                   "Backend: sim (in-process plant) or udp (drive protocol)")
       ->required();
@@ -495,24 +464,6 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--allow-network", o->allow_network, "udp: permit addresses outside 127.0.0.0/8");
   cmd->add_option("--key-file", o->key_file,
                   "udp: the drive protocol's shared key (mode 0600; `seaforce keygen PATH`)");
-  cmd->add_option("--counter-bits", o->counter_bits,
-                  "Encoder counter width [bits] (must match the drive)");
-  cmd->add_option("--counter-offset", o->counter_offset,
-                  "Raw count of the zero angle (sim: also where counting starts)");
-  cmd->add_option("--sequence-bits", o->sequence_bits,
-                  "Width of the drive's sample counter [bits]");
-  cmd->add_option("--mode", o->mode, "Command mode: torque [Nm] or current [A]");
-  cmd->add_option("--inject", o->inject,
-                  "sim: a sensor fault KIND@START[+LENGTH][=MAGNITUDE] (repeatable)");
-  cmd->add_option("--supervisor", o->supervisor,
-                  "A supervisor limit KEY=VALUE (repeatable; see docs/realtime.md)");
-  cmd->add_option("--reaction", o->reaction, "Safe reaction on a fault: damping or zero_torque");
-  cmd->add_option("--priority", o->priority, "SCHED_FIFO priority 1..99, 0 = normal scheduling");
-  cmd->add_option("--cpu", o->cpu,
-                  "Online CPU to pin the loop to; -1 = the last CPU; -2 = no pinning");
-  cmd->add_flag("--no-mlock", o->no_mlock, "Do not lock memory");
-  cmd->add_option("--trace-every", o->trace_every, "Trace every n-th period");
-  cmd->add_flag("--no-enable", o->no_enable, "Start disabled (enable with --commands)");
   cmd->add_flag("--watch", o->watch, "Reload the controller when the config file changes");
   cmd->add_flag("--commands", o->commands,
                 "Read commands from standard input (see docs/realtime.md)");

@@ -24,6 +24,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "seaforce/sim/scenario.hpp"
 
@@ -44,6 +45,22 @@ class ScenarioBuilder {
   void apply_override(std::string_view assignment);
   /// Sets one field from text; origin names the source in messages (e.g. "python").
   void set(std::string_view path, std::string_view value, std::string_view origin);
+
+  /// A value of a section that another layer declares, kept as text with where it was set.
+  struct SectionEntry {
+    std::string path;    ///< "realtime.supervisor.missing_limit"
+    std::string value;   ///< as written
+    std::string origin;  ///< "configs/x.yaml:12", "--set '...'"
+  };
+  /// Accepts the top-level section `name` (e.g. "realtime", whose keys seaforce::rt declares):
+  /// its scalars, nested or dotted, in files and --set, are collected in order instead of set,
+  /// for that layer to check and apply (section_entries()). Without this call the section is
+  /// an unknown key, as any other.
+  void accept_section(std::string name);
+  /// The entries of the accepted sections, in the order they were read.
+  [[nodiscard]] const std::vector<SectionEntry>& section_entries() const noexcept {
+    return entries_;
+  }
 
   /// True when a source set this field.
   [[nodiscard]] bool is_set(std::string_view path) const;
@@ -71,7 +88,12 @@ class ScenarioBuilder {
 
   Scenario scenario_;
   std::map<std::string, std::string, std::less<>> origins_;  ///< path -> where it was set
+  /// True when path lies in a section given to accept_section().
+  [[nodiscard]] bool in_accepted_section(std::string_view path) const;
+
   std::string last_source_ = "the built-in defaults";
+  std::vector<std::string> accepted_sections_;
+  std::vector<SectionEntry> entries_;
 };
 
 }  // namespace seaforce

@@ -39,6 +39,7 @@
 #include "seaforce/rt/oscillation_detector.hpp"
 #include "seaforce/rt/safety_fault.hpp"
 #include "seaforce/rt/sequence_tracker.hpp"
+#include "seaforce/rt/setting_spec.hpp"
 #include "seaforce/rt/wrapping_counter.hpp"
 
 namespace seaforce {
@@ -58,6 +59,11 @@ enum class SafeReaction : std::uint8_t {
 };
 [[nodiscard]] std::string_view to_string(SafeReaction reaction) noexcept;
 [[nodiscard]] std::optional<SafeReaction> parse_safe_reaction(std::string_view name) noexcept;
+/// For rt/settings.hpp.
+[[nodiscard]] bool parse_setting(std::string_view name, SafeReaction& out) noexcept;
+[[nodiscard]] constexpr std::string_view setting_choices(SafeReaction) noexcept {
+  return "zero_torque, damping";
+}
 
 struct SupervisorConfig {
   EncoderSpec encoders;    ///< from the backend (ActuatorInterface::encoders())
@@ -104,8 +110,92 @@ struct SupervisorConfig {
   double reaction_damping_time = 0.5;  ///< damping lasts at most this after the trip [s]
   int clean_samples = 300;  ///< clean samples to go active, or to accept a clear [samples]
 
-  /// The first violated constraint, naming "<prefix>.<field>", or nullopt.
+  /// The first violated constraint, naming "<prefix>.<field>", or nullopt: a field outside its
+  /// declared range, then the rules between fields (oscillation_reversals <= oscillation_window,
+  /// reaction_torque_cap <= torque_limit).
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "supervisor") const;
+
+  /// The settable fields, declared once (rt/settings.hpp): `realtime.supervisor.KEY` in the
+  /// scenario file, `seaforce run --supervisor KEY=VALUE`, the report and docs/realtime.md.
+  template <class V>
+  void visit(V& v) {
+    constexpr double kMaxSamples = 1e8;
+    const SettingRange samples = closed(0, kMaxSamples);
+    v.field("encoders.counts_per_revolution", encoders.counts_per_revolution,
+            {.unit = "counts/rev", .range = positive(1e12), .doc = "encoder resolution"});
+    v.field("encoders.counter_bits", encoders.counter_bits,
+            {.unit = "bits", .range = closed(8, 32), .doc = "width of the encoder counters"});
+    v.field("sequence_bits", sequence_bits,
+            {.unit = "bits", .range = closed(8, 32), .doc = "width of the drive's sample counter"});
+    v.field("torque_limit", torque_limit,
+            {.unit = "Nm", .range = positive(1e3), .doc = "largest torque sent to the drive"});
+    v.field(
+        "slew_limit", slew_limit,
+        {.unit = "Nm/s", .range = positive(1e9), .doc = "largest rate of change of the torque"});
+    v.field(
+        "saturation_level", saturation_level,
+        {.range = closed(0.5, 1.0), .doc = "fraction of torque_limit that counts as saturated"});
+    v.field("saturation_limit", saturation_limit,
+            {.unit = "samples", .range = samples, .doc = "saturated samples in a row: fault"});
+    v.field("slew_saturation_limit", slew_saturation_limit,
+            {.unit = "samples", .range = samples, .doc = "rate-limited samples in a row: fault"});
+    v.field("oscillation_window", oscillation_window,
+            {.unit = "samples",
+             .range = closed(1, OscillationDetector::kMaxWindow),
+             .doc = "window of the bang-bang oscillation check"});
+    v.field("oscillation_duty", oscillation_duty,
+            {.range = closed(0.01, 1.0), .doc = "saturated fraction of the window"});
+    v.field("oscillation_reversals", oscillation_reversals,
+            {.range = closed(1, OscillationDetector::kMaxWindow),
+             .doc = "sign changes between saturated samples (at most oscillation_window)"});
+    v.field("growth_half_cycles", growth_half_cycles,
+            {.range = closed(0, 1000), .doc = "growing error half-cycles in a row; 0 = off"});
+    v.field("growth_floor", growth_floor,
+            {.unit = "Nm", .range = positive(1e3), .doc = "smallest peak of a counted half-cycle"});
+    v.field("missing_limit", missing_limit,
+            {.unit = "samples", .range = samples, .doc = "periods in a row without a sample"});
+    v.field("repeat_limit", repeat_limit,
+            {.unit = "samples", .range = samples, .doc = "periods in a row with only old samples"});
+    v.field("stale_limit", stale_limit,
+            {.unit = "samples", .range = samples, .doc = "samples in a row whose time stands"});
+    v.field("max_sequence_gap", max_sequence_gap,
+            {.unit = "samples", .range = closed(0, 1 << 20), .doc = "samples lost at once"});
+    v.field("spike_limit", spike_limit,
+            {.unit = "samples", .range = samples, .doc = "rejected encoder spikes in a row"});
+    v.field("spike_margin", spike_margin,
+            {.range = closed(1.0, 1e3), .doc = "spike bound = margin x max velocity x time"});
+    v.field("max_motor_velocity", max_motor_velocity,
+            {.unit = "rad/s", .range = positive(1e6), .doc = "largest motor speed"});
+    v.field("max_link_velocity", max_link_velocity,
+            {.unit = "rad/s", .range = positive(1e6), .doc = "largest link speed"});
+    v.field("max_deflection", max_deflection,
+            {.unit = "rad", .range = positive(1e3), .doc = "largest spring deflection"});
+    v.field("watchdog_timeout", watchdog_timeout,
+            {.unit = "s", .range = positive(10.0), .doc = "largest wake-up lateness"});
+    v.field("overrun_limit", overrun_limit,
+            {.unit = "periods", .range = samples, .doc = "overruns in a row"});
+    v.field("max_sliding_variable", max_sliding_variable,
+            {.unit = "Nm/s", .range = positive(1e12), .doc = "largest sliding variable |w|"});
+    v.field("anomaly_limit", anomaly_limit,
+            {.unit = "samples", .range = samples, .doc = "samples in a row beyond that |w|"});
+    v.field("anomaly_flags", anomaly_flags,
+            {.range = closed(0, 65535), .doc = "controller status bits that trip at once"});
+    v.field("drive_enable_timeout", drive_enable_timeout,
+            {.unit = "samples", .range = samples, .doc = "samples for the drive to enable"});
+    v.field("reaction", reaction, {.doc = "safe reaction on a fault", .flag = "reaction"});
+    v.field("reaction_damping", reaction_damping,
+            {.unit = "Nm s/rad", .range = closed(0.0, 1e3), .doc = "b of the damping reaction"});
+    v.field("reaction_torque_cap", reaction_torque_cap,
+            {.unit = "Nm",
+             .range = closed(0.0, 1e3),
+             .doc = "largest damping torque (at most torque_limit)"});
+    v.field("reaction_damping_time", reaction_damping_time,
+            {.unit = "s", .range = closed(0.0, 60.0), .doc = "longest damping after a trip"});
+    v.field("clean_samples", clean_samples,
+            {.unit = "samples",
+             .range = closed(1, kMaxSamples),
+             .doc = "clean samples to go active or to accept a clear"});
+  }
 };
 
 /// Defaults that follow a scenario: the controller's torque limit, 1.5 times its deflection at
