@@ -130,12 +130,16 @@ void add_realtime_options(CLI::App& command, RealtimeCommandOptions& options,
             },
             help_text(v, row.name) + "; sets it " + opposite);
       } else {
-        command.add_option_function<std::string>(
-            flag,
-            [&options, path, flag](const std::string& value) {
-              options.flags.push_back({path, value, flag});
-            },
-            help_text(v, row.name));
+        command
+            .add_option_function<std::string>(
+                flag,
+                [&options, path, flag](const std::string& value) {
+                  options.flags.push_back({path, value, flag});
+                },
+                help_text(v, row.name))
+            ->type_name(v.type == "integer"  ? "INT"
+                        : v.type == "number" ? "FLOAT"
+                                             : "NAME");
       }
     }
     if (section == RealtimeSection::kSupervisor) {
