@@ -71,8 +71,9 @@ file(GLOB SEAFORCE_SWEEP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/swe
 if(SEAFORCE_SWEEP_SOURCES AND TARGET seaforce_config)
   add_library(seaforce_sweep ${SEAFORCE_SWEEP_SOURCES})
   add_library(seaforce::sweep ALIAS seaforce_sweep)
+  set_target_properties(seaforce_sweep PROPERTIES EXPORT_NAME sweep)
   target_link_libraries(seaforce_sweep PUBLIC seaforce_config Threads::Threads
-                                       PRIVATE seaforce_warnings)
+                                       PRIVATE $<BUILD_INTERFACE:seaforce_warnings>)
   # The perturbation draws are seeded numbers that must not depend on the compiler (as the core's).
   target_compile_options(seaforce_sweep PRIVATE -ffp-contract=off)
 endif()
@@ -123,12 +124,12 @@ if(SEAFORCE_BUILD_EXAMPLES)
 endif()
 
 # Installation and package export (cmake/seaforceConfig.cmake.in): find_package(seaforce) gives
-# seaforce::seaforce, seaforce::config, seaforce::io, seaforce::build_info and, when built,
+# seaforce::seaforce, seaforce::config, seaforce::io, seaforce::sweep, seaforce::build_info and, when built,
 # seaforce::rt; find_package(seaforce COMPONENTS mujoco) adds seaforce::mujoco. Every library
 # whose headers are installed is exported. pkg-config users get the same libraries from seaforce.pc.
 include(CMakePackageConfigHelpers)
 set(seaforce_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
-install(TARGETS seaforce seaforce_build_info seaforce_config seaforce_io EXPORT seaforceTargets
+install(TARGETS seaforce seaforce_build_info seaforce_config seaforce_io seaforce_sweep EXPORT seaforceTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT seaforceTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})
@@ -148,7 +149,10 @@ if(TARGET seaforce_mujoco)
   install(EXPORT seaforceMujocoTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})
   install(FILES cmake/seaforceFindMujoco.cmake DESTINATION ${seaforce_package_dir})
 endif()
-install(DIRECTORY include/seaforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# tune (pagmo) and identification (Ceres, whose Debian CMake config is broken: see
+# src/identification/CMakeLists.txt) are not packaged yet, so their headers are not installed.
+install(DIRECTORY include/seaforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN tune EXCLUDE PATTERN identification EXCLUDE)
 configure_package_config_file(cmake/seaforceConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/seaforceConfig.cmake
                               INSTALL_DESTINATION ${seaforce_package_dir})

@@ -3,7 +3,7 @@
 # Requires (not Requires.private), and an archive comes before the ones it depends on. MuJoCo is
 # left out: its Debian package ships no .pc file (link -lseaforce_mujoco -lmujoco by hand).
 set(SEAFORCE_PC_REQUIRES "eigen3 yaml-cpp hdf5 zlib")
-set(SEAFORCE_PC_LIBS "-lseaforce_config -lseaforce_io -lseaforce -lseaforce_build_info")
+set(SEAFORCE_PC_LIBS "-lseaforce_sweep -lseaforce_config -lseaforce_io -lseaforce -lseaforce_build_info -pthread")
 if(TARGET seaforce_rt)
   string(APPEND SEAFORCE_PC_REQUIRES " libsodium")
   set(SEAFORCE_PC_LIBS "-lseaforce_rt ${SEAFORCE_PC_LIBS} -pthread")

@@ -1,11 +1,11 @@
 #pragma once
-/// metrics.json of `seaforce simulate`: the metrics of analysis/run_metrics.hpp (the whole run
+/// metrics.json of `seaforce simulate`: the metrics of sim/run_metrics.hpp (the whole run
 /// and the windows of the scenario's human schedule) as JSON.
 
 #include <nlohmann/json.hpp>
 
 #include "json_number.hpp"
-#include "seaforce/analysis/run_metrics.hpp"
+#include "seaforce/sim/run_metrics.hpp"
 #include "seaforce/sim/scenario.hpp"
 #include "seaforce/sim/trace.hpp"
 

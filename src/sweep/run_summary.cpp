@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "seaforce/analysis/metrics.hpp"
-#include "seaforce/analysis/run_metrics.hpp"
+#include "seaforce/sim/run_metrics.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 

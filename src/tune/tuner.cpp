@@ -7,7 +7,7 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/types.hpp>
 
-#include "seaforce/analysis/analytic_limits.hpp"
+#include "seaforce/sim/analytic_limits.hpp"
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The library's folders are layers: a folder includes only itself and the folders below it.
-#   core  <-  model  <-  control  <-  sim, analysis
-# (model is the plant and the human; control the laws, which see only nominal models; sim and
-# analysis run and study both.) Fails listing every include that points upwards or sideways,
+#   core  <-  model  <-  control  <-  analysis  <-  sim
+# (model is the plant and the human; control the laws, which see only nominal models; analysis
+# studies signals, transfer functions and loops; sim runs scenarios and judges their runs with
+# analysis' metrics.) Fails listing every include that points upwards or sideways,
 # e.g. a model/ header that includes sim/simulation_parameters.hpp.
 # Usage: check_layering.sh SOURCE_DIR
 set -euo pipefail
@@ -11,7 +12,7 @@ declare -A allowed=(
   [core]="core"
   [model]="core model"
   [control]="core model control"
-  [sim]="core model control sim"
+  [sim]="core model control analysis sim"
   [analysis]="core model control analysis"
 )
 status=0

@@ -3,7 +3,7 @@
 // unstable (continuous or sampled) are rejected with the reason, controllers without an
 // analysis pass.
 
-#include "seaforce/analysis/analytic_limits.hpp"
+#include "seaforce/sim/analytic_limits.hpp"
 
 #include <gtest/gtest.h>
 

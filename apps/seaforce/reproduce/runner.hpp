@@ -23,7 +23,7 @@ struct RunResult {
   /// summarize_run() over [spec.settle_time, end) (divergence over the whole run); periodic
   /// statistics only for sine references.
   RunMetrics metrics;
-  /// The first NaN or Inf of the trace (analysis/run_metrics.hpp describe_non_finite()), if any.
+  /// The first NaN or Inf of the trace (sim/run_metrics.hpp describe_non_finite()), if any.
   std::optional<std::string> non_finite;
   double wall_seconds = 0.0;       ///< compute time of this run [s]
   double simulated_seconds = 0.0;  ///< [s]

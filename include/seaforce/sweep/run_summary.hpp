@@ -1,7 +1,7 @@
 #pragma once
 /// The summary metrics of one simulated run, as the columns of `seaforce sweep`'s sweep.csv.
 /// They are read from the same metrics as `seaforce simulate`'s metrics.json
-/// (analysis/run_metrics.hpp: e = tau_s - tau_d with the true spring torque, the same windows), so
+/// (sim/run_metrics.hpp: e = tau_s - tau_d with the true spring torque, the same windows), so
 /// a sweep row and a simulate run of that point agree.
 ///
 /// Metric names, in column order ([Nm] unless stated):
@@ -38,7 +38,7 @@ struct RunSummary {
   /// false where a metric does not apply to the run (sliding.* without a sliding variable, a
   /// window too short for its statistics): written as an empty cell / null, not as nan.
   std::vector<bool> defined;
-  /// The first non-finite value of the run's trace (analysis/run_metrics.hpp
+  /// The first non-finite value of the run's trace (sim/run_metrics.hpp
   /// describe_non_finite()).
   std::optional<std::string> non_finite;
   bool diverged = false;

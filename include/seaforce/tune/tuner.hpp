@@ -8,7 +8,7 @@
 /// differ by their gains alone and the objective is a deterministic function of them. A
 /// candidate is infeasible, and never chosen, when
 ///   - its configuration is invalid (a value outside a field's range, Scenario::validate());
-///   - an analytic check rejects a sample before any simulation (analysis/analytic_limits.hpp:
+///   - an analytic check rejects a sample before any simulation (sim/analytic_limits.hpp:
 ///     the Eq. (17) margin, the ILAR k_r bound);
 ///   - any sample diverges (sweep/run_summary.hpp's divergence, non-finite values included);
 ///   - any sample breaks a --limit (tune_objective.hpp).

@@ -1,4 +1,4 @@
-#include "seaforce/analysis/analytic_limits.hpp"
+#include "seaforce/sim/analytic_limits.hpp"
 
 #include "seaforce/analysis/boundary_dynamics.hpp"
 #include "seaforce/analysis/pd_loop.hpp"

@@ -2,7 +2,7 @@
 // reference periods, each window's metrics equal to summarize_run over it, and a window too short
 // for its metrics reported as a failure instead of numbers.
 
-#include "seaforce/analysis/run_metrics.hpp"
+#include "seaforce/sim/run_metrics.hpp"
 
 #include <gtest/gtest.h>
 

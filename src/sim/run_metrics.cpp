@@ -1,4 +1,4 @@
-#include "seaforce/analysis/run_metrics.hpp"
+#include "seaforce/sim/run_metrics.hpp"
 
 #include <cmath>
 #include <exception>
