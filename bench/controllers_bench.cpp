@@ -18,9 +18,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <ctime>
+#include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "seaforce/control/any_controller.hpp"
+#include "seaforce/control/controller_registry.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 
 namespace seaforce {
@@ -38,7 +42,7 @@ const std::vector<ControllerInput>& recorded_inputs() {
     SimulatedSea sea(s);
     const ReferenceGenerator reference(s.reference, s.sim.duration);
     ControllerConfig config;
-    config.kind = ControllerKind::kIla;
+    config.set_kind(ControllerKind::kIla);
     AnyController controller = make_controller(config, s.sim.control_period());
     std::vector<ControllerInput> recorded;
     recorded.reserve(kInputs);
@@ -118,7 +122,7 @@ void time_updates(benchmark::State& state, C& controller) {
 /// Through AnyController (std::visit), as the CLI and Python use it.
 void BM_AnyController(benchmark::State& state, ControllerKind kind) {
   ControllerConfig config;
-  config.kind = kind;
+  config.set_kind(kind);
   AnyController controller = make_controller(config, 1.0 / 3000.0);
   time_updates(state, controller);
 }
@@ -127,44 +131,34 @@ void BM_AnyController(benchmark::State& state, ControllerKind kind) {
 template <class Law>
 void time_law(benchmark::State& state, ControllerKind kind) {
   ControllerConfig config;
-  config.kind = kind;
+  config.set_kind(kind);
   const AnyController configured = make_controller(config, 1.0 / 3000.0);
   Law controller = std::get<Law>(configured.law());
   time_updates(state, controller);
 }
-void BM_SlidingMode(benchmark::State& state, ControllerKind kind) {
-  time_law<SlidingModeController>(state, kind);
-}
-void BM_IntegralSlidingMode(benchmark::State& state, ControllerKind kind) {
-  time_law<IntegralSlidingModeController>(state, kind);
-}
-void BM_SuperTwisting(benchmark::State& state, ControllerKind kind) {
-  time_law<SuperTwistingController>(state, kind);
-}
-void BM_PassivePid(benchmark::State& state, ControllerKind kind) {
-  time_law<PassivePidController>(state, kind);
-}
-void BM_Adaptive(benchmark::State& state, ControllerKind kind) {
-  time_law<AdaptiveController>(state, kind);
+/// The law class of a kind, found through the registry's law index.
+template <std::size_t... I>
+void time_law_of(benchmark::State& state, ControllerKind kind, std::index_sequence<I...>) {
+  ((controller_row(kind).law == I
+        ? time_law<std::variant_alternative_t<I, ControllerLaws::Variant>>(state, kind)
+        : void()),
+   ...);
 }
 
-BENCHMARK_CAPTURE(BM_AnyController, sm, ControllerKind::kSm);
-BENCHMARK_CAPTURE(BM_AnyController, ism, ControllerKind::kIsm);
-BENCHMARK_CAPTURE(BM_AnyController, ila, ControllerKind::kIla);
-BENCHMARK_CAPTURE(BM_AnyController, ilar, ControllerKind::kIlar);
-BENCHMARK_CAPTURE(BM_AnyController, stw, ControllerKind::kStw);
-BENCHMARK_CAPTURE(BM_AnyController, pid, ControllerKind::kPid);
-BENCHMARK_CAPTURE(BM_AnyController, pd, ControllerKind::kPd);
-BENCHMARK_CAPTURE(BM_AnyController, adaptive, ControllerKind::kAdaptive);
-
-BENCHMARK_CAPTURE(BM_SlidingMode, sm, ControllerKind::kSm);
-BENCHMARK_CAPTURE(BM_IntegralSlidingMode, ism, ControllerKind::kIsm);
-BENCHMARK_CAPTURE(BM_IntegralSlidingMode, ila, ControllerKind::kIla);
-BENCHMARK_CAPTURE(BM_IntegralSlidingMode, ilar, ControllerKind::kIlar);
-BENCHMARK_CAPTURE(BM_SuperTwisting, stw, ControllerKind::kStw);
-BENCHMARK_CAPTURE(BM_PassivePid, pid, ControllerKind::kPid);
-BENCHMARK_CAPTURE(BM_PassivePid, pd, ControllerKind::kPd);
-BENCHMARK_CAPTURE(BM_Adaptive, adaptive, ControllerKind::kAdaptive);
+/// Two benchmarks per registered kind: BM_AnyController/<kind> and BM_Law/<kind>.
+const bool kRegistered = [] {
+  for (const ControllerRow& row : kControllerRegistry) {
+    const std::string name(row.name);
+    benchmark::RegisterBenchmark(("BM_AnyController/" + name).c_str(), BM_AnyController, row.kind);
+    benchmark::RegisterBenchmark(("BM_Law/" + name).c_str(),
+                                 [](benchmark::State& state, ControllerKind kind) {
+                                   time_law_of(state, kind,
+                                               std::make_index_sequence<ControllerLaws::size>{});
+                                 },
+                                 row.kind);
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace seaforce

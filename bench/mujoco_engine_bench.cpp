@@ -37,7 +37,7 @@ double thread_cpu_ns() {
 
 Scenario paper_scenario(PlantEngineKind engine, bool contact) {
   Scenario s;  // Table 1 plant, wood frame held until 1.4 s, 4 Hz 0.2 Nm
-  s.controller.kind = seaforce::ControllerKind::kIla;
+  s.controller.set_kind(seaforce::ControllerKind::kIla);
   s.sim.engine = engine;
   if (contact) {
     // The closed-loop impact test of tests/mujoco: a weak grip, a hit per period at 0.3 rad.

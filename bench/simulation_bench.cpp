@@ -25,7 +25,7 @@ using seaforce::bench::min_of;
 
 Scenario paper_scenario(seaforce::PlantIntegrator integrator) {
   Scenario s;  // defaults: Table 1 plant, wood frame held until 1.4 s, 4 Hz 0.2 Nm, ILA
-  s.controller.kind = seaforce::ControllerKind::kIla;
+  s.controller.set_kind(seaforce::ControllerKind::kIla);
   s.sim.integrator = integrator;
   return s;
 }
@@ -34,7 +34,8 @@ Scenario paper_scenario(seaforce::PlantIntegrator integrator) {
 void BM_ClosedLoopIla(benchmark::State& state) {
   const Scenario s = paper_scenario(seaforce::PlantIntegrator::kRk4);
   seaforce::IntegralSlidingModeController ila(
-      seaforce::integral_sliding_mode_parameters(s.controller), s.sim.control_period());
+      s.controller.parameters<seaforce::IntegralSlidingModeController::Parameters>(),
+      s.sim.control_period());
   seaforce::bench::measure_closed_loop(state, ila, s);
 }
 
@@ -43,7 +44,8 @@ void BM_ClosedLoopIlaFiniteDifference(benchmark::State& state) {
   Scenario s = paper_scenario(seaforce::PlantIntegrator::kRk4);
   s.sensors.velocity_estimator = seaforce::VelocityEstimatorKind::kFiniteDifference;
   seaforce::IntegralSlidingModeController ila(
-      seaforce::integral_sliding_mode_parameters(s.controller), s.sim.control_period());
+      s.controller.parameters<seaforce::IntegralSlidingModeController::Parameters>(),
+      s.sim.control_period());
   seaforce::bench::measure_closed_loop(state, ila, s);
 }
 

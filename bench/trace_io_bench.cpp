@@ -20,7 +20,7 @@ using seaforce::io::TraceFormat;
 
 Scenario sixty_seconds() {
   Scenario s;  // defaults: Table 1 plant, wood frame held until 1.4 s, 4 Hz 0.2 Nm, ILA
-  s.controller.kind = seaforce::ControllerKind::kIla;
+  s.controller.set_kind(seaforce::ControllerKind::kIla);
   s.sim.duration = 60.0;
   return s;
 }

@@ -54,18 +54,10 @@ reference:
   amplitude: 0.2                 # [Nm]
   frequency: 4.0                 # [Hz]
 
-# Section 5 gains with ERRATA 2: lambda1 = 2 sqrt(k/Jm), lambda2 = k/Jm (8 Hz, k_p = 0).
+# Appendix B with the preset of `controller.kind: adaptive` (docs/configuration.md lists its
+# fields); reproduce also runs this file with `controller.kind=ilar`, ILAR's preset.
 controller:
   kind: adaptive
-  lambda1: auto
-  lambda2: auto
-  switching_gain: 0.5            # Table 2's k [Nm]
-  boundary_layer: 20.0           # Phi [Nm/s]
-  reset_threshold: 30.0          # w_th [Nm/s]
-  resonator:
-    frequency: 4.0               # omega_r / 2 pi [Hz]: the task frequency
-    damping: 0.9                 # psi, "slightly < 1" (ERRATA 6)
-    gain: 0.2                    # k_r [s/Nm] (not in the paper)
 
 sim:
   duration: 4.0                  # [s]

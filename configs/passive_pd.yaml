@@ -47,11 +47,10 @@ reference:
 
 controller:
   kind: pd
-  pd:
-    p_gain: 1.3                  # P [-]
-    i_gain: 0.0                  # no integral
-    d_gain: 0.078                # D [s]
-    feedforward_gain: 2.64       # 1 + Jm/J_W (ERRATA 8)
+  p_gain: 1.3                    # P [-]
+  i_gain: 0.0                    # no integral
+  d_gain: 0.078                  # D [s]
+  feedforward_gain: 2.64         # 1 + Jm/J_W (ERRATA 8)
 
 sim:
   duration: 5.0                  # [s]

@@ -47,12 +47,11 @@ reference:
 
 controller:
   kind: pid
-  pid:
-    p_gain: 10.0                 # P [-]
-    i_gain: 4.0                  # I [1/s]
-    d_gain: 0.1                  # D [s]
-    integral_rolloff: 1.0        # [Hz] (ERRATA 7)
-    feedforward_gain: 1.0        # tau_m += tau_d
+  p_gain: 10.0                   # P [-]
+  i_gain: 4.0                    # I [1/s]
+  d_gain: 0.1                    # D [s]
+  integral_rolloff: 1.0          # [Hz] (ERRATA 7)
+  feedforward_gain: 1.0          # tau_m += tau_d
 
 sim:
   duration: 5.5                  # [s]

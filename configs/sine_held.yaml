@@ -54,10 +54,8 @@ controller:
   switching_gain: 0.5            # Table 2's k [Nm]
   boundary_layer: 20.0           # Phi [Nm/s]
   reset_threshold: 30.0          # w_th [Nm/s]
-  resonator:
-    frequency: 4.0               # omega_r / 2 pi [Hz]: the task frequency
-    damping: 0.9                 # psi, "slightly < 1" (ERRATA 6)
-    gain: 0.2                    # k_r [s/Nm] (not in the paper)
+  # ILA has no resonator: `--controller ilar` adds it with its preset (4 Hz, psi = 0.9,
+  # k_r = 0.2) and keeps the values above; set controller.resonator.* after the kind.
 
 sim:
   duration: 31.0                  # [s]

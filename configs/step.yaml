@@ -46,18 +46,12 @@ reference:
   amplitude: 0.5                 # [Nm]; 1.0 for the right column of Fig. 10
   start_time: 0.05               # [s]
 
-# Section 5 gains with ERRATA 2: lambda1 = 2 sqrt(k/Jm), lambda2 = k/Jm (8 Hz, k_p = 0).
+# Section 5 gains with ERRATA 2: lambda1 = 2 sqrt(k/Jm) (8 Hz). SM has no lambda2, boundary
+# layer or reset: `--controller ism|ila|ilar` takes those from the kind's preset.
 controller:
   kind: sm
   lambda1: auto
-  lambda2: auto
   switching_gain: 0.5            # Table 2's k [Nm]
-  boundary_layer: 20.0           # Phi [Nm/s]
-  reset_threshold: 30.0          # w_th [Nm/s]
-  resonator:
-    frequency: 4.0               # omega_r / 2 pi [Hz]: the task frequency
-    damping: 0.9                 # psi, "slightly < 1" (ERRATA 6)
-    gain: 0.2                    # k_r [s/Nm] (not in the paper)
 
 sim:
   duration: 0.6                  # [s]

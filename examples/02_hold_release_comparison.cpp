@@ -46,10 +46,10 @@ int main(int argc, char** argv) {
     std::printf("%-9s%13s%13s   per period\n", "law", "held", "released");
     for (const char* name : {"sm", "ism", "ila", "ilar", "stw", "pid", "pd", "adaptive"}) {
       Scenario s = base;
-      s.controller.kind = *parse_controller_kind(name);
+      s.controller.set_kind(*parse_controller_kind(name));
       const SimulationResult r = simulate(s);
       // AD's error is e = tau_s - tau_r (Appendix B), the others' e = tau_s - tau_d.
-      const bool adaptive = s.controller.kind == ControllerKind::kAdaptive;
+      const bool adaptive = s.controller.kind() == ControllerKind::kAdaptive;
       const auto target = r.trace.column(adaptive ? "tau_r" : "tau_d");
       const auto t = r.trace.column("t");
       const auto tau_s = r.trace.column("tau_s");

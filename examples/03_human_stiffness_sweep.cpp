@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
       std::vector<double> row;
       for (const double k : stiffness) {
         Scenario s = base;
-        s.controller.kind = *parse_controller_kind(name);
+        s.controller.set_kind(*parse_controller_kind(name));
         s.human.stiffness = k;
         const SimulationResult r = simulate(s);
         row.push_back(periodic_error_statistics(r.trace.column("t"), r.trace.column("tau_d"),

@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     const Scenario s = load_scenario(configs / "step.yaml");
     PdController pd;
     PdController::Parameters parameters;
-    parameters.nominal_stiffness = s.controller.nominal.spring_stiffness;
+    parameters.nominal_stiffness = s.controller.nominal().spring_stiffness;
     pd.configure(parameters, s.sim.control_period());
 
     SimulatedSea sea(s);

@@ -111,7 +111,7 @@ void closed_loop() {
     PeriodicErrorStatistics stats[2][2];  // [engine][window]
     for (int e = 0; e < 2; ++e) {
       Scenario s;
-      s.controller.kind = kind;
+      s.controller.set_kind(kind);
       s.sim.engine = e == 0 ? PlantEngineKind::kBuiltin : PlantEngineKind::kMujoco;
       const SimulationResult r = simulate(s);
       const TimeWindow windows[2] = {{0.25, 1.25}, {1.5, 3.0}};
@@ -191,7 +191,7 @@ void impacts() {
     std::vector<double> peaks[2];
     for (int e = 0; e < 2; ++e) {
       Scenario s;
-      s.controller.kind = kind;
+      s.controller.set_kind(kind);
       s.sim.engine = e == 0 ? PlantEngineKind::kBuiltin : PlantEngineKind::kMujoco;
       s.human.schedule = HumanSchedule::kHeld;
       s.human.stiffness = 0.5;
@@ -239,7 +239,7 @@ void integrator_study() {
     std::printf("  %2d sub-steps:", substeps);
     for (int variant = 0; variant < 3; ++variant) {
       Scenario s;
-      s.controller.kind = ControllerKind::kIsm;
+      s.controller.set_kind(ControllerKind::kIsm);
       s.sim.plant_substeps = substeps;
       s.sim.engine = variant == 0 ? PlantEngineKind::kBuiltin : PlantEngineKind::kMujoco;
       if (variant == 2) s.sim.mujoco_model = euler.string();

@@ -107,7 +107,7 @@ json run_metrics_json(const Scenario& s, const Trace& trace) {
   const bool periodic = is_periodic(s.reference);
   RunMetricsSettings settings;
   settings.reference_frequency = periodic ? s.reference.frequency : 0.0;
-  settings.divergence.torque_limit = s.controller.torque_limit;
+  settings.divergence.torque_limit = s.controller.torque_limit();
   const RunSignals signals{trace.column("t"), trace.column("tau_d"), trace.column("tau_s"),
                            trace.column("tau_m"), trace.column("tau_contact")};
 

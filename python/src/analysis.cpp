@@ -55,12 +55,12 @@ py::dict frequency_dict(const std::vector<FrequencyPoint>& points) {
 /// (its controller's nominal model).
 NominalModel nominal_of(py::handle object) {
   if (py::isinstance<NominalModel>(object)) return object.cast<NominalModel>();
-  if (py::isinstance<Scenario>(object)) return scenario_of(object).controller.nominal;
+  if (py::isinstance<Scenario>(object)) return scenario_of(object).controller.nominal();
   if (py::isinstance<ScenarioSection>(object)) {
     const auto& section = object.cast<ScenarioSection&>();
     const Scenario& s = scenario_of(object);
-    if (section.prefix == "controller.nominal") return s.controller.nominal;
-    if (section.prefix == "controller") return s.controller.nominal;
+    if (section.prefix == "controller.nominal") return s.controller.nominal();
+    if (section.prefix == "controller") return s.controller.nominal();
     if (section.prefix == "plant") return NominalModel::from(s.plant);
   }
   throw py::type_error(

@@ -90,7 +90,7 @@ py::dict section_dict(const Scenario& scenario, std::string_view prefix, bool fl
   py::dict out;
   for (const FieldInfo& field : scenario_fields()) {
     const auto rel = relative_to(field.path, prefix);
-    if (!rel) continue;
+    if (!rel || !field_applies(field, scenario)) continue;
     if (flat) {
       out[py::str(std::string(*rel))] = field_value(scenario, field);
       continue;
@@ -123,7 +123,9 @@ std::vector<std::string> children(std::string_view prefix) {
 /// Every field as text: the pickled form (restored without validation, like a copy).
 py::dict text_state(const Scenario& scenario) {
   py::dict state;
-  for (const FieldInfo& field : scenario_fields()) state[py::str(field.path)] = field.get(scenario);
+  for (const FieldInfo& field : scenario_fields()) {
+    if (field_applies(field, scenario)) state[py::str(field.path)] = field.get(scenario);
+  }
   return state;
 }
 
@@ -164,8 +166,10 @@ void bind_config(py::module_& m) {
       .def_readonly("description", &FieldInfo::description)
       .def_readonly("allowed", &FieldInfo::allowed, "allowed range or values, as text")
       .def_readonly("choices", &FieldInfo::choices, "the names of an enum field")
-      .def_property_readonly("default",
-                             [](const FieldInfo& f) { return field_value(Scenario{}, f); })
+      .def_readonly("kinds", &FieldInfo::kinds,
+                    "controller fields: the kinds whose law declares it; empty: every scenario")
+      .def_property_readonly(
+          "default", [](const FieldInfo& f) { return field_value(default_scenario_for(f), f); })
       .def("__repr__", [](const FieldInfo& f) {
         return "FieldInfo(" + f.path + ": " + std::string(to_string(f.type)) +
                (f.unit.empty() ? "" : " [" + f.unit + "]") + ", allowed " + f.allowed + ")";

@@ -5,12 +5,15 @@
 
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 #include "bindings.hpp"
 #include "repr.hpp"
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/controller_config.hpp"
+#include "seaforce/control/controller_registry.hpp"
 
 namespace py = pybind11;
 
@@ -159,24 +162,20 @@ void bind_controller_io(py::module_& m) {
             .str();
       });
 
-  py::enum_<ControllerKind>(m, "ControllerKind", "The control laws (names as in the YAML).")
-      .value("SM", ControllerKind::kSm)
-      .value("ISM", ControllerKind::kIsm)
-      .value("ILA", ControllerKind::kIla)
-      .value("ILAR", ControllerKind::kIlar)
-      .value("STW", ControllerKind::kStw)
-      .value("PID", ControllerKind::kPid)
-      .value("PD", ControllerKind::kPd)
-      .value("ADAPTIVE", ControllerKind::kAdaptive);
+  py::enum_<ControllerKind> kinds(m, "ControllerKind", "The control laws (names as in the YAML).");
+  for (const ControllerRow& row : kControllerRegistry) {
+    std::string name(row.name);
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    kinds.value(name.c_str(), row.kind, std::string(row.description).c_str());
+  }
 
   m.def(
       "controller_kinds",
       []() {
         py::dict kinds;
-        for (auto kind : {ControllerKind::kSm, ControllerKind::kIsm, ControllerKind::kIla,
-                          ControllerKind::kIlar, ControllerKind::kStw, ControllerKind::kPid,
-                          ControllerKind::kPd, ControllerKind::kAdaptive}) {
-          kinds[py::str(std::string(to_string(kind)))] = py::str(std::string(describe(kind)));
+        for (const ControllerRow& row : kControllerRegistry) {
+          kinds[py::str(std::string(row.name))] = py::str(std::string(row.description));
         }
         return kinds;
       },

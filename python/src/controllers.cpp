@@ -15,9 +15,11 @@
 #include <variant>
 
 #include "bindings.hpp"
+#include "declared_fields.hpp"
 #include "scenario_access.hpp"
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/control/any_controller.hpp"
+#include "seaforce/core/config_error.hpp"
 #include "struct_binder.hpp"
 
 namespace py = pybind11;
@@ -26,20 +28,28 @@ namespace seaforce::python {
 namespace {
 
 /// The methods every law shares (the Controller concept), plus from_config to build a law from
-/// a scenario's controller section with the mapping make_controller uses.
-template <class C, class ParametersFromConfig>
-void bind_law_methods(py::class_<C>& cls, ParametersFromConfig from_config) {
+/// a scenario's controller section whose kind has this law.
+template <class C>
+void bind_law_methods(py::class_<C>& cls) {
   using P = typename C::Parameters;
   cls.def(py::init<>(), "The default parameters at 3 kHz.")
       .def(py::init<const P&, double>(), py::arg("parameters"), py::arg("dt"),
            "Validates (ConfigError naming the field) and configures; dt: control period [s].")
       .def_static(
           "from_config",
-          [from_config](const py::object& config, double dt) {
-            return C(from_config(controller_config_of(config)), dt);
+          [](const py::object& config, double dt) {
+            const ControllerConfig c = controller_config_of(config);
+            const P* parameters = std::get_if<P>(&c.law());
+            if (parameters == nullptr) {
+              throw ConfigError("controller.kind = " + std::string(to_string(c.kind())) +
+                                ": its law is not " +
+                                py::str(py::type::of<C>().attr("__name__")).cast<std::string>());
+            }
+            return C(*parameters, dt);
           },
           py::arg("config"), py::arg("dt"),
-          "From a scenario's controller section (or a Scenario, or a dict of controller fields).")
+          "From a scenario's controller section (or a Scenario, or a dict of controller fields) "
+          "whose kind has this law.")
       .def("configure", &C::configure, py::arg("parameters"), py::arg("dt"))
       .def("reset", &C::reset)
       .def("update", &C::update, py::arg("input"),
@@ -52,24 +62,21 @@ void bind_law_methods(py::class_<C>& cls, ParametersFromConfig from_config) {
 }
 
 void bind_building_blocks(py::module_& m) {
-  StructBinder<NominalModel>(m, "NominalModel", "What a controller believes about the actuator.")
-      .field("spring_stiffness", &NominalModel::spring_stiffness, "k [Nm/rad]")
-      .field("motor_inertia", &NominalModel::motor_inertia, "Jm [kg m^2]")
-      .field("link_inertia", &NominalModel::link_inertia, "Jl [kg m^2]")
-      .field("torque_constant", &NominalModel::torque_constant, "kt [Nm/A]")
-      .finish()
-      .def("validate", &NominalModel::validate, py::arg("prefix") = "controller.nominal");
+  StructBinder<NominalModel> nominal(m, "NominalModel",
+                                     "What a controller believes about the actuator.");
+  bind_declared_fields(nominal, {NominalModel{}});
+  nominal.finish().def("validate", &NominalModel::validate,
+                       py::arg("prefix") = "controller.nominal");
 
   py::enum_<BoundaryKind>(m, "BoundaryKind", "The boundary function h(w) of the integral SMC.")
       .value("SIGN", BoundaryKind::kSign, "sign(w): ISM, Eq. (5)")
       .value("LINEAR", BoundaryKind::kLinear, "Eq. (7): ILA")
       .value("LINEAR_RESONATOR", BoundaryKind::kLinearResonator, "Eq. (21): ILAR");
 
-  StructBinder<ResonatorConfig>(m, "ResonatorConfig", "R(s) of Eq. (22) and its gain k_r.")
-      .field("frequency", &ResonatorConfig::frequency, "omega_r / 2 pi [Hz]")
-      .field("damping", &ResonatorConfig::damping, "psi [-]")
-      .field("gain", &ResonatorConfig::gain, "k_r [s/Nm]")
-      .finish();
+  StructBinder<ResonatorConfig> resonator(m, "ResonatorConfig",
+                                          "R(s) of Eq. (22) and its gain k_r.");
+  bind_declared_fields(resonator, {ResonatorConfig{}});
+  resonator.finish();
 
   StructBinder<IntegralSlidingSurface::State>(m, "SurfaceState", "The integral of Eq. (18).")
       .readonly("integral", &IntegralSlidingSurface::State::integral, "[Nm s]")
@@ -94,19 +101,16 @@ void bind_sliding_mode(py::module_& m) {
   py::class_<C> cls(m, "SlidingModeController",
                     "SM: standard surface (12), equivalent control (14), tau_m = tau_eq - g "
                     "sign(w).");
-  StructBinder<C::Parameters>(cls, "Parameters", "SM parameters.")
-      .field("nominal", &C::Parameters::nominal, "nominal model")
-      .field("lambda_", &C::Parameters::lambda, "lambda [rad/s]; NaN = 2 sqrt(k/Jm)")
-      .field("switching_gain", &C::Parameters::switching_gain, "g [Nm]")
-      .field("acceleration_feedforward", &C::Parameters::acceleration_feedforward, "")
-      .field("torque_limit", &C::Parameters::torque_limit, "[Nm]")
-      .finish()
-      .def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  {
+    StructBinder<C::Parameters> parameters(cls, "Parameters", "SM parameters.");
+    bind_declared_fields(parameters, law_presets<C>());
+    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  }
   StructBinder<C::State>(cls, "State", "The last update's values.")
       .readonly("w", &C::State::w, "[Nm/s]")
       .readonly("tau_eq", &C::State::tau_eq, "[Nm]")
       .finish();
-  bind_law_methods(cls, &sliding_mode_parameters);
+  bind_law_methods(cls);
 }
 
 void bind_integral_sliding_mode(py::module_& m) {
@@ -114,22 +118,13 @@ void bind_integral_sliding_mode(py::module_& m) {
   py::class_<C> cls(m, "IntegralSlidingModeController",
                     "ISM, ILA and ILAR: integral surface (18), equivalent control (19), "
                     "tau_m = tau_eq - g h(w), re-initialisation (20).");
-  StructBinder<C::Parameters>(cls, "Parameters", "ISM/ILA/ILAR parameters.")
-      .field("nominal", &C::Parameters::nominal, "nominal model")
-      .field("boundary", &C::Parameters::boundary,
-             "SIGN (ISM), LINEAR (ILA), "
-             "LINEAR_RESONATOR (ILAR)")
-      .field("lambda1", &C::Parameters::lambda1, "[rad/s]; NaN = 2 sqrt(lambda2)")
-      .field("lambda2", &C::Parameters::lambda2, "[rad^2/s^2]; NaN = k/Jm")
-      .field("switching_gain", &C::Parameters::switching_gain, "g [Nm]")
-      .field("boundary_layer", &C::Parameters::boundary_layer, "Phi [Nm/s]")
-      .field("reset_threshold", &C::Parameters::reset_threshold, "w_th [Nm/s]")
-      .field("reinitialize", &C::Parameters::reinitialize, "Eq. (20)")
-      .field("acceleration_feedforward", &C::Parameters::acceleration_feedforward, "")
-      .field("torque_limit", &C::Parameters::torque_limit, "[Nm]")
-      .field("resonator", &C::Parameters::resonator, "ILAR only")
-      .finish()
-      .def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  {
+    StructBinder<C::Parameters> parameters(cls, "Parameters", "ISM/ILA/ILAR parameters.");
+    parameters.field("boundary", &C::Parameters::boundary,
+                     "SIGN (ism), LINEAR (ila), LINEAR_RESONATOR (ilar): set by the kind");
+    bind_declared_fields(parameters, law_presets<C>());
+    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  }
   StructBinder<C::State>(cls, "State", "Surface integral, resonator, last values.")
       .readonly("surface", &C::State::surface, "")
       .readonly("resonator", &C::State::resonator, "")
@@ -137,7 +132,7 @@ void bind_integral_sliding_mode(py::module_& m) {
       .readonly("w", &C::State::w, "[Nm/s]")
       .readonly("tau_eq", &C::State::tau_eq, "[Nm]")
       .finish();
-  bind_law_methods(cls, &integral_sliding_mode_parameters);
+  bind_law_methods(cls);
   cls.def_property_readonly("equivalent_control_gains",
                             [](const C& c) { return c.equivalent_control_gains(); });
 }
@@ -147,26 +142,18 @@ void bind_super_twisting(py::module_& m) {
   py::class_<C> cls(m, "SuperTwistingController",
                     "STW on the integral surface: tau_m = tau_eq - alpha |w|^(1/2) sign(w) + z, "
                     "z' = -beta sign(w), |z| <= z_max.");
-  StructBinder<C::Parameters>(cls, "Parameters", "STW parameters.")
-      .field("nominal", &C::Parameters::nominal, "nominal model")
-      .field("lambda1", &C::Parameters::lambda1, "[rad/s]")
-      .field("lambda2", &C::Parameters::lambda2, "[rad^2/s^2]")
-      .field("proportional_gain", &C::Parameters::proportional_gain, "alpha")
-      .field("integral_gain", &C::Parameters::integral_gain, "beta [Nm/s]")
-      .field("integral_limit", &C::Parameters::integral_limit, "z_max [Nm]")
-      .field("reset_threshold", &C::Parameters::reset_threshold, "w_th [Nm/s]")
-      .field("reinitialize", &C::Parameters::reinitialize, "Eq. (20)")
-      .field("acceleration_feedforward", &C::Parameters::acceleration_feedforward, "")
-      .field("torque_limit", &C::Parameters::torque_limit, "[Nm]")
-      .finish()
-      .def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  {
+    StructBinder<C::Parameters> parameters(cls, "Parameters", "STW parameters.");
+    bind_declared_fields(parameters, law_presets<C>());
+    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  }
   StructBinder<C::State>(cls, "State", "Surface integral, z, last values.")
       .readonly("surface", &C::State::surface, "")
       .readonly("z", &C::State::z, "[Nm]")
       .readonly("w", &C::State::w, "[Nm/s]")
       .readonly("tau_eq", &C::State::tau_eq, "[Nm]")
       .finish();
-  bind_law_methods(cls, &super_twisting_parameters);
+  bind_law_methods(cls);
   cls.def_property_readonly("equivalent_control_gains",
                             [](const C& c) { return c.equivalent_control_gains(); });
 }
@@ -175,43 +162,28 @@ void bind_passive_pid(py::module_& m) {
   using C = PassivePidController;
   py::class_<C> cls(m, "PassivePidController",
                     "Passive PID/PD: tau_m = f tau_d + P e + D LP(s) e' + I / (s + 2 pi f_ro) e.");
-  StructBinder<C::Parameters>(cls, "Parameters", "PID/PD parameters.")
-      .field("nominal", &C::Parameters::nominal, "only k is used")
-      .field("p_gain", &C::Parameters::p_gain, "P [-]")
-      .field("i_gain", &C::Parameters::i_gain, "I [1/s]")
-      .field("d_gain", &C::Parameters::d_gain, "D [s]")
-      .field("integral_rolloff", &C::Parameters::integral_rolloff, "f_ro [Hz]")
-      .field("derivative_cutoff", &C::Parameters::derivative_cutoff, "[Hz]; 0 = none")
-      .field("feedforward_gain", &C::Parameters::feedforward_gain, "f [-]")
-      .field("torque_limit", &C::Parameters::torque_limit, "[Nm]")
-      .finish()
-      .def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  {
+    StructBinder<C::Parameters> parameters(cls, "Parameters", "PID/PD parameters.");
+    bind_declared_fields(parameters, law_presets<C>());
+    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  }
   StructBinder<C::State>(cls, "State", "Integrator and derivative filter.")
       .readonly("integral", &C::State::integral, "[Nm s]")
       .readonly("derivative", &C::State::derivative, "[Nm/s]")
       .readonly("initialized", &C::State::initialized, "")
       .finish();
-  bind_law_methods(cls, &passive_pid_parameters);
+  bind_law_methods(cls);
 }
 
 void bind_adaptive(py::module_& m) {
   using C = AdaptiveController;
   py::class_<C> cls(m, "AdaptiveController",
                     "Appendix B: reference model (26), control (27), adaptation (28).");
-  StructBinder<C::Parameters>(cls, "Parameters", "Adaptive controller parameters.")
-      .field("nominal", &C::Parameters::nominal, "nominal model")
-      .field("reference_bandwidth", &C::Parameters::reference_bandwidth, "[Hz]")
-      .field("tracking_bandwidth", &C::Parameters::tracking_bandwidth, "[Hz]")
-      .field("adaptation_rate_b", &C::Parameters::adaptation_rate_b, "rho_b")
-      .field("adaptation_rate_c", &C::Parameters::adaptation_rate_c, "rho_c")
-      .field("forgetting", &C::Parameters::forgetting, "sigma")
-      .field("robust_gain", &C::Parameters::robust_gain, "epsilon [s^2/rad]")
-      .field("initial_b", &C::Parameters::initial_b, "b-hat(0) [s]")
-      .field("initial_c", &C::Parameters::initial_c, "c-hat(0) [-]")
-      .field("estimate_limit", &C::Parameters::estimate_limit, "")
-      .field("torque_limit", &C::Parameters::torque_limit, "[Nm]")
-      .finish()
-      .def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  {
+    StructBinder<C::Parameters> parameters(cls, "Parameters", "Adaptive controller parameters.");
+    bind_declared_fields(parameters, law_presets<C>());
+    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+  }
   StructBinder<C::State>(cls, "State", "Reference model and estimates.")
       .readonly("reference", &C::State::reference, "")
       .readonly("b_hat", &C::State::b_hat, "[s]")
@@ -219,7 +191,7 @@ void bind_adaptive(py::module_& m) {
       .readonly("s", &C::State::s, "[Nm/s]")
       .readonly("initialized", &C::State::initialized, "")
       .finish();
-  bind_law_methods(cls, &adaptive_parameters);
+  bind_law_methods(cls);
 }
 
 /// The controller section of a default scenario holding config: its fields as a dict, named as

@@ -112,6 +112,9 @@ std::vector<std::pair<std::string, py::object>> flatten_dict(py::handle mapping,
   std::vector<std::pair<std::string, py::object>> out;
   std::set<std::string> seen;
   flatten_into(mapping, std::string(prefix), out, seen);
+  // The kind first, as in a YAML file: it decides which controller fields exist.
+  std::stable_partition(out.begin(), out.end(),
+                        [](const auto& entry) { return entry.first == "controller.kind"; });
   return out;
 }
 

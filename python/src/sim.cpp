@@ -280,7 +280,7 @@ void bind_result(py::module_& m) {
       .def("__repr__", [](const PySimulationResult& r) {
         return "seaforce.SimulationResult(name=" +
                py::repr(py::str(r.result.scenario.name)).cast<std::string>() +
-               ", controller=" + std::string(to_string(r.result.scenario.controller.kind)) +
+               ", controller=" + std::string(to_string(r.result.scenario.controller.kind())) +
                ", rows=" + std::to_string(r.result.trace.size()) + ")";
       });
 

@@ -39,6 +39,15 @@ class StructBinder {
     return *this;
   }
 
+  /// A read-write attribute through a getter and a setter (declared_fields.hpp).
+  template <class Getter, class Setter>
+  StructBinder& property(const std::string& name, Getter getter, Setter setter,
+                         const std::string& doc) {
+    cls_.def_property(name.c_str(), getter, setter, doc.c_str());
+    names_->push_back(name);
+    return *this;
+  }
+
   /// A read-only computed attribute (e.g. a std::vector member returned as a numpy array).
   template <class Getter>
   StructBinder& computed(const char* name, Getter getter, const char* doc) {

@@ -83,17 +83,22 @@ std::optional<std::string> BoundaryDynamics::validate(const std::string& prefix)
 }
 
 BoundaryDynamics boundary_dynamics_from(const ControllerConfig& config) {
+  const auto* p = std::get_if<IntegralSlidingModeController::Parameters>(&config.law());
+  if (p == nullptr || p->boundary == BoundaryKind::kSign) {
+    throw ConfigError("controller.kind = " + std::string(to_string(config.kind())) +
+                      ": only ila and ilar have a linear boundary layer");
+  }
   BoundaryDynamics d;
-  d.switching_gain = config.switching_gain;
-  d.boundary_layer = config.boundary_layer;
-  d.spring_stiffness = config.nominal.spring_stiffness;
-  d.motor_inertia = config.nominal.motor_inertia;
-  d.resonator_frequency = config.resonator.frequency;
-  d.resonator_damping = config.resonator.damping;
-  // Only ILAR has the resonator inside its boundary.
-  d.resonator_gain = config.kind == ControllerKind::kIlar ? config.resonator.gain : 0.0;
-  d.lambda1 = config.lambda1;
-  d.lambda2 = config.lambda2;
+  d.switching_gain = p->switching_gain;
+  d.boundary_layer = p->boundary_layer;
+  d.spring_stiffness = p->nominal.spring_stiffness;
+  d.motor_inertia = p->nominal.motor_inertia;
+  // ILA holds the resonator's preset values without using them.
+  d.resonator_frequency = p->resonator.frequency;
+  d.resonator_damping = p->resonator.damping;
+  d.resonator_gain = p->boundary == BoundaryKind::kLinearResonator ? p->resonator.gain : 0.0;
+  d.lambda1 = p->lambda1;
+  d.lambda2 = p->lambda2;
   return d;
 }
 

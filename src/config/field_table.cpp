@@ -7,6 +7,7 @@
 #include <limits>
 #include <utility>
 
+#include "controller_fields.hpp"
 #include "edit_distance.hpp"
 #include "scalar_text.hpp"
 #include "seaforce/core/config_error.hpp"
@@ -45,8 +46,6 @@ const std::vector<std::string> kScheduleNames = {"hold_release", "held", "free"}
 const std::vector<std::string> kVoluntaryNames = {"none", "sine", "random"};
 const std::vector<std::string> kVelocityEstimatorNames = {"pulse_timing", "finite_difference"};
 const std::vector<std::string> kReferenceNames = {"sine", "step", "square", "chirp", "zero"};
-const std::vector<std::string> kControllerNames = {"sm",  "ism", "ila", "ilar",
-                                                   "stw", "pid", "pd",  "adaptive"};
 const std::vector<std::string> kIntegratorNames = {"rk4", "exact"};
 const std::vector<std::string> kEngineNames = {"builtin", "mujoco"};
 
@@ -166,31 +165,6 @@ Entry free_text(std::string path, Access access, std::string description) {
 #define F(member) \
 #member, [](auto& s) -> auto& { return s.member; }
 
-// The passive PID and PD share one struct; their fields differ only in the section name.
-template <class Access>
-void add_pid_fields(std::vector<Entry>& t, const std::string& section, Access pid,
-                    const std::string& law) {
-  const std::string p = section + ".";
-  t.push_back(number(
-      p + "p_gain", [pid](auto& s) -> auto& { return pid(s).p_gain; }, "",
-      law + ": proportional gain P on the torque error", kFromValidate));
-  t.push_back(number(
-      p + "i_gain", [pid](auto& s) -> auto& { return pid(s).i_gain; }, "1/s",
-      law + ": integral gain I, integral rolled off as I / (s + 2 pi f_ro)", kFromValidate));
-  t.push_back(number(
-      p + "d_gain", [pid](auto& s) -> auto& { return pid(s).d_gain; }, "s",
-      law + ": derivative gain D on the torque-error rate", kFromValidate));
-  t.push_back(number(
-      p + "integral_rolloff", [pid](auto& s) -> auto& { return pid(s).integral_rolloff; }, "Hz",
-      law + ": roll-off f_ro of the leaky integral (ERRATA 7)", kFromValidate));
-  t.push_back(number(
-      p + "derivative_cutoff", [pid](auto& s) -> auto& { return pid(s).derivative_cutoff; }, "Hz",
-      law + ": first-order roll-off of the derivative; 0 = none", kFromValidate));
-  t.push_back(number(
-      p + "feedforward_gain", [pid](auto& s) -> auto& { return pid(s).feedforward_gain; }, "",
-      law + ": tau_m += feedforward_gain tau_d", kFromValidate));
-}
-
 std::vector<Entry> make_entries() {
   std::vector<Entry> t;
   t.push_back(free_text(F(name), "short identifier of the scenario (file names, reports)"));
@@ -302,75 +276,8 @@ std::vector<Entry> make_entries() {
   t.push_back(number(F(reference.start_time), "s",
                      "tau_d starts (or steps) at this time; at most sim.duration", kFromValidate));
 
-  // controller: one flat configuration for every law (controller_config.hpp).
-  t.push_back(enumeration(F(controller.kind), kControllerNames,
-                          "the control law (`seaforce controllers` describes each)"));
-  t.push_back(number(F(controller.nominal.spring_stiffness), "Nm/rad",
-                     "the controller's belief of k; defaults to plant.spring_stiffness",
-                     kFromValidate));
-  t.push_back(number(F(controller.nominal.motor_inertia), "kg m^2",
-                     "the controller's belief of J_m; defaults to plant.motor_inertia",
-                     kFromValidate));
-  t.push_back(number(F(controller.nominal.link_inertia), "kg m^2",
-                     "the controller's belief of J_l; defaults to plant.link_inertia",
-                     kFromValidate));
-  t.push_back(number(F(controller.nominal.torque_constant), "Nm/A",
-                     "the controller's belief of k_t; defaults to plant.torque_constant",
-                     kFromValidate));
-  t.push_back(number_or_auto(F(controller.lambda1), "rad/s",
-                             "surface gain lambda1 of Eqs. (12), (18); auto = 2 sqrt(k/J_m) "
-                             "(critical damping, ERRATA 2)",
-                             kFromValidate));
-  t.push_back(number_or_auto(F(controller.lambda2), "rad^2/s^2",
-                             "surface gain lambda2 of Eq. (18); auto = k/J_m (k_p = 0, Appendix A)",
-                             kFromValidate));
-  t.push_back(number(F(controller.switching_gain), "Nm",
-                     "switching gain g (Table 2's k: 0.5; 0.2 for STW)", kFromValidate));
-  t.push_back(
-      number(F(controller.boundary_layer), "Nm/s", "boundary layer Phi of Eq. (7)", kFromValidate));
-  t.push_back(number(F(controller.reset_threshold), "Nm/s",
-                     "w_th: re-initialise the integral (Eq. (20)) when |w| exceeds it",
-                     kFromValidate));
-  t.push_back(boolean(F(controller.reinitialize),
-                      "apply Eq. (20) at start and whenever |w| > reset_threshold"));
-  t.push_back(boolean(F(controller.acceleration_feedforward),
-                      "include the + J_m theta_h'' estimate of Eqs. (14), (19)"));
-  t.push_back(number(F(controller.torque_limit), "Nm", "|tau_m| <= torque_limit", kFromValidate));
-  t.push_back(number(F(controller.resonator.frequency), "Hz",
-                     "resonator frequency omega_r / 2 pi: the task frequency (ILAR)",
-                     kFromValidate));
-  t.push_back(number(F(controller.resonator.damping), "",
-                     "resonator damping psi of Eq. (22) (ERRATA 6)", kFromValidate));
-  t.push_back(number(F(controller.resonator.gain), "s/Nm", "resonator gain k_r of Eq. (21)",
-                     kFromValidate));
-  t.push_back(number(F(controller.stw.proportional_gain), "Nm/(Nm/s)^0.5",
-                     "super-twisting alpha of u = -alpha |w|^(1/2) sign(w) + z", kFromValidate));
-  t.push_back(number(F(controller.stw.integral_gain), "Nm/s",
-                     "super-twisting beta of z' = -beta sign(w)", kFromValidate));
-  t.push_back(number(F(controller.stw.integral_limit), "Nm", "bound on |z| (Table 2's 0.2 Nm)",
-                     kFromValidate));
-  add_pid_fields(
-      t, "controller.pid", [](auto& s) -> auto& { return s.controller.pid; }, "passive PID");
-  add_pid_fields(
-      t, "controller.pd", [](auto& s) -> auto& { return s.controller.pd; }, "passive PD");
-  t.push_back(number(F(controller.adaptive.reference_bandwidth), "Hz",
-                     "critically damped reference model of Eq. (26)", kFromValidate));
-  t.push_back(number(F(controller.adaptive.tracking_bandwidth), "Hz",
-                     "lambda of s = e' + lambda e in Eq. (27)", kFromValidate));
-  t.push_back(number(F(controller.adaptive.adaptation_rate_b), "s^2/Nm^2",
-                     "rho for b-hat (regressor tau_s'), Eq. (28) (ERRATA 10)", kFromValidate));
-  t.push_back(number(F(controller.adaptive.adaptation_rate_c), "1/Nm^2",
-                     "rho for c-hat (regressor tau_s), Eq. (28)", kFromValidate));
-  t.push_back(number(F(controller.adaptive.forgetting), "", "forgetting factor sigma of Eq. (28)",
-                     kFromValidate));
-  t.push_back(number(F(controller.adaptive.robust_gain), "s^2/rad",
-                     "epsilon of delta = epsilon s theta_e'", kFromValidate));
-  t.push_back(number(F(controller.adaptive.initial_b), "s", "b-hat at start",
-                     "[-estimate_limit, estimate_limit]"));
-  t.push_back(number(F(controller.adaptive.initial_c), "", "c-hat at start (1 = the spring alone)",
-                     "[-estimate_limit, estimate_limit]"));
-  t.push_back(number(F(controller.adaptive.estimate_limit), "",
-                     "safety bound on |b-hat| and |c-hat|", kFromValidate));
+  // controller: the kind, then the fields of the kinds' laws (controller_fields.cpp).
+  for (FieldInfo& f : config_detail::controller_fields()) t.push_back({std::move(f), {}});
 
   // sim: the simulation settings.
   t.push_back(number(F(sim.duration), "s", "length of the run", kFromValidate));
@@ -516,6 +423,22 @@ std::string unknown_key_message(std::string_view path) {
          " has: " + join(siblings) + ")";
 }
 
+bool field_applies(const FieldInfo& field, const Scenario& scenario) {
+  if (field.kinds.empty()) return true;
+  const std::string_view kind = to_string(scenario.controller.kind());
+  return std::find(field.kinds.begin(), field.kinds.end(), kind) != field.kinds.end();
+}
+
+Scenario default_scenario_for(const FieldInfo& field) {
+  Scenario s;
+  if (!field_applies(field, s)) {
+    s.controller = ControllerConfig(*parse_controller_kind(field.kinds.front()));
+  }
+  return s;
+}
+
+std::string FieldInfo::default_value() const { return get(default_scenario_for(*this)); }
+
 void set_field(Scenario& scenario, std::string_view path, std::string_view value) {
   const FieldInfo* field = find_field(path);
   if (field == nullptr) {
@@ -537,8 +460,10 @@ std::string get_field(const Scenario& scenario, std::string_view path) {
 }
 
 bool same_fields(const Scenario& a, const Scenario& b) {
-  return std::all_of(scenario_fields().begin(), scenario_fields().end(),
-                     [&](const FieldInfo& f) { return f.get(a) == f.get(b); });
+  if (a.controller.kind() != b.controller.kind()) return false;
+  return std::all_of(scenario_fields().begin(), scenario_fields().end(), [&](const FieldInfo& f) {
+    return !field_applies(f, a) || f.get(a) == f.get(b);
+  });
 }
 
 }  // namespace seaforce

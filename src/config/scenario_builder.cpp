@@ -16,6 +16,7 @@
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 
 namespace seaforce {
 namespace {
@@ -194,6 +195,16 @@ void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_
       }
     }
   };
+  // The kind first, wherever the file writes it: it decides which controller fields exist.
+  const YAML::Node& document = root;
+  const YAML::Node section = document["controller"];
+  const bool nested = section.IsDefined() && section.IsMap();
+  for (const YAML::Node& kind :
+       {nested ? section["kind"] : YAML::Node(), document["controller.kind"]}) {
+    if (kind.IsDefined() && kind.IsScalar()) {
+      set("controller.kind", kind.Scalar(), at_line(source, kind.Mark()));
+    }
+  }
   walk(walk, root, "");
   last_source_ = source;
 }
@@ -276,14 +287,18 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
     // only saw `auto`. Validate again with one derived gain in place of `auto` to find which one
     // the controller rejected, and say what it was derived from and where that was set.
     const SurfaceGains derived = resolve_surface_gains(s.controller);
-    const bool lambda1_auto = std::isnan(s.controller.lambda1);
-    const bool lambda2_auto = std::isnan(s.controller.lambda2);
+    const double* lambda1 = find_number(s.controller, "lambda1");
+    const double* lambda2 = find_number(s.controller, "lambda2");
+    const bool lambda1_auto = lambda1 != nullptr && std::isnan(*lambda1);
+    const bool lambda2_auto = lambda2 == nullptr || std::isnan(*lambda2);
     constexpr std::array<std::string_view, 2> kModel = {"controller.nominal.motor_inertia",
                                                         "controller.nominal.spring_stiffness"};
     Scenario with_lambda1 = s;
-    with_lambda1.controller.lambda1 = derived.lambda1;
+    if (lambda1_auto) *find_number(with_lambda1.controller, "lambda1") = derived.lambda1;
     Scenario with_lambda2 = s;
-    with_lambda2.controller.lambda2 = derived.lambda2;
+    if (lambda2 != nullptr && lambda2_auto) {
+      *find_number(with_lambda2.controller, "lambda2") = derived.lambda2;
+    }
 
     std::vector<std::string_view> inputs;
     std::string how;
@@ -300,7 +315,7 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
         how = "controller.lambda1 was derived (auto) as 2 sqrt(lambda2) from " +
               value_and_origin(s, "controller.lambda2");
       }
-    } else if (lambda2_auto && (problem = with_lambda2.validate_fields())) {
+    } else if (lambda2 != nullptr && lambda2_auto && (problem = with_lambda2.validate_fields())) {
       inputs.assign(kModel.begin(), kModel.end());
       how =
           "controller.lambda2 was derived (auto) as k/J_m = spring_stiffness/motor_inertia from " +

@@ -78,6 +78,7 @@ std::string to_yaml(const Scenario& scenario) {
       "# seaforce scenario: every field, as the run used it. Reference: docs/configuration.md\n";
   std::vector<std::string_view> open;  // the sections of the previous line
   for (const FieldInfo& f : scenario_fields()) {
+    if (!field_applies(f, scenario)) continue;
     const std::vector<std::string_view> parts = split_path(f.path);
     const std::size_t depth = parts.size() - 1;
     // Keep the common prefix of sections open; open the rest.

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <string>
 
-#include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_checks.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -43,9 +43,9 @@ std::optional<std::string> adaptive_law_scale_error(const NominalModel& nominal,
   if (!(tracking_bandwidth < lowest)) return std::nullopt;
   const double gain = nominal.motor_time_constant_sq() * hz_to_rad_per_s(tracking_bandwidth) *
                       hz_to_rad_per_s(tracking_bandwidth);
-  const std::string nominal_prefix = control_checks::nominal_prefix(prefix);
-  return prefix + ".adaptive.tracking_bandwidth = " + format_number(tracking_bandwidth) +
-         " Hz is below " + format_number(kMinTrackingBandwidthRatio) +
+  const std::string nominal_prefix = prefix + ".nominal";
+  return prefix + ".tracking_bandwidth = " + format_number(tracking_bandwidth) + " Hz is below " +
+         format_number(kMinTrackingBandwidthRatio) +
          " times the nominal motor-spring frequency sqrt(k/Jm) / 2 pi = " +
          rounded(motor_spring_frequency) + " Hz (" + nominal_prefix +
          ".spring_stiffness = " + format_number(nominal.spring_stiffness) + " Nm/rad, " +
@@ -53,19 +53,16 @@ std::optional<std::string> adaptive_law_scale_error(const NominalModel& nominal,
          " kg m^2): the error feedback of law (27), (Jm/k) lambda^2 = " + rounded(gain) +
          " Nm per Nm of error, is too weak to move the motor against its friction, so the "
          "estimates of (28) never adapt and the command stays near zero; raise " +
-         prefix + ".adaptive.tracking_bandwidth to at least " + rounded(lowest) +
+         prefix + ".tracking_bandwidth to at least " + rounded(lowest) +
          " Hz or use another controller";
 }
 
 std::optional<std::string> AdaptiveController::Parameters::validate(
     const std::string& prefix) const {
-  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
+  if (auto error = check_fields(*this, prefix)) return error->message();
   Validator v(prefix);
-  control_checks::adaptive(
-      v, "adaptive.",
-      {reference_bandwidth, tracking_bandwidth, adaptation_rate_b, adaptation_rate_c, forgetting,
-       robust_gain, initial_b, initial_c, estimate_limit});
-  control_checks::torque_limit(v, torque_limit);
+  v.in_range("initial_b", initial_b, -estimate_limit, estimate_limit, "s");
+  v.in_range("initial_c", initial_c, -estimate_limit, estimate_limit);
   if (!v.ok()) return v.error();
   return adaptive_law_scale_error(nominal, tracking_bandwidth, prefix);
 }

@@ -1,28 +1,22 @@
 #include "seaforce/control/integral_sliding_mode_controller.hpp"
 
-#include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/control/integral_equivalent_control.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_checks.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
 
 std::optional<std::string> IntegralSlidingModeController::Parameters::validate(
     const std::string& prefix) const {
-  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
   Validator v(prefix);
   v.require(boundary == BoundaryKind::kSign || boundary == BoundaryKind::kLinear ||
                 boundary == BoundaryKind::kLinearResonator,
             "boundary", "unknown boundary kind");
-  control_checks::surface_gains(v, "lambda1", lambda1, "lambda2", lambda2);
-  v.in_range("switching_gain", switching_gain, 0.0, control_checks::kMaxSwitchingGain, "Nm");
-  v.positive("boundary_layer", boundary_layer, control_checks::kMaxSurfaceRate, "Nm/s");
-  v.positive("reset_threshold", reset_threshold, control_checks::kMaxSurfaceRate, "Nm/s");
-  control_checks::torque_limit(v, torque_limit);
-  control_checks::resonator(v, "resonator.", resonator.frequency, resonator.damping,
-                            resonator.gain);
-  return v.error();
+  if (!v.ok()) return v.error();
+  if (auto error = check_fields(*this, prefix)) return error->message();
+  return std::nullopt;
 }
 
 IntegralSlidingModeController::IntegralSlidingModeController() {
@@ -45,8 +39,11 @@ void IntegralSlidingModeController::configure(const Parameters& parameters, doub
   // Configure into temporaries first: on a ConfigError nothing of *this has changed.
   IntegralSlidingSurface surface;
   surface.configure(gains, resolved.reset_threshold, resolved.reinitialize, dt);
+  // Only ILAR declares (and validates) the resonator: the other boundaries never run it.
   Resonator resonator;
-  resonator.configure(resolved.resonator.frequency, resolved.resonator.damping, dt);
+  if (resolved.boundary == BoundaryKind::kLinearResonator) {
+    resonator.configure(resolved.resonator.frequency, resolved.resonator.damping, dt);
+  }
 
   parameters_ = resolved;
   dt_ = dt;

@@ -1,8 +1,8 @@
 #include "seaforce/control/passive_pid_controller.hpp"
 
-#include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_checks.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -17,12 +17,8 @@ constexpr double kUnusedDerivativeLimit = 1.0e9;
 
 std::optional<std::string> PassivePidController::Parameters::validate(
     const std::string& prefix) const {
-  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
-  Validator v(prefix);
-  control_checks::passive_pid(v, "", p_gain, i_gain, d_gain, integral_rolloff, derivative_cutoff,
-                              feedforward_gain);
-  control_checks::torque_limit(v, torque_limit);
-  return v.error();
+  if (auto error = check_fields(*this, prefix)) return error->message();
+  return std::nullopt;
 }
 
 PassivePidController::PassivePidController() { configure(Parameters{}, 1.0 / 3000.0); }
@@ -34,8 +30,7 @@ PassivePidController::PassivePidController(const Parameters& parameters, double 
 void PassivePidController::configure(const Parameters& parameters, double dt) {
   if (auto error = parameters.validate()) throw ConfigError(*error);
   Validator v("controller");
-  control_checks::period(v, dt);
-  v.throw_if_invalid();
+  v.positive("dt", dt, law_fields::kControlPeriod.range.hi, "s").throw_if_invalid();
 
   parameters_ = parameters;
   dt_ = dt;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "parameter_checks.hpp"
+#include "seaforce/control/law_fields.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
 
@@ -10,8 +10,8 @@ namespace seaforce {
 
 void ReferenceModel::configure(double bandwidth, double dt, const std::string& prefix) {
   Validator v(prefix);
-  v.positive("reference_bandwidth", bandwidth, control_checks::kMaxFrequency, "Hz");
-  control_checks::period(v, dt);
+  v.positive("reference_bandwidth", bandwidth, law_fields::kMaxFrequency, "Hz");
+  v.positive("dt", dt, law_fields::kControlPeriod.range.hi, "s");
   v.throw_if_invalid();
 
   const double omega = hz_to_rad_per_s(bandwidth);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "parameter_checks.hpp"
+#include "seaforce/control/law_fields.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
 
@@ -11,10 +11,10 @@ namespace seaforce {
 
 void Resonator::configure(double frequency, double damping, double dt, const std::string& prefix) {
   Validator v(prefix);
-  control_checks::period(v, dt);
+  v.positive("dt", dt, law_fields::kControlPeriod.range.hi, "s");
   if (v.ok()) {
     // Below 0.45 of the sampling rate tan() in the pre-warp stays well conditioned.
-    v.positive("frequency", frequency, std::min(control_checks::kMaxFrequency, 0.45 / dt), "Hz");
+    v.positive("frequency", frequency, std::min(law_fields::kMaxFrequency, 0.45 / dt), "Hz");
   }
   v.positive("damping", damping, 10.0);
   v.throw_if_invalid();

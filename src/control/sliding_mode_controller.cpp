@@ -1,21 +1,17 @@
 #include "seaforce/control/sliding_mode_controller.hpp"
 
-#include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_checks.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
 
 std::optional<std::string> SlidingModeController::Parameters::validate(
     const std::string& prefix) const {
-  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
-  Validator v(prefix);
-  control_checks::positive_or_auto(v, "lambda", lambda, control_checks::kMaxLambda1, "rad/s");
-  v.in_range("switching_gain", switching_gain, 0.0, control_checks::kMaxSwitchingGain, "Nm");
-  control_checks::torque_limit(v, torque_limit);
-  return v.error();
+  if (auto error = check_fields(*this, prefix)) return error->message();
+  return std::nullopt;
 }
 
 SlidingModeController::SlidingModeController() { configure(Parameters{}, 1.0 / 3000.0); }
@@ -27,15 +23,17 @@ SlidingModeController::SlidingModeController(const Parameters& parameters, doubl
 void SlidingModeController::configure(const Parameters& parameters, double dt) {
   if (auto error = parameters.validate()) throw ConfigError(*error);
   Validator v("controller");
-  control_checks::period(v, dt);
-  v.throw_if_invalid();
+  v.positive("dt", dt, law_fields::kControlPeriod.range.hi, "s").throw_if_invalid();
 
-  parameters_ = parameters;
-  if (parameters_.lambda != parameters_.lambda) {
-    parameters_.lambda = surface_gains_without_proportional_action(parameters.nominal).lambda1;
+  Parameters resolved = parameters;
+  if (resolved.lambda1 != resolved.lambda1) {
+    resolved.lambda1 = surface_gains_without_proportional_action(parameters.nominal).lambda1;
   }
+  // A derived lambda1 must be in range too (a tiny Jm makes 2 sqrt(k/Jm) absurd).
+  if (auto error = check_fields(resolved, "controller")) throw ConfigError(error->message());
+  parameters_ = resolved;
   dt_ = dt;
-  surface_ = SlidingSurface(parameters_.lambda);
+  surface_ = SlidingSurface(parameters_.lambda1);
   jm_over_k_ = parameters_.nominal.motor_time_constant_sq();
   reset();
 }
@@ -52,7 +50,7 @@ ControllerOutput SlidingModeController::update(const ControllerInput& in) noexce
   ControllerOutput out;
   out.w = surface_.evaluate(e, e_dot);
   // Eq. (13): the effort that keeps w' = 0 on the nominal plant (10).
-  double tau_eq = measured.tau_s + jm_over_k_ * (in.tau_d_ddot - parameters_.lambda * e_dot);
+  double tau_eq = measured.tau_s + jm_over_k_ * (in.tau_d_ddot - parameters_.lambda1 * e_dot);
   if (parameters_.acceleration_feedforward) {
     tau_eq += parameters_.nominal.motor_inertia * in.alpha_h;
   }

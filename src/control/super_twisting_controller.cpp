@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/control/integral_equivalent_control.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_checks.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
 
@@ -13,13 +13,8 @@ namespace seaforce {
 
 std::optional<std::string> SuperTwistingController::Parameters::validate(
     const std::string& prefix) const {
-  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
-  Validator v(prefix);
-  control_checks::surface_gains(v, "lambda1", lambda1, "lambda2", lambda2);
-  control_checks::super_twisting(v, "stw.", proportional_gain, integral_gain, integral_limit);
-  v.positive("reset_threshold", reset_threshold, control_checks::kMaxSurfaceRate, "Nm/s");
-  control_checks::torque_limit(v, torque_limit);
-  return v.error();
+  if (auto error = check_fields(*this, prefix)) return error->message();
+  return std::nullopt;
 }
 
 SuperTwistingController::SuperTwistingController() { configure(Parameters{}, 1.0 / 3000.0); }

@@ -38,8 +38,4 @@ SurfaceGains resolve_surface_gains(double lambda1, double lambda2,
   return gains;
 }
 
-SurfaceGains resolve_surface_gains(const ControllerConfig& config) noexcept {
-  return resolve_surface_gains(config.lambda1, config.lambda2, config.nominal);
-}
-
 }  // namespace seaforce

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
 #include "seaforce/sim/scenario.hpp"
@@ -80,13 +81,15 @@ std::optional<std::string> SupervisorConfig::validate(const std::string& prefix)
 SupervisorConfig supervisor_config_for(const Scenario& scenario, const EncoderSpec& encoders) {
   SupervisorConfig c;
   c.encoders = encoders;
-  c.torque_limit = scenario.controller.torque_limit;
+  c.torque_limit = scenario.controller.torque_limit();
   c.reaction_torque_cap = std::min(c.reaction_torque_cap, c.torque_limit);
   c.growth_floor = 0.1 * c.torque_limit;
-  const double k = scenario.controller.nominal.spring_stiffness;
+  const double k = scenario.controller.nominal().spring_stiffness;
   if (is_finite(k) && k > 0.0) c.max_deflection = 1.5 * c.torque_limit / k;
-  if (is_finite(scenario.controller.reset_threshold) && scenario.controller.reset_threshold > 0.0) {
-    c.max_sliding_variable = 20.0 * scenario.controller.reset_threshold;
+  // A law without a re-initialisation threshold (SM) keeps the default, 20 times the preset's.
+  const double* reset_threshold = find_number(scenario.controller, "reset_threshold");
+  if (reset_threshold != nullptr && is_finite(*reset_threshold) && *reset_threshold > 0.0) {
+    c.max_sliding_variable = 20.0 * *reset_threshold;
   }
   return c;
 }

@@ -28,7 +28,7 @@ SimulatedDrive::SimulatedDrive(const Scenario& scenario, const SimulatedDriveOpt
     : sea_(scenario),
       options_(options),
       encoders_(encoder_spec_for(scenario, options.counter_bits, options.counter_offset)),
-      torque_constant_(scenario.controller.nominal.torque_constant),
+      torque_constant_(scenario.controller.nominal().torque_constant),
       torque_limit_(scenario.plant.motor_torque_limit),
       rad_per_count_(2.0 * kPi / encoders_.counts_per_revolution) {
   Validator("drive")

@@ -12,10 +12,10 @@ SimulationResult simulate(const Scenario& scenario) {
   const ReferenceGenerator reference(scenario.reference, scenario.sim.duration);
   AnyController controller = make_controller(scenario.controller, scenario.sim.control_period());
   Trace trace(scenario.sim);
-  if (!outputs_sliding_variable(scenario.controller.kind)) {
+  if (!outputs_sliding_variable(scenario.controller.kind())) {
     trace.mark_undefined(Trace::column_index("w"));
   }
-  if (!outputs_reference_model_torque(scenario.controller.kind)) {
+  if (!outputs_reference_model_torque(scenario.controller.kind())) {
     trace.mark_undefined(Trace::column_index("tau_r"));
   }
   sea.reset();

@@ -47,9 +47,9 @@ std::optional<std::string> Scenario::validate_fields() const {
 }
 
 std::optional<std::string> Scenario::validate_model() const {
-  if (controller.kind == ControllerKind::kAdaptive) {
-    if (auto e = adaptive_law_scale_error(controller.nominal,
-                                          controller.adaptive.tracking_bandwidth, "controller")) {
+  if (const auto* adaptive = std::get_if<AdaptiveController::Parameters>(&controller.law())) {
+    if (auto e = adaptive_law_scale_error(adaptive->nominal, adaptive->tracking_bandwidth,
+                                          "controller")) {
       return e;
     }
   }

@@ -38,7 +38,7 @@ SimulatedSea::SimulatedSea(const Scenario& scenario, std::unique_ptr<PlantEngine
     : scenario_(validated(scenario)),
       engine_(std::move(engine)),
       human_(scenario.human, scenario.sim.substep(), scenario.sim.seed),
-      current_loop_(scenario.plant, scenario.controller.nominal.torque_constant),
+      current_loop_(scenario.plant, scenario.controller.nominal().torque_constant),
       delay_(scenario.sensors.actuation_delay_samples),
       quantizer_(scenario.sensors.encoder_resolution_deg),
       noise_(scenario.sensors.angle_noise, scenario.sim.seed),
@@ -49,7 +49,7 @@ SimulatedSea::SimulatedSea(const Scenario& scenario, std::unique_ptr<PlantEngine
       acceleration_(scenario.sensors.acceleration_cutoff, scenario.sim.control_period()),
       period_(scenario.sim.control_period()),
       substeps_(scenario.sim.plant_substeps),
-      nominal_stiffness_(scenario.controller.nominal.spring_stiffness),
+      nominal_stiffness_(scenario.controller.nominal().spring_stiffness),
       use_pulse_timing_(scenario.sensors.velocity_estimator ==
                             VelocityEstimatorKind::kPulseTiming &&
                         quantizer_.enabled()),

@@ -225,14 +225,15 @@ TEST(BoundaryDynamics, SweepFlagsStabilityAndShowsWhereTheResonatorHelps) {
 
 TEST(BoundaryDynamics, BuiltFromAControllerConfiguration) {
   ControllerConfig config;
-  config.kind = ControllerKind::kIlar;
+  config.set_kind(ControllerKind::kIlar);
   const BoundaryDynamics d = boundary_dynamics_from(config);
-  EXPECT_EQ(d.switching_gain, config.switching_gain);
-  EXPECT_EQ(d.boundary_layer, config.boundary_layer);
-  EXPECT_EQ(d.resonator_gain, config.resonator.gain);
+  const auto& p = config.parameters<IntegralSlidingModeController::Parameters>();
+  EXPECT_EQ(d.switching_gain, p.switching_gain);
+  EXPECT_EQ(d.boundary_layer, p.boundary_layer);
+  EXPECT_EQ(d.resonator_gain, p.resonator.gain);
   EXPECT_NEAR(d.effective_lambda1(), 2.0 * std::sqrt(1.040 / 0.00041), 1e-12);
   EXPECT_NEAR(d.effective_lambda2(), 1.040 / 0.00041, 1e-12);
-  config.kind = ControllerKind::kIla;
+  config.set_kind(ControllerKind::kIla);
   EXPECT_EQ(boundary_dynamics_from(config).resonator_gain, 0.0);
 
   BoundaryDynamics bad;

@@ -21,10 +21,10 @@ nlohmann::json read_json(const std::filesystem::path& file) {
 TEST(CliNumerics, AStiffSpringThatRk4CannotFollowIsRefusedNamingTheRemedy) {
   ScratchDir dir("stiff");
   const auto out = dir.path() / "run";
-  const CommandResult r = run_seaforce(
-      {"simulate", "--controller", "pd", "--set", "plant.spring_stiffness=1e6", "--set",
-       "controller.lambda1=1e5", "--set", "sim.duration=2", "--out", out.string()},
-      dir.path());
+  const CommandResult r =
+      run_seaforce({"simulate", "--controller", "pd", "--set", "plant.spring_stiffness=1e6",
+                    "--set", "sim.duration=2", "--out", out.string()},
+                   dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   for (const char* part : {"sim.plant_substeps = 4", "RK4", "fastest mode",
                            "sim.plant_substeps >= 10", "sim.integrator = exact"}) {
@@ -33,11 +33,10 @@ TEST(CliNumerics, AStiffSpringThatRk4CannotFollowIsRefusedNamingTheRemedy) {
   EXPECT_FALSE(std::filesystem::exists(out / "trace.csv"));
 
   // With the remedy the run is finite: no nan cell, and w (PD has none) empty everywhere.
-  const CommandResult fixed =
-      run_seaforce({"simulate", "--controller", "pd", "--set", "plant.spring_stiffness=1e6",
-                    "--set", "controller.lambda1=1e5", "--set", "sim.duration=2", "--set",
-                    "sim.integrator=exact", "--out", out.string()},
-                   dir.path());
+  const CommandResult fixed = run_seaforce(
+      {"simulate", "--controller", "pd", "--set", "plant.spring_stiffness=1e6", "--set",
+       "sim.duration=2", "--set", "sim.integrator=exact", "--out", out.string()},
+      dir.path());
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
   const Csv csv = read_csv(out / "trace.csv");
   const std::size_t w = csv.column("w");
@@ -90,7 +89,7 @@ TEST(CliNumerics, TheAdaptiveLawOnASpringTooStiffForItIsRefused) {
                     "--out", (dir.path() / "run").string()},
                    dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("controller.adaptive.tracking_bandwidth"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("controller.tracking_bandwidth"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("controller.nominal.spring_stiffness = 1e+05"), std::string::npos) << r.err;
 }
 

@@ -87,7 +87,7 @@ TEST(ToolsSweep, ResultsDoNotDependOnTheThreadCount) {
   ScratchDir dir("sweep_threads");
   const std::vector<std::string> grid = {"--param",      "controller.boundary_layer=10:40:3",
                                          "--param",      "human.damping=0.05:0.15:2",
-                                         "--controller", "ila,ism",
+                                         "--controller", "ila,ilar",
                                          "--quiet"};
   std::vector<std::string> one = grid, three = grid;
   one.insert(one.end(), {"--threads", "1"});

@@ -12,6 +12,7 @@
 #include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 
 namespace seaforce {
 namespace {
@@ -104,10 +105,10 @@ const BadConfig kBadConfigs[] = {
      "bad.yaml:4",
      {"duplicate field 'controller.nominal.motor_inertia'", "first set at line 1"}},
     {"SameFieldInADottedSection",
-     "controller:\n  resonator:\n    gain: 0.1\ncontroller.resonator:\n  gain: 0.2\n",
+     "controller:\n  kind: ilar\n  resonator:\n    gain: 0.1\ncontroller.resonator:\n  gain: 0.2\n",
      {},
-     "bad.yaml:5",
-     {"duplicate field 'controller.resonator.gain'", "first set at line 3"}},
+     "bad.yaml:6",
+     {"duplicate field 'controller.resonator.gain'", "first set at line 4"}},
     {"ComplexKey",
      "plant:\n  ? [a, b]\n  : 1\n",
      {},
@@ -422,7 +423,7 @@ TEST(BadConfigFile, DerivedGainsAreCheckedOnlyForTheControllersThatUseThem) {
 TEST(BadConfigFile, AQuotedAutoIsAuto) {
   // Python can only write auto as a str; the YAML loader takes the same text the same way.
   const Scenario s = load_scenario_string("controller:\n  lambda1: \"auto\"\n", "q.yaml");
-  EXPECT_TRUE(std::isnan(s.controller.lambda1));
+  EXPECT_TRUE(std::isnan(*find_number(s.controller, "lambda1")));
 }
 
 TEST(BadConfigFile, LineNumbersReferToTheFile) {

@@ -15,6 +15,7 @@
 
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/config/scenario_builder.hpp"
+#include "seaforce/control/controller_registry.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 #include "seaforce/sim/closed_loop.hpp"
@@ -53,13 +54,15 @@ std::vector<std::string> extremes(const FieldInfo& f, const Range& r) {
 }
 
 // The controllers to run a field with.
-std::vector<std::string> kinds_for(const std::string& path) {
-  const std::vector<std::string> all = {"sm", "ism", "ila", "ilar", "stw", "pid", "pd", "adaptive"};
-  if (path.rfind("plant.", 0) == 0 || path.rfind("sim.", 0) == 0) return all;
-  for (const char* own : {"stw", "pid", "pd", "adaptive"}) {
-    if (path.rfind(std::string("controller.") + own + ".", 0) == 0) return {own};
+// Every kind for the plant and the simulation; a controller field with the first kind that
+// declares it (the field table's kinds, from the registry); the rest with ILA.
+std::vector<std::string> kinds_for(const FieldInfo& f) {
+  if (f.path.rfind("plant.", 0) == 0 || f.path.rfind("sim.", 0) == 0) {
+    std::vector<std::string> all;
+    for (const ControllerRow& row : kControllerRegistry) all.emplace_back(row.name);
+    return all;
   }
-  if (path.rfind("controller.resonator.", 0) == 0) return {"ilar"};
+  if (!f.kinds.empty()) return {f.kinds.front()};
   return {"ila"};
 }
 
@@ -82,7 +85,7 @@ Outcome run_all_extremes() {
     for (const std::string& value : extremes(f, *range)) {
       // An hour-long run holds 10.8 M trace rows (1.2 GB): its numerics are the 2 s run's.
       if (f.path == "sim.duration" && std::stod(value) > 2.0) continue;
-      for (const std::string& kind : kinds_for(f.path)) {
+      for (const std::string& kind : kinds_for(f)) {
         ++outcome.configurations;
         ScenarioBuilder builder;
         builder.set("controller.kind", kind, "test");
@@ -133,7 +136,6 @@ TEST(ExtremeConfigurations, TheIssuesStiffSpringIsRefusedWithRk4AndRunsWithTheRe
   ScenarioBuilder builder;
   builder.apply_override("controller.kind=pd");
   builder.apply_override("plant.spring_stiffness=1e6");
-  builder.apply_override("controller.lambda1=1e5");
   builder.apply_override("sim.duration=2");
   try {
     (void)builder.build();

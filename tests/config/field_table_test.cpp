@@ -9,6 +9,7 @@
 
 #include "seaforce/control/controller_config.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 
 namespace seaforce {
 namespace {
@@ -38,14 +39,37 @@ TEST(FieldTable, CoversEveryMemberOfEveryScenarioStruct) {
   EXPECT_EQ(keys_in("contact"), count_members<ContactParameters>());
   EXPECT_EQ(keys_in("sensors"), count_members<SensorParameters>());
   EXPECT_EQ(keys_in("reference"), count_members<ReferenceParameters>());
-  EXPECT_EQ(keys_in("controller"), count_members<ControllerConfig>());
   EXPECT_EQ(keys_in("controller.nominal"), count_members<NominalModel>());
   EXPECT_EQ(keys_in("controller.resonator"), count_members<ResonatorConfig>());
-  EXPECT_EQ(keys_in("controller.stw"), count_members<SuperTwistingConfig>());
-  EXPECT_EQ(keys_in("controller.pid"), count_members<PassivePidConfig>());
-  EXPECT_EQ(keys_in("controller.pd"), count_members<PassivePidConfig>());
-  EXPECT_EQ(keys_in("controller.adaptive"), count_members<AdaptiveConfig>());
   EXPECT_EQ(keys_in("sim"), count_members<SimulationParameters>());
+}
+
+// The top-level names the presets of a law declare (sections once).
+template <class Law>
+std::size_t declared_members() {
+  std::set<std::string> names;
+  for (const ControllerRow& row : kControllerRegistry) {
+    if (row.law != kLawIndex<Law>) continue;
+    for (const FieldValue& f : field_values(std::get<typename Law::Parameters>(row.preset()))) {
+      names.insert(f.path.substr(0, f.path.find('.')));
+    }
+  }
+  return names.size();
+}
+
+TEST(FieldTable, EveryMemberOfEveryLawIsDeclared) {
+  // A member added to a law's Parameters but not to its visit() is neither validated nor
+  // settable from a file. ISM's boundary is the only exception: the kind chooses it.
+  EXPECT_EQ(declared_members<SlidingModeController>(),
+            count_members<SlidingModeController::Parameters>());
+  EXPECT_EQ(declared_members<IntegralSlidingModeController>() + 1,
+            count_members<IntegralSlidingModeController::Parameters>());
+  EXPECT_EQ(declared_members<SuperTwistingController>(),
+            count_members<SuperTwistingController::Parameters>());
+  EXPECT_EQ(declared_members<PassivePidController>(),
+            count_members<PassivePidController::Parameters>());
+  EXPECT_EQ(declared_members<AdaptiveController>(),
+            count_members<AdaptiveController::Parameters>());
 }
 
 TEST(FieldTable, TopLevelSectionsAreTheScenarioLayout) {
@@ -53,7 +77,7 @@ TEST(FieldTable, TopLevelSectionsAreTheScenarioLayout) {
                                              "human",     "contact",     "sensors",
                                              "reference", "controller",  "sim"};
   EXPECT_EQ(section_keys(""), expected);
-  const std::vector<std::string> nested = {"nominal", "resonator", "stw", "pid", "pd", "adaptive"};
+  const std::vector<std::string> nested = {"nominal", "resonator"};
   for (const std::string& n : nested) {
     EXPECT_NE(std::find(scenario_sections().begin(), scenario_sections().end(), "controller." + n),
               scenario_sections().end())
@@ -132,7 +156,7 @@ TEST(FieldTable, NumericRangesComeFromScenarioValidate) {
 TEST(FieldTable, UnitsAgreeWithScenarioValidate) {
   for (const FieldInfo& f : scenario_fields()) {
     if (f.type != FieldType::kNumber) continue;
-    Scenario s;
+    Scenario s = default_scenario_for(f);
     f.set(s, "-1e300");
     const auto problem = s.validate();
     if (!problem || problem->rfind(f.path + " = ", 0) != 0) continue;
@@ -148,8 +172,8 @@ TEST(FieldTable, UnitsAgreeWithScenarioValidate) {
 TEST(FieldTable, DefaultScenarioIsValid) { EXPECT_EQ(Scenario{}.validate(), std::nullopt); }
 
 TEST(FieldTable, EveryFieldReadsBackWhatItWrites) {
-  Scenario s;
   for (const FieldInfo& f : scenario_fields()) {
+    const Scenario s = default_scenario_for(f);
     const std::string text = f.get(s);
     Scenario copy = s;
     f.set(copy, text);
@@ -171,9 +195,9 @@ TEST(FieldTable, SetFieldParsesEachType) {
   set_field(s, "plant.spring_stiffness", "2.5e0");
   EXPECT_EQ(s.plant.spring_stiffness, 2.5);
   set_field(s, "controller.lambda1", "auto");
-  EXPECT_TRUE(std::isnan(s.controller.lambda1));
+  EXPECT_TRUE(std::isnan(*find_number(s.controller, "lambda1")));
   set_field(s, "controller.lambda2", "+1200");
-  EXPECT_EQ(s.controller.lambda2, 1200.0);
+  EXPECT_EQ(*find_number(s.controller, "lambda2"), 1200.0);
   set_field(s, "sim.plant_substeps", "7");
   EXPECT_EQ(s.sim.plant_substeps, 7);
   set_field(s, "sim.seed", "18446744073709551615");

@@ -10,6 +10,7 @@
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "support/law_parameters.hpp"
 
 namespace seaforce {
 namespace {
@@ -17,7 +18,10 @@ namespace {
 const std::filesystem::path kRepository = SEAFORCE_SOURCE_DIR;
 
 void expect_same_fields(const Scenario& a, const Scenario& b) {
-  for (const FieldInfo& f : scenario_fields()) EXPECT_EQ(f.get(a), f.get(b)) << f.path;
+  ASSERT_EQ(a.controller.kind(), b.controller.kind());
+  for (const FieldInfo& f : scenario_fields()) {
+    if (field_applies(f, a)) EXPECT_EQ(f.get(a), f.get(b)) << f.path;
+  }
 }
 
 // A scenario with every section away from its defaults, and text that needs quoting.
@@ -36,12 +40,11 @@ Scenario modified_scenario() {
   s.sensors.actuation_delay_samples = 3;
   s.reference.kind = ReferenceKind::kChirp;
   s.reference.frequency_end = 12.5;
-  s.controller.kind = ControllerKind::kIlar;
-  s.controller.nominal.spring_stiffness = 1.1;  // mismatch against the plant
-  s.controller.lambda1 = 80.0;                  // lambda2 stays auto
-  s.controller.reinitialize = false;
-  s.controller.pd.feedforward_gain = 2.0;
-  s.controller.adaptive.initial_b = -0.25;
+  s.controller.set_kind(ControllerKind::kIlar);
+  s.controller.nominal().spring_stiffness = 1.1;  // mismatch against the plant
+  testing::ism(s.controller).lambda1 = 80.0;      // lambda2 stays auto
+  testing::ism(s.controller).reinitialize = false;
+  testing::ism(s.controller).resonator.gain = 0.3;
   s.sim.duration = 2.0;
   s.sim.integrator = PlantIntegrator::kExact;
   s.sim.mujoco_model = "";
@@ -53,7 +56,7 @@ TEST(ScenarioYaml, DefaultsRoundTripFieldByField) {
   const Scenario defaults;
   const Scenario loaded = load_scenario_string(to_yaml(defaults), "defaults.yaml");
   expect_same_fields(defaults, loaded);
-  EXPECT_TRUE(std::isnan(loaded.controller.lambda1));
+  EXPECT_TRUE(std::isnan(testing::ism(loaded.controller).lambda1));
 }
 
 TEST(ScenarioYaml, ModifiedScenarioRoundTripsFieldByField) {
@@ -62,9 +65,9 @@ TEST(ScenarioYaml, ModifiedScenarioRoundTripsFieldByField) {
   const Scenario loaded = load_scenario_string(to_yaml(s), "modified.yaml");
   expect_same_fields(s, loaded);
   EXPECT_EQ(loaded.name, s.name);
-  EXPECT_EQ(loaded.controller.nominal.spring_stiffness, 1.1);
+  EXPECT_EQ(loaded.controller.nominal().spring_stiffness, 1.1);
   EXPECT_EQ(loaded.plant.spring_stiffness, 1.234567890123);
-  EXPECT_TRUE(std::isnan(loaded.controller.lambda2));
+  EXPECT_TRUE(std::isnan(testing::ism(loaded.controller).lambda2));
 }
 
 TEST(ScenarioYaml, WrittenYamlCarriesUnitsAsComments) {
@@ -101,16 +104,16 @@ TEST(ScenarioYaml, NominalModelFollowsThePlantUnlessSet) {
   const Scenario follows = load_scenario_string(
       "plant:\n  spring_stiffness: 2.0\n  link_inertia: 0.0039\n  torque_constant: 0.5\n",
       "plant_only.yaml");
-  EXPECT_EQ(follows.controller.nominal.spring_stiffness, 2.0);
-  EXPECT_EQ(follows.controller.nominal.link_inertia, 0.0039);
-  EXPECT_EQ(follows.controller.nominal.torque_constant, 0.5);
-  EXPECT_EQ(follows.controller.nominal.motor_inertia, follows.plant.motor_inertia);
+  EXPECT_EQ(follows.controller.nominal().spring_stiffness, 2.0);
+  EXPECT_EQ(follows.controller.nominal().link_inertia, 0.0039);
+  EXPECT_EQ(follows.controller.nominal().torque_constant, 0.5);
+  EXPECT_EQ(follows.controller.nominal().motor_inertia, follows.plant.motor_inertia);
 
   const Scenario mismatch = load_scenario_string(
       "plant:\n  spring_stiffness: 2.0\ncontroller:\n  nominal:\n    spring_stiffness: 1.9\n",
       "mismatch.yaml");
   EXPECT_EQ(mismatch.plant.spring_stiffness, 2.0);
-  EXPECT_EQ(mismatch.controller.nominal.spring_stiffness, 1.9);
+  EXPECT_EQ(mismatch.controller.nominal().spring_stiffness, 1.9);
 }
 
 TEST(ScenarioYaml, OverridesComeBeforeTheNominalRule) {
@@ -118,7 +121,7 @@ TEST(ScenarioYaml, OverridesComeBeforeTheNominalRule) {
   b.merge_yaml("sim:\n  duration: 2.0\n", "base.yaml");
   b.apply_override("plant.motor_inertia=0.0005");
   const Scenario s = b.build();
-  EXPECT_EQ(s.controller.nominal.motor_inertia, 0.0005);
+  EXPECT_EQ(s.controller.nominal().motor_inertia, 0.0005);
   EXPECT_TRUE(b.is_set("plant.motor_inertia"));
   EXPECT_FALSE(b.is_set("controller.nominal.motor_inertia"));
   EXPECT_EQ(b.origin("sim.duration"), "base.yaml:2");
@@ -136,13 +139,14 @@ TEST(ScenarioYaml, ApplyOverrideSetsEachType) {
   apply_override(s, "controller.kind=stw");
   apply_override(s, "description=a=b");  // only the first '=' separates
   EXPECT_EQ(s.plant.spring_stiffness, 2.0);
-  EXPECT_EQ(s.controller.nominal.spring_stiffness, 1.04);  // s is taken as a whole
-  EXPECT_EQ(s.controller.lambda1, 90.0);
-  EXPECT_TRUE(std::isnan(s.controller.lambda2));
+  EXPECT_EQ(s.controller.nominal().spring_stiffness, 1.04);  // s is taken as a whole
+  // lambda1 was set on ILA, so the switch to STW keeps it (docs/configuration.md).
+  EXPECT_EQ(testing::stw(s.controller).lambda1, 90.0);
+  EXPECT_TRUE(std::isnan(testing::stw(s.controller).lambda2));
   EXPECT_EQ(s.sensors.actuation_delay_samples, 2);
   EXPECT_EQ(s.sim.seed, 42u);
   EXPECT_TRUE(s.contact.enabled);
-  EXPECT_EQ(s.controller.kind, ControllerKind::kStw);
+  EXPECT_EQ(s.controller.kind(), ControllerKind::kStw);
   EXPECT_EQ(s.description, "a=b");
 }
 
@@ -158,16 +162,16 @@ TEST(ScenarioYaml, LoadScenarioAppliesOverridesInOrder) {
   const std::vector<std::string> overrides = {"controller.switching_gain=0.4",
                                               "controller.switching_gain=0.6"};
   const Scenario s = load_scenario(file, overrides);
-  EXPECT_EQ(s.controller.switching_gain, 0.6);
+  EXPECT_EQ(testing::ism(s.controller).switching_gain, 0.6);
   std::filesystem::remove(file);
 }
 
 TEST(ScenarioYaml, BuilderFromABaseKeepsItsNominalModel) {
   Scenario base;
-  base.controller.nominal.spring_stiffness = 0.9;
+  base.controller.nominal().spring_stiffness = 0.9;
   ScenarioBuilder b(base);
   b.apply_override("plant.spring_stiffness=1.5");
-  EXPECT_EQ(b.build().controller.nominal.spring_stiffness, 0.9);
+  EXPECT_EQ(b.build().controller.nominal().spring_stiffness, 0.9);
 }
 
 TEST(ScenarioYaml, YamlSpellingsOfNumbersAndBooleans) {

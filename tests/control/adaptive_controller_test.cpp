@@ -105,7 +105,7 @@ TEST(AdaptiveController, ConfigureRejectsAnInitialEstimateBeyondTheLimit) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "controller.adaptive.initial_c = 60 is out of range: allowed [-50, 50]");
+              "controller.initial_c = 60 is out of range: allowed [-50, 50]");
   }
 }
 
@@ -120,8 +120,8 @@ TEST(AdaptiveController, RefusesASpringTooStiffForItsTrackingBandwidth) {
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     // sqrt(1e5 / 4.1e-4) / 2 pi = 2485.6 Hz; (Jm/k) (2 pi 16)^2 = 4.144e-5 Nm/Nm.
-    for (const char* part : {"controller.adaptive.tracking_bandwidth = 16 Hz", "2486 Hz",
-                             "4.144e-05", "controller.nominal.spring_stiffness = 1e+05",
+    for (const char* part : {"controller.tracking_bandwidth = 16 Hz", "2486 Hz", "4.144e-05",
+                             "controller.nominal.spring_stiffness = 1e+05",
                              "controller.nominal.motor_inertia", "never adapt"}) {
       EXPECT_NE(what.find(part), std::string::npos) << part << " in " << what;
     }

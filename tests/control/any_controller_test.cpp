@@ -7,6 +7,8 @@
 
 #include "control_test_support.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
+#include "support/law_parameters.hpp"
 
 namespace seaforce {
 namespace {
@@ -46,76 +48,102 @@ TEST(ControllerKind, NamesRoundTripAndDescriptionsAreDistinct) {
 TEST(ControllerConfig, DefaultsAreValidAndLambdasMayBeAuto) {
   ControllerConfig c;
   EXPECT_EQ(c.validate(), std::nullopt);
-  c.lambda1 = 80.0;
-  c.lambda2 = kNaN;
+  testing::ism(c).lambda1 = 80.0;
+  testing::ism(c).lambda2 = kNaN;
   EXPECT_EQ(c.validate(), std::nullopt);
 }
 
 TEST(ControllerConfig, ValidateNamesEveryBadField) {
   struct Case {
-    void (*mutate)(ControllerConfig&);
+    ControllerKind kind;
+    const char* field;
+    double value;
     std::string expected;
   };
   const Case cases[] = {
-      {[](ControllerConfig& c) { c.lambda1 = -3.0; }, "controller.lambda1 = -3"},
-      {[](ControllerConfig& c) { c.lambda2 = kInf; }, "controller.lambda2 = inf"},
-      {[](ControllerConfig& c) { c.switching_gain = -0.5; }, "controller.switching_gain = -0.5"},
-      {[](ControllerConfig& c) { c.boundary_layer = 0.0; }, "controller.boundary_layer = 0"},
-      {[](ControllerConfig& c) { c.reset_threshold = kNaN; }, "controller.reset_threshold = nan"},
-      {[](ControllerConfig& c) { c.torque_limit = 0.0; }, "controller.torque_limit = 0"},
-      {[](ControllerConfig& c) { c.resonator.frequency = -4.0; },
-       "controller.resonator.frequency = -4"},
-      {[](ControllerConfig& c) { c.resonator.damping = 0.0; }, "controller.resonator.damping = 0"},
-      {[](ControllerConfig& c) { c.resonator.gain = -1.0; }, "controller.resonator.gain = -1"},
-      {[](ControllerConfig& c) { c.stw.proportional_gain = -1.0; },
-       "controller.stw.proportional_gain = -1"},
-      {[](ControllerConfig& c) { c.stw.integral_gain = -1.0; },
-       "controller.stw.integral_gain = -1"},
-      {[](ControllerConfig& c) { c.stw.integral_limit = -0.2; },
-       "controller.stw.integral_limit = -0.2"},
-      {[](ControllerConfig& c) { c.pid.p_gain = -10.0; }, "controller.pid.p_gain = -10"},
-      {[](ControllerConfig& c) { c.pid.i_gain = -4.0; }, "controller.pid.i_gain = -4"},
-      {[](ControllerConfig& c) { c.pd.d_gain = -0.078; }, "controller.pd.d_gain = -0.078"},
-      {[](ControllerConfig& c) { c.pd.integral_rolloff = -1.0; },
-       "controller.pd.integral_rolloff = -1"},
-      {[](ControllerConfig& c) { c.pid.derivative_cutoff = -1.0; },
-       "controller.pid.derivative_cutoff = -1"},
-      {[](ControllerConfig& c) { c.pd.feedforward_gain = kNaN; },
-       "controller.pd.feedforward_gain = nan"},
-      {[](ControllerConfig& c) { c.adaptive.reference_bandwidth = 0.0; },
-       "controller.adaptive.reference_bandwidth = 0"},
-      {[](ControllerConfig& c) { c.adaptive.tracking_bandwidth = -8.0; },
-       "controller.adaptive.tracking_bandwidth = -8"},
-      {[](ControllerConfig& c) { c.adaptive.adaptation_rate_b = -0.5; },
-       "controller.adaptive.adaptation_rate_b = -0.5"},
-      {[](ControllerConfig& c) { c.adaptive.adaptation_rate_c = -50.0; },
-       "controller.adaptive.adaptation_rate_c = -50"},
-      {[](ControllerConfig& c) { c.adaptive.forgetting = -0.01; },
-       "controller.adaptive.forgetting = -0.01"},
-      {[](ControllerConfig& c) { c.adaptive.robust_gain = 2.0; },
-       "controller.adaptive.robust_gain = 2"},
-      {[](ControllerConfig& c) { c.adaptive.estimate_limit = 0.0; },
-       "controller.adaptive.estimate_limit = 0"},
-      {[](ControllerConfig& c) { c.adaptive.initial_b = 100.0; },
-       "controller.adaptive.initial_b = 100"},
-      {[](ControllerConfig& c) { c.nominal.spring_stiffness = -1.0; },
+      {ControllerKind::kIlar, "lambda1", -3.0, "controller.lambda1 = -3"},
+      {ControllerKind::kIlar, "lambda2", kInf, "controller.lambda2 = inf"},
+      {ControllerKind::kSm, "lambda1", 0.0, "controller.lambda1 = 0"},
+      {ControllerKind::kIlar, "switching_gain", -0.5, "controller.switching_gain = -0.5"},
+      {ControllerKind::kIla, "boundary_layer", 0.0, "controller.boundary_layer = 0"},
+      {ControllerKind::kIsm, "reset_threshold", kNaN, "controller.reset_threshold = nan"},
+      {ControllerKind::kPid, "torque_limit", 0.0, "controller.torque_limit = 0"},
+      {ControllerKind::kIlar, "resonator.frequency", -4.0, "controller.resonator.frequency = -4"},
+      {ControllerKind::kIlar, "resonator.damping", 0.0, "controller.resonator.damping = 0"},
+      {ControllerKind::kIlar, "resonator.gain", -1.0, "controller.resonator.gain = -1"},
+      {ControllerKind::kStw, "proportional_gain", -1.0, "controller.proportional_gain = -1"},
+      {ControllerKind::kStw, "integral_gain", -1.0, "controller.integral_gain = -1"},
+      {ControllerKind::kStw, "integral_limit", -0.2, "controller.integral_limit = -0.2"},
+      {ControllerKind::kPid, "p_gain", -10.0, "controller.p_gain = -10"},
+      {ControllerKind::kPid, "i_gain", -4.0, "controller.i_gain = -4"},
+      {ControllerKind::kPd, "d_gain", -0.078, "controller.d_gain = -0.078"},
+      {ControllerKind::kPd, "integral_rolloff", -1.0, "controller.integral_rolloff = -1"},
+      {ControllerKind::kPid, "derivative_cutoff", -1.0, "controller.derivative_cutoff = -1"},
+      {ControllerKind::kPd, "feedforward_gain", kNaN, "controller.feedforward_gain = nan"},
+      {ControllerKind::kAdaptive, "reference_bandwidth", 0.0, "controller.reference_bandwidth = 0"},
+      {ControllerKind::kAdaptive, "tracking_bandwidth", -8.0, "controller.tracking_bandwidth = -8"},
+      {ControllerKind::kAdaptive, "adaptation_rate_b", -0.5, "controller.adaptation_rate_b = -0.5"},
+      {ControllerKind::kAdaptive, "adaptation_rate_c", -50.0, "controller.adaptation_rate_c = -50"},
+      {ControllerKind::kAdaptive, "forgetting", -0.01, "controller.forgetting = -0.01"},
+      {ControllerKind::kAdaptive, "robust_gain", 2.0, "controller.robust_gain = 2"},
+      {ControllerKind::kAdaptive, "estimate_limit", 0.0, "controller.estimate_limit = 0"},
+      {ControllerKind::kAdaptive, "initial_b", 100.0, "controller.initial_b = 100"},
+      {ControllerKind::kSm, "nominal.spring_stiffness", -1.0,
        "controller.nominal.spring_stiffness"},
-      {[](ControllerConfig& c) { c.kind = static_cast<ControllerKind>(42); }, "controller.kind"},
   };
   for (const Case& test : cases) {
-    ControllerConfig c;
-    test.mutate(c);
+    ControllerConfig c(test.kind);
+    double* field = find_number(c, test.field);
+    ASSERT_NE(field, nullptr) << to_string(test.kind) << " " << test.field;
+    *field = test.value;
     const std::string error = error_of(c);
     EXPECT_EQ(error.rfind(test.expected, 0), 0u)
         << "expected '" << test.expected << "', got '" << error << "'";
   }
 }
 
+TEST(ControllerConfig, ValidateRefusesParametersThatAreNotTheKinds) {
+  // ILA's boundary changed by hand would make the kind say one law and the parameters another.
+  ControllerConfig c(ControllerKind::kIla);
+  testing::ism(c).boundary = BoundaryKind::kSign;
+  EXPECT_NE(error_of(c).find("controller.kind = ila: the parameters held are not"),
+            std::string::npos)
+      << error_of(c);
+}
+
 TEST(ControllerConfig, ValidateUsesThePrefix) {
   ControllerConfig c;
-  c.switching_gain = -1.0;
+  testing::ism(c).switching_gain = -1.0;
   EXPECT_EQ(c.validate("scenario.controller").value(),
             "scenario.controller.switching_gain = -1 is out of range: allowed [0, 100] Nm");
+}
+
+TEST(ControllerConfig, ChangingTheKindKeepsTheValuesSetAndTakesTheNewPresetForTheRest) {
+  ControllerConfig c(ControllerKind::kIla);
+  testing::ism(c).switching_gain = 0.7;
+  c.nominal().spring_stiffness = 1.2;
+  c.set_kind(ControllerKind::kSm);
+  EXPECT_EQ(testing::sm(c).switching_gain, 0.7);  // shared and set: kept
+  EXPECT_EQ(c.nominal().spring_stiffness, 1.2);
+  c.set_kind(ControllerKind::kIlar);
+  EXPECT_EQ(testing::ism(c).switching_gain, 0.7);
+  EXPECT_EQ(testing::ism(c).boundary_layer, 20.0);  // SM has none: ILAR's preset
+  EXPECT_EQ(testing::ism(c).resonator.gain, 0.2);
+  EXPECT_EQ(testing::ism(c).boundary, BoundaryKind::kLinearResonator);
+  c.set_kind(ControllerKind::kIlar);  // the same kind: nothing changes
+  EXPECT_EQ(testing::ism(c).switching_gain, 0.7);
+
+  // PID and PD share every field; only the values set on purpose carry over.
+  ControllerConfig pid(ControllerKind::kPid);
+  pid.set_kind(ControllerKind::kPd);
+  EXPECT_EQ(testing::pid(pid).p_gain, 1.3);
+  EXPECT_EQ(testing::pid(pid).feedforward_gain, 2.64);
+  ControllerConfig tuned(ControllerKind::kPid);
+  testing::pid(tuned).p_gain = 5.0;
+  tuned.set_kind(ControllerKind::kPd);
+  EXPECT_EQ(testing::pid(tuned).p_gain, 5.0);
+  EXPECT_EQ(testing::pid(tuned).d_gain, 0.078);
+  EXPECT_EQ(tuned.validate(), std::nullopt);
 }
 
 TEST(MakeController, MapsEachKindToItsLaw) {
@@ -146,46 +174,20 @@ TEST(MakeController, MapsEachKindToItsLaw) {
   EXPECT_EQ(std::get<PassivePidController>(pid.law()).parameters().p_gain, 10.0);
 }
 
-TEST(MakeController, MapsTheSharedFields) {
-  ControllerConfig c = config_of(ControllerKind::kIlar);
-  c.switching_gain = 0.7;
-  c.boundary_layer = 15.0;
-  c.reset_threshold = 25.0;
-  c.reinitialize = false;
-  c.acceleration_feedforward = false;
-  c.torque_limit = 1.2;
-  c.resonator = {3.0, 0.5, 0.1};
-  const auto p = integral_sliding_mode_parameters(c);
-  EXPECT_EQ(p.switching_gain, 0.7);
-  EXPECT_EQ(p.boundary_layer, 15.0);
-  EXPECT_EQ(p.reset_threshold, 25.0);
-  EXPECT_FALSE(p.reinitialize);
-  EXPECT_FALSE(p.acceleration_feedforward);
-  EXPECT_EQ(p.torque_limit, 1.2);
-  EXPECT_EQ(p.resonator.frequency, 3.0);
-  EXPECT_EQ(p.resonator.gain, 0.1);
-  c.lambda1 = 77.0;
-  EXPECT_EQ(sliding_mode_parameters(c).lambda, 77.0);
-  c.stw.integral_limit = 0.3;
-  EXPECT_EQ(super_twisting_parameters(c).integral_limit, 0.3);
-  c.adaptive.adaptation_rate_c = 12.0;
-  EXPECT_EQ(adaptive_parameters(c).adaptation_rate_c, 12.0);
-}
-
 TEST(MakeController, RejectsABadConfigNamingTheYamlFieldAndKeepsTheOldController) {
   ControllerConfig bad = config_of(ControllerKind::kPd);
-  bad.pd.d_gain = -1.0;
+  testing::pid(bad).d_gain = -1.0;
   try {
     (void)make_controller(bad, kDt);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.pd.d_gain = -1"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("controller.d_gain = -1"), std::string::npos);
   }
   AnyController c = make_controller(config_of(ControllerKind::kStw), kDt);
   EXPECT_THROW(c.configure(bad, kDt), ConfigError);
   EXPECT_EQ(c.kind(), ControllerKind::kStw);
   ControllerConfig fast_resonator = config_of(ControllerKind::kIlar);
-  fast_resonator.resonator.frequency = 900.0;  // valid alone, above 0.45/dt at 1 kHz
+  testing::ism(fast_resonator).resonator.frequency = 900.0;  // valid alone, above 0.45/dt at 1 kHz
   try {
     c.configure(fast_resonator, 1.0 / 1000.0);
     FAIL();
@@ -200,7 +202,7 @@ TEST(MakeController, RejectsABadConfigNamingTheYamlFieldAndKeepsTheOldController
 TEST(AnyController, DispatchesToTheSameLawAsTheConcreteType) {
   const ControllerConfig config = config_of(ControllerKind::kIlar);
   AnyController any = make_controller(config, kDt);
-  IntegralSlidingModeController direct(integral_sliding_mode_parameters(config), kDt);
+  IntegralSlidingModeController direct(testing::ism(config), kDt);
   testing::PlausibleInputs inputs(1);
   for (int i = 0; i < 1000; ++i) {
     const ControllerInput in = inputs.next();

@@ -19,7 +19,7 @@ inline Scenario ideal_scenario() {
   s.plant.motor_viscous_friction = 0.0;
   s.plant.link_viscous_friction = 0.0;
   s.plant.spring_damping = 0.0;
-  s.controller.nominal = NominalModel::from(s.plant);
+  s.controller.nominal() = NominalModel::from(s.plant);
   s.sensors.encoder_resolution_deg = 0.0;
   s.sensors.actuation_delay_samples = 0;
   s.sensors.acceleration_cutoff = 1000.0;

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 /// Helpers shared by the control tests: inputs built from a desired spring torque state.
 
 #include <cmath>
@@ -28,16 +29,15 @@ inline ControllerInput input_with_spring_torque(double tau_s, double tau_s_dot, 
   return in;
 }
 
-/// Every controller kind of the paper.
-inline constexpr ControllerKind kAllKinds[] = {
-    ControllerKind::kSm,  ControllerKind::kIsm, ControllerKind::kIla, ControllerKind::kIlar,
-    ControllerKind::kStw, ControllerKind::kPid, ControllerKind::kPd,  ControllerKind::kAdaptive};
+/// Every registered controller kind.
+inline constexpr auto kAllKinds = [] {
+  std::array<ControllerKind, kControllerRegistry.size()> kinds{};
+  for (std::size_t i = 0; i < kinds.size(); ++i) kinds[i] = kControllerRegistry[i].kind;
+  return kinds;
+}();
 
-inline ControllerConfig config_of(ControllerKind kind) {
-  ControllerConfig config;
-  config.kind = kind;
-  return config;
-}
+/// The kind's preset.
+inline ControllerConfig config_of(ControllerKind kind) { return ControllerConfig(kind); }
 
 /// Physically plausible random inputs: a 0.2-1 Nm task, angles of a few tenths of a radian.
 class PlausibleInputs {

@@ -86,7 +86,7 @@ TEST_P(EveryController, NonFiniteInputGivesZeroTorqueAndLeavesTheStateUntouched)
 
 TEST_P(EveryController, HugeFiniteInputsGiveABoundedTorqueAndAFiniteState) {
   AnyController c = make();
-  const double limit = c.parameters().torque_limit;
+  const double limit = c.parameters().torque_limit();
   PlausibleInputs inputs(12);
   for (int i = 0; i < 8; ++i) {
     for (double huge : {1e300, -1e300, 1e150, -1e12}) {
@@ -116,7 +116,7 @@ TEST_P(EveryController, HugeFiniteInputsGiveABoundedTorqueAndAFiniteState) {
 
 TEST_P(EveryController, RandomInputsOfEveryScaleGiveABoundedTorque) {
   AnyController c = make();
-  const double limit = c.parameters().torque_limit;
+  const double limit = c.parameters().torque_limit();
   std::mt19937_64 rng(2024 + static_cast<unsigned>(GetParam()));
   std::uniform_real_distribution<double> exponent(-6.0, 30.0);
   std::uniform_int_distribution<int> coin(0, 1);
@@ -134,7 +134,7 @@ TEST_P(EveryController, RandomInputsOfEveryScaleGiveABoundedTorque) {
 
 TEST_P(EveryController, PlausibleRandomInputsKeepTheFlagsConsistent) {
   ControllerConfig config = config_of(GetParam());
-  config.torque_limit = 1.5;
+  config.torque_limit() = 1.5;
   AnyController c = make_controller(config, kDt);
   PlausibleInputs inputs(99);
   int saturated = 0;

@@ -211,8 +211,11 @@ TEST(IntegralSlidingModeController, ConfigureRejectsAResonatorAboveNyquistNaming
   // Unchanged after the failed configure.
   EXPECT_EQ(c.parameters().resonator.frequency, 4.0);
   p = {};
+  p.boundary = BoundaryKind::kLinear;
   p.boundary_layer = 0.0;
   EXPECT_THROW(c.configure(p, kDt), ConfigError);
+  p.boundary = BoundaryKind::kSign;  // sign(w) has no boundary layer: nothing to refuse
+  EXPECT_NO_THROW(c.configure(p, kDt));
 }
 
 }  // namespace

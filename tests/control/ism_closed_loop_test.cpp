@@ -28,7 +28,7 @@ TEST_P(IntegralSlidingModeStep, ErrorFollowsTheCriticallyDampedSurfaceDynamics) 
   const double wn = std::sqrt(1.040 / 0.00041);
   for (double amplitude : {0.5, 1.0}) {
     Scenario s = with_step(ideal_scenario(), amplitude, 0.05, 0.4);
-    s.controller.kind = GetParam();
+    s.controller.set_kind(GetParam());
     const SimulationResult r = simulate(s);
     const std::vector<double> e = tracking_error(r.trace);
     const std::span<const double> t = r.trace.column("t");
@@ -58,7 +58,7 @@ double worst_difference_across_humans(ControllerKind kind) {
   std::array<std::vector<double>, 3> errors;
   for (int human = 0; human < 3; ++human) {
     Scenario s = ideal_scenario();
-    s.controller.kind = kind;
+    s.controller.set_kind(kind);
     s.sim.duration = 1.0;
     switch (human) {
       case 0:  // a pure inertia: 40 times the wood frame

@@ -10,6 +10,7 @@
 #include "closed_loop_support.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/sim/closed_loop.hpp"
+#include "support/law_parameters.hpp"
 
 namespace seaforce {
 namespace {
@@ -22,18 +23,19 @@ using testing::with_step;
 double pd_free_load_final_torque(double feedforward_gain) {
   Scenario s = with_step(ideal_scenario(), 0.5, 0.05, 0.3);
   s.human.schedule = HumanSchedule::kFree;
-  s.controller.kind = ControllerKind::kPd;
-  s.controller.pd.feedforward_gain = feedforward_gain;
+  s.controller.set_kind(ControllerKind::kPd);
+  seaforce::testing::pid(s.controller).feedforward_gain = feedforward_gain;
   return simulate(s).trace.column("tau_s").back();
 }
 
 TEST(PassivePd, StaticInverseFeedForwardMakesTheFreeLoadAccurate) {
   // With tau_m = f tau_d + P e_p + D e_p' on the wood frame, Eq. (17) gives the DC gain
   // (f + P) / (P + 1 + Jm/J_W): exactly 1 for f = 1 + Jm/J_W (the default, 2.64), 0.58 for f = 1.
-  const ControllerConfig defaults;
-  const double p = defaults.pd.p_gain;
+  const ControllerConfig defaults(ControllerKind::kPd);
+  const double p = seaforce::testing::pid(defaults).p_gain;
   const double c0 = 1.0 + 0.00041 / kWoodLoadInertia;
-  EXPECT_NEAR(pd_free_load_final_torque(defaults.pd.feedforward_gain), 0.5, 0.005);
+  EXPECT_NEAR(pd_free_load_final_torque(seaforce::testing::pid(defaults).feedforward_gain), 0.5,
+              0.005);
   const double plain = pd_free_load_final_torque(1.0);
   EXPECT_NEAR(plain, 0.5 * (1.0 + p) / (p + c0), 0.005);
   EXPECT_LT(plain, 0.35);  // 42 % short of the step: not "accurate in the low impedance case"
@@ -47,9 +49,9 @@ struct AdaptiveRun {
 /// The adaptive controller on the hold-release scenario with the given adaptation rates.
 AdaptiveRun adaptive_run(double rate_b, double rate_c) {
   Scenario s;
-  s.controller.kind = ControllerKind::kAdaptive;
-  s.controller.adaptive.adaptation_rate_b = rate_b;
-  s.controller.adaptive.adaptation_rate_c = rate_c;
+  s.controller.set_kind(ControllerKind::kAdaptive);
+  seaforce::testing::adaptive(s.controller).adaptation_rate_b = rate_b;
+  seaforce::testing::adaptive(s.controller).adaptation_rate_c = rate_c;
   const SimulationResult r = simulate(s);
   const std::span<const double> tau_s = r.trace.column("tau_s");
   const std::span<const double> tau_r = r.trace.column("tau_r");
@@ -59,7 +61,7 @@ AdaptiveRun adaptive_run(double rate_b, double rate_c) {
   const std::size_t first = row_at(r.trace, 0.5), last = row_at(r.trace, 3.0);
   for (std::size_t i = first; i < last; ++i) {
     sum += std::pow(tau_s[i] - tau_r[i], 2);
-    if (std::abs(tau_m[i]) >= 0.999 * s.controller.torque_limit) ++saturated;
+    if (std::abs(tau_m[i]) >= 0.999 * s.controller.torque_limit()) ++saturated;
   }
   const auto n = static_cast<double>(last - first);
   return {std::sqrt(sum / n), static_cast<double>(saturated) / n};
@@ -70,7 +72,7 @@ TEST(AdaptiveController, OneRateForBothEstimatesIsUnstable) {
   // the rate that adapts c-hat makes b-hat unstable in the sampled loop: the command then sits at
   // the torque limit, which alone keeps the run bounded. Measured: 8.5 mNm and never saturated
   // with the separate defaults, 112 mNm and saturated in 94 % of the samples with one rate.
-  const AdaptiveConfig defaults;
+  const AdaptiveController::Parameters defaults;
   const AdaptiveRun separate = adaptive_run(defaults.adaptation_rate_b, defaults.adaptation_rate_c);
   const AdaptiveRun common = adaptive_run(defaults.adaptation_rate_c, defaults.adaptation_rate_c);
   EXPECT_LT(separate.rms_error, 0.010);
@@ -82,7 +84,7 @@ TEST(AdaptiveController, OneRateForBothEstimatesIsUnstable) {
 /// Time from a step of `amplitude` to the first sample with w >= 0, SM with the frame held.
 double sm_reaching_time(double amplitude, double motor_friction) {
   Scenario s = with_step(ideal_scenario(), amplitude, 0.05, 0.4);
-  s.controller.kind = ControllerKind::kSm;
+  s.controller.set_kind(ControllerKind::kSm);
   s.plant.motor_friction = motor_friction;
   const SimulationResult r = simulate(s);
   const std::span<const double> t = r.trace.column("t");
@@ -98,10 +100,10 @@ TEST(SlidingMode, ReachingTimeIsLambdaAJmOverGkAndFrictionLengthensIt) {
   // w starts at -lambda A and is driven at (k/Jm) g, or (k/Jm)(g - f) against a Coulomb
   // friction f: t_reach = lambda A Jm / ((g - f) k). 0.3 Nm makes it 2.5 times the ideal, the
   // ratio between the prototype's reaching times (Fig. 10) and the ideal ones.
-  const ControllerConfig c;
+  const ControllerConfig c(ControllerKind::kSm);
   const double lambda = resolve_surface_gains(c).lambda1;
-  const double jm_over_k = c.nominal.motor_inertia / c.nominal.spring_stiffness;
-  const double g = c.switching_gain;
+  const double jm_over_k = c.nominal().motor_inertia / c.nominal().spring_stiffness;
+  const double g = seaforce::testing::sm(c).switching_gain;
   for (double amplitude : {0.5, 1.0}) {
     for (double friction : {0.0, 0.3}) {
       const double predicted = lambda * amplitude * jm_over_k / (g - friction);

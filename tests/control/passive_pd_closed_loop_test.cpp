@@ -7,6 +7,7 @@
 
 #include "closed_loop_support.hpp"
 #include "seaforce/sim/closed_loop.hpp"
+#include "support/law_parameters.hpp"
 
 namespace seaforce {
 namespace {
@@ -24,11 +25,11 @@ TEST(PassivePd, StepOnAPureInertiaMatchesEq17) {
   const double amplitude = 0.5;
   Scenario s = with_step(ideal_scenario(), amplitude, 0.05, 0.2);
   s.human.schedule = HumanSchedule::kFree;
-  s.controller.kind = ControllerKind::kPd;
-  s.controller.pd.feedforward_gain = 0.0;
-  s.controller.pd.derivative_cutoff = 0.0;
-  const double p = s.controller.pd.p_gain;  // 1.3
-  const double d = s.controller.pd.d_gain;  // 0.078 s
+  s.controller.set_kind(ControllerKind::kPd);
+  seaforce::testing::pid(s.controller).feedforward_gain = 0.0;
+  seaforce::testing::pid(s.controller).derivative_cutoff = 0.0;
+  const double p = seaforce::testing::pid(s.controller).p_gain;  // 1.3
+  const double d = seaforce::testing::pid(s.controller).d_gain;  // 0.078 s
   const double a = 0.00041 / 1.040;
   const double c = p + 1.0 + 0.00041 / kWoodLoadInertia;
   // Roots of a s^2 + d s + c: a double pole near 100 rad/s (ERRATA 8).

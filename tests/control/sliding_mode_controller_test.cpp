@@ -19,7 +19,7 @@ ControllerInput hand_case() {
 
 TEST(SlidingModeController, EquivalentControlMatchesHandComputedEq14) {
   SlidingModeController::Parameters p;
-  p.lambda = 100.0;
+  p.lambda1 = 100.0;
   p.switching_gain = 0.0;
   SlidingModeController sm(p, kDt);
   const ControllerOutput out = sm.update(hand_case());
@@ -34,7 +34,7 @@ TEST(SlidingModeController, EquivalentControlMatchesHandComputedEq14) {
 
 TEST(SlidingModeController, SwitchingTermOpposesTheSurface) {
   SlidingModeController::Parameters p;
-  p.lambda = 100.0;
+  p.lambda1 = 100.0;
   p.switching_gain = 0.5;
   SlidingModeController sm(p, kDt);
   EXPECT_NEAR(sm.update(hand_case()).tau_m, 0.1990653846 + 0.5, 1e-9);  // w < 0
@@ -47,7 +47,7 @@ TEST(SlidingModeController, SwitchingTermOpposesTheSurface) {
 
 TEST(SlidingModeController, WithoutFeedForwardTheAccelerationIsIgnored) {
   SlidingModeController::Parameters p;
-  p.lambda = 100.0;
+  p.lambda1 = 100.0;
   p.switching_gain = 0.0;
   p.acceleration_feedforward = false;
   SlidingModeController sm(p, kDt);
@@ -56,7 +56,7 @@ TEST(SlidingModeController, WithoutFeedForwardTheAccelerationIsIgnored) {
 
 TEST(SlidingModeController, DefaultLambdaIsTheAppendixALambda1) {
   const SlidingModeController sm;
-  EXPECT_NEAR(sm.parameters().lambda, 2.0 * std::sqrt(1.040 / 0.00041), 1e-9);
+  EXPECT_NEAR(sm.parameters().lambda1, 2.0 * std::sqrt(1.040 / 0.00041), 1e-9);
 }
 
 TEST(SlidingModeController, ConfigureRejectsANegativeSwitchingGainNamingIt) {

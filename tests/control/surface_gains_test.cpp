@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "seaforce/core/numeric.hpp"
+#include "support/law_parameters.hpp"
 
 namespace seaforce {
 namespace {
@@ -51,20 +52,21 @@ TEST(SurfaceGains, FromBandwidthAndDampingRatio) {
 }
 
 TEST(SurfaceGains, ResolveReplacesOnlyTheMissingGains) {
-  ControllerConfig c;
-  const SurfaceGains automatic = resolve_surface_gains(c);
+  ControllerConfig config;
+  testing::IsmParameters& c = testing::ism(config);
+  const SurfaceGains automatic = resolve_surface_gains(config);
   EXPECT_NEAR(automatic.lambda2, 1.040 / 0.00041, 1e-9);
   EXPECT_NEAR(automatic.lambda1, 2.0 * std::sqrt(automatic.lambda2), 1e-9);
 
   c.lambda2 = 900.0;  // lambda1 follows for critical damping
-  EXPECT_NEAR(resolve_surface_gains(c).lambda1, 60.0, 1e-12);
+  EXPECT_NEAR(resolve_surface_gains(config).lambda1, 60.0, 1e-12);
   c.lambda1 = 45.0;
-  EXPECT_EQ(resolve_surface_gains(c).lambda1, 45.0);
-  EXPECT_EQ(resolve_surface_gains(c).lambda2, 900.0);
+  EXPECT_EQ(resolve_surface_gains(config).lambda1, 45.0);
+  EXPECT_EQ(resolve_surface_gains(config).lambda2, 900.0);
 
   c.lambda2 = kNaN;  // lambda2 keeps k_p = 0
-  EXPECT_NEAR(resolve_surface_gains(c).lambda2, 1.040 / 0.00041, 1e-9);
-  EXPECT_EQ(resolve_surface_gains(c).lambda1, 45.0);
+  EXPECT_NEAR(resolve_surface_gains(config).lambda2, 1.040 / 0.00041, 1e-9);
+  EXPECT_EQ(resolve_surface_gains(config).lambda1, 45.0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "closed_loop_support.hpp"
 #include "seaforce/sim/closed_loop.hpp"
+#include "support/law_parameters.hpp"
 
 namespace seaforce {
 namespace {
@@ -35,7 +36,7 @@ PhaseErrors hold_release_errors(const ControllerConfig& controller) {
   Scenario s;
   s.controller = controller;
   const SimulationResult r = simulate(s);
-  const std::span<const double> target = controller.kind == ControllerKind::kAdaptive
+  const std::span<const double> target = controller.kind() == ControllerKind::kAdaptive
                                              ? r.trace.column("tau_r")
                                              : r.trace.column("tau_d");
   return {rms_between(r.trace, target, 0.5, 1.4), rms_between(r.trace, target, 1.9, 3.0)};
@@ -43,7 +44,7 @@ PhaseErrors hold_release_errors(const ControllerConfig& controller) {
 
 ControllerConfig config_of(ControllerKind kind) {
   ControllerConfig c;
-  c.kind = kind;
+  c.set_kind(kind);
   return c;
 }
 
@@ -57,7 +58,8 @@ TEST(DefaultGains, IlarResonatorImprovesOnIlaWhileHeldAndReleased) {
 
 TEST(DefaultGains, ResonatorGainAboveTheRouthHurwitzBoundDestabilisesIlar) {
   // beta < 2 psi (alpha^2 / wr + wr + 2 psi alpha), alpha = g (k/Jm) / Phi, beta = g (k/Jm) k_r.
-  ControllerConfig c = config_of(ControllerKind::kIlar);
+  ControllerConfig config = config_of(ControllerKind::kIlar);
+  seaforce::testing::IsmParameters& c = seaforce::testing::ism(config);
   const double gk = c.switching_gain * c.nominal.spring_stiffness / c.nominal.motor_inertia;
   const double alpha = gk / c.boundary_layer;
   const double wr = hz_to_rad_per_s(c.resonator.frequency);
@@ -66,9 +68,9 @@ TEST(DefaultGains, ResonatorGainAboveTheRouthHurwitzBoundDestabilisesIlar) {
   EXPECT_NEAR(bound, 0.4247, 1e-3);  // [s/Nm] with Table 1, g = 0.5 Nm, Phi = 20 Nm/s
   EXPECT_LT(c.resonator.gain, 0.5 * bound);
 
-  const PhaseErrors within = hold_release_errors(c);
+  const PhaseErrors within = hold_release_errors(config);
   c.resonator.gain = 1.2 * bound;
-  const PhaseErrors beyond = hold_release_errors(c);
+  const PhaseErrors beyond = hold_release_errors(config);
   EXPECT_GT(beyond.held, 4.0 * within.held);
   EXPECT_GT(beyond.released, 4.0 * within.released);
 }
@@ -89,7 +91,7 @@ TEST(DefaultGains, AdaptiveFollowsItsReferenceModelInBothPhases) {
   // The paper's 8 Hz for lambda as well leaves the held phase badly tracked: the reason for the
   // 16 Hz default.
   ControllerConfig slow = config_of(ControllerKind::kAdaptive);
-  slow.adaptive.tracking_bandwidth = 8.0;
+  seaforce::testing::adaptive(slow).tracking_bandwidth = 8.0;
   EXPECT_GT(hold_release_errors(slow).held, 3.0 * ad.held);
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "closed_loop_support.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 
 namespace seaforce {
@@ -26,9 +27,9 @@ struct Envelope {
 Envelope run_zero_gain(ControllerKind kind, double plant_torque_constant) {
   Scenario s;  // the prototype's sensors and friction, hand held, 4 Hz 0.2 Nm sine
   s.human.schedule = HumanSchedule::kHeld;
-  s.controller.kind = kind;
-  s.controller.switching_gain = 0.0;
-  s.controller.nominal.torque_constant = 0.42;
+  s.controller.set_kind(kind);
+  *find_number(s.controller, "switching_gain") = 0.0;
+  s.controller.nominal().torque_constant = 0.42;
   s.plant.torque_constant = plant_torque_constant;
   s.sim.duration = 4.0;
   const SimulationResult r = simulate(s);

@@ -28,7 +28,7 @@ Comparison compare(ControllerKind kind, TimeWindow window) {
   Comparison out;
   for (PlantEngineKind engine : {PlantEngineKind::kBuiltin, PlantEngineKind::kMujoco}) {
     Scenario scenario;  // the hold-and-release defaults: configs/sine_hold_release.yaml
-    scenario.controller.kind = kind;
+    scenario.controller.set_kind(kind);
     scenario.sim.engine = engine;
     const SimulationResult r = simulate(scenario);
     PeriodicErrorStatistics s =

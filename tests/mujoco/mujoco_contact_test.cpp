@@ -159,7 +159,7 @@ TEST(MujocoContact, ClosedLoopImpactPeaksMatchBuiltinEngine) {
     std::vector<double> peaks[2];
     for (PlantEngineKind engine : {PlantEngineKind::kBuiltin, PlantEngineKind::kMujoco}) {
       Scenario scenario;
-      scenario.controller.kind = kind;
+      scenario.controller.set_kind(kind);
       scenario.sim.engine = engine;
       scenario.human.schedule = HumanSchedule::kHeld;
       scenario.human.stiffness = 0.5;

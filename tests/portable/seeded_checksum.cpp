@@ -91,7 +91,7 @@ std::uint64_t closed_loop_checksum() {
   Scenario s;
   s.sim.duration = 0.5;
   s.sim.seed = 3;
-  s.controller.kind = ControllerKind::kIlar;
+  s.controller.set_kind(ControllerKind::kIlar);
   s.human.release_time = 0.25;
   s.human.release_duration = 0.05;
   s.human.voluntary = VoluntaryKind::kRandom;

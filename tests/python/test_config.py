@@ -75,7 +75,8 @@ def test_attribute_values_have_python_types():
 def test_every_field_is_an_attribute_named_as_in_the_yaml():
     s = seaforce.Scenario()
     flat = s.to_dict(flat=True)
-    paths = [f.path for f in seaforce.scenario_fields()]
+    # The controller fields of the scenario's kind (ila) only: the others are other laws'.
+    paths = [f.path for f in seaforce.scenario_fields() if not f.kinds or "ila" in f.kinds]
     assert list(flat) == paths
     for path in paths:
         node = s
@@ -157,6 +158,7 @@ def test_a_section_is_a_live_view_and_accepts_a_dict_or_another_section():
     plant = s.plant
     plant.motor_friction = 0.2
     assert s.plant.motor_friction == 0.2
+    s.controller.kind = "ilar"  # the kind with a resonator
     s.controller.resonator = {"frequency": 5.0, "damping": 0.5}
     assert s.controller.resonator.to_dict() == {"frequency": 5.0, "damping": 0.5, "gain": 0.2}
     other = seaforce.Scenario()

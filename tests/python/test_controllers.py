@@ -8,7 +8,7 @@ import pytest
 import seaforce
 
 DT = 1.0 / 3000.0
-KINDS = ["sm", "ism", "ila", "ilar", "stw", "pid", "pd", "adaptive"]
+KINDS = list(seaforce.controller_kinds())
 LAW_OF = {
     "sm": seaforce.SlidingModeController,
     "ism": seaforce.IntegralSlidingModeController,

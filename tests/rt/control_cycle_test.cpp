@@ -53,7 +53,7 @@ TEST_P(ControlCycleOn, APublishedControllerIsTakenAtTheNextPeriod) {
   rig.supervisor().request_enable();
   rig.run(100);
   ControllerConfig config = testing::rig_scenario().controller;
-  config.kind = ControllerKind::kIlar;
+  config.set_kind(ControllerKind::kIlar);
   auto& slot = rig.controllers().back();
   slot.config = config;
   slot.controller = make_controller(config, testing::rig_scenario().sim.control_period());

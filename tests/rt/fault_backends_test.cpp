@@ -129,8 +129,8 @@ FaultCase case_for(SafetyFault fault) {
     case SafetyFault::kOscillation:
       // A PID with a P gain 100 times too high bangs between the limits.
       return {fault, nullptr, nullptr, [](Scenario& s) {
-                s.controller.kind = ControllerKind::kPid;
-                s.controller.pid.p_gain = 1000.0;
+                s.controller.set_kind(ControllerKind::kPid);
+                s.controller.parameters<PassivePidController::Parameters>().p_gain = 1000.0;
               }};
   }
   return {fault, nullptr, nullptr};

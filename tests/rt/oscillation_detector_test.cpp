@@ -101,8 +101,8 @@ TEST(OscillationDetector, NonFiniteInputsAreIgnored) {
 /// The shipped hold-and-release scenario with a PID whose P gain is 100 times too high.
 Scenario unstable_pid() {
   Scenario s = testing::rig_scenario();
-  s.controller.kind = ControllerKind::kPid;
-  s.controller.pid.p_gain = 1000.0;
+  s.controller.set_kind(ControllerKind::kPid);
+  s.controller.parameters<PassivePidController::Parameters>().p_gain = 1000.0;
   return s;
 }
 
@@ -167,7 +167,7 @@ class ShippedScenario : public ::testing::TestWithParam<HealthyCase> {};
 
 Scenario shipped(const std::string& config, ControllerKind kind) {
   Scenario s = load_scenario(std::filesystem::path(SEAFORCE_CONFIGS_DIR) / (config + ".yaml"));
-  s.controller.kind = kind;
+  s.controller.set_kind(kind);
   return s;
 }
 

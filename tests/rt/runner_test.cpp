@@ -17,6 +17,7 @@
 
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "seaforce/rt/drive_simulator.hpp"
 #include "seaforce/rt/realtime_thread.hpp"
 #include "seaforce/rt/sim_actuator.hpp"
@@ -97,13 +98,13 @@ TEST(Runner, TakesNewParametersAndRequestsWhileRunning) {
 
   EXPECT_TRUE(eventually([&] { return runner.state() == SupervisorState::kActive; }));
   ControllerConfig retuned = s.controller;
-  retuned.kind = ControllerKind::kIlar;
-  retuned.switching_gain = 0.4;
+  retuned.set_kind(ControllerKind::kIlar);
+  retuned.parameters<IntegralSlidingModeController::Parameters>().switching_gain = 0.4;
   runner.set_controller_config(retuned);
   EXPECT_TRUE(eventually([&] { return runner.parameter_version() == 1; }));
 
   ControllerConfig invalid = s.controller;
-  invalid.switching_gain = -1.0;
+  *find_number(invalid, "switching_gain") = -1.0;
   EXPECT_THROW(runner.set_controller_config(invalid), ConfigError);
 
   runner.request_disable();
@@ -265,9 +266,9 @@ TEST(Runner, ReportsTheReactionAndTheFinalController) {
   EXPECT_LE(r.fault_max_abs_torque, 0.3);
   EXPECT_LE(r.fault_torque_periods, 1500u);
   EXPECT_EQ(r.final_parameter_version, 0u);
-  EXPECT_EQ(r.final_controller.kind, s.controller.kind);
-  EXPECT_DOUBLE_EQ(r.final_controller.nominal.spring_stiffness,
-                   s.controller.nominal.spring_stiffness);
+  EXPECT_EQ(r.final_controller.kind(), s.controller.kind());
+  EXPECT_DOUBLE_EQ(r.final_controller.nominal().spring_stiffness,
+                   s.controller.nominal().spring_stiffness);
 }
 
 }  // namespace

@@ -344,7 +344,7 @@ TEST_F(Supervisor, OutputIsFiniteBoundedAndAllocationFreeWhateverTheInput) {
 TEST(SupervisorConfig, DefaultsAreValidAndFollowTheScenario) {
   EXPECT_FALSE(SupervisorConfig{}.validate().has_value());
   Scenario s;
-  s.controller.torque_limit = 1.0;
+  s.controller.torque_limit() = 1.0;
   const SupervisorConfig c = supervisor_config_for(s, EncoderSpec{});
   EXPECT_DOUBLE_EQ(c.torque_limit, 1.0);
   EXPECT_NEAR(c.max_deflection, 1.5 / 1.04, 1e-12);

@@ -91,7 +91,7 @@ TEST(ClosedLoop, SimulateWithIntegralSlidingModeTracksThroughTheRelease) {
   for (const Case c : {Case{ControllerKind::kIsm, 0.01}, Case{ControllerKind::kIla, 0.05}}) {
     const ControllerKind kind = c.kind;
     Scenario s;
-    s.controller.kind = kind;
+    s.controller.set_kind(kind);
     const SimulationResult r = simulate(s);
     ASSERT_EQ(r.trace.size(), 9000u);
     const double held = rms_error(r.trace, 0.5, 1.4);

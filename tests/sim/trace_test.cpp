@@ -84,7 +84,7 @@ TEST(Trace, SimulateMarksTheColumnsAControllerDoesNotOutput) {
   scenario.human.schedule = HumanSchedule::kHeld;
   for (const ControllerKind kind :
        {ControllerKind::kPd, ControllerKind::kIla, ControllerKind::kAdaptive}) {
-    scenario.controller.kind = kind;
+    scenario.controller.set_kind(kind);
     const SimulationResult r = simulate(scenario);
     EXPECT_EQ(r.trace.is_defined(Trace::column_index("w")), kind == ControllerKind::kIla);
     EXPECT_EQ(r.trace.is_defined(Trace::column_index("tau_r")), kind == ControllerKind::kAdaptive);

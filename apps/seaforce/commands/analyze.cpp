@@ -264,7 +264,7 @@ void run_analyze(AnalyzeOptions& o) {
 
 void run_gains(const GainsOptions& o) {
   const Scenario scenario = load_scenario_options(o.scenario);
-  NominalModel nominal = scenario.controller.nominal;
+  NominalModel nominal = scenario.controller.nominal();
   if (!std::isnan(o.nominal_stiffness)) nominal.spring_stiffness = o.nominal_stiffness;
   if (!std::isnan(o.nominal_inertia)) nominal.motor_inertia = o.nominal_inertia;
   Validator v;

@@ -7,6 +7,7 @@
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "seaforce/core/validation.hpp"
 #include "tools/analysis_report.hpp"
 
@@ -23,12 +24,14 @@ json num(double v) {
   return v;
 }
 
-bool integral_surface(ControllerKind k) {
-  return k == ControllerKind::kIsm || k == ControllerKind::kIla || k == ControllerKind::kIlar ||
-         k == ControllerKind::kStw;
+// What a kind's law declares decides what applies: an integral surface declares lambda2, a
+// linear boundary its boundary_layer, a switching law its switching_gain.
+bool declares(const ControllerConfig& c, std::string_view field) {
+  return find_number(c, field) != nullptr || find_flag(c, field) != nullptr;
 }
-bool has_boundary_layer(ControllerKind k) {
-  return k == ControllerKind::kIla || k == ControllerKind::kIlar;
+double number(const ControllerConfig& c, std::string_view field) {
+  const double* value = find_number(c, field);
+  return value != nullptr ? *value : kNaN;
 }
 bool is_periodic(const ReferenceParameters& r) {
   return (r.kind == ReferenceKind::kSine || r.kind == ReferenceKind::kSquare) && r.frequency > 0;
@@ -45,18 +48,18 @@ struct FeedbackGains {
 
 json surface_section(const Scenario& s, FeedbackGains& feedback) {
   const ControllerConfig& c = s.controller;
-  const NominalModel& n = c.nominal;
+  const NominalModel& n = c.nominal();
   json j;
-  j["controller"] = to_string(c.kind);
-  j["law"] = describe(c.kind);
-  if (integral_surface(c.kind)) {
+  j["controller"] = to_string(c.kind());
+  j["law"] = describe(c.kind());
+  if (declares(c, "lambda2")) {
     const SurfaceGains g = resolve_surface_gains(c);
     const EquivalentControlGains e = equivalent_control_gains(g, n);
     j["surface"] = "integral surface (18), w = e' + lambda1 e + lambda2 int(e)";
     j["lambda1"] = num(g.lambda1);
     j["lambda2"] = num(g.lambda2);
-    j["lambda1_source"] = std::isnan(c.lambda1) ? "auto" : "configured";
-    j["lambda2_source"] = std::isnan(c.lambda2) ? "auto" : "configured";
+    j["lambda1_source"] = std::isnan(number(c, "lambda1")) ? "auto" : "configured";
+    j["lambda2_source"] = std::isnan(number(c, "lambda2")) ? "auto" : "configured";
     j["k_p"] = num(e.k_p);
     j["k_d"] = num(e.k_d);
     j["natural_frequency_rad"] = num(g.natural_frequency());
@@ -64,19 +67,19 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
     j["damping_ratio"] = num(g.damping_ratio());
     j["k_p_zero_lambda2"] = num(n.spring_stiffness / n.motor_inertia);
     feedback = {true, "equivalent control (19)", e.k_p, e.k_d, {}};
-  } else if (c.kind == ControllerKind::kSm) {
+  } else if (declares(c, "lambda1")) {
     const double lambda = resolve_surface_gains(c).lambda1;
     const double k_d = n.motor_inertia / n.spring_stiffness * lambda;
     j["surface"] = "standard surface (12), w = e' + lambda e";
     j["lambda"] = num(lambda);
-    j["lambda_source"] = std::isnan(c.lambda1) ? "auto" : "configured";
+    j["lambda_source"] = std::isnan(number(c, "lambda1")) ? "auto" : "configured";
     j["k_p"] = -1.0;
     j["k_d"] = num(k_d);
     j["corner_frequency_hz"] = num(lambda / kTwoPi);
     j["time_constant"] = num(1.0 / lambda);
     feedback = {true, "equivalent control (14)", -1.0, k_d, {}};
-  } else if (c.kind == ControllerKind::kPd || c.kind == ControllerKind::kPid) {
-    const PassivePidConfig& p = c.kind == ControllerKind::kPd ? c.pd : c.pid;
+  } else if (const auto* pid = std::get_if<PassivePidController::Parameters>(&c.law())) {
+    const PassivePidController::Parameters& p = *pid;
     j["surface"] = nullptr;
     j["p_gain"] = num(p.p_gain);
     j["d_gain"] = num(p.d_gain);
@@ -86,7 +89,7 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
     j["k_p"] = num(p.p_gain);
     j["k_d"] = num(p.d_gain);
     feedback = {true,
-                c.kind == ControllerKind::kPd
+                c.kind() == ControllerKind::kPd
                     ? "passive PD: P and D"
                     : "passive PID: P and D only (the rolled-off integral and the derivative "
                       "filter are left out)",
@@ -95,8 +98,8 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
                 {}};
   } else {
     j["surface"] = nullptr;
-    j["reference_bandwidth_hz"] = num(c.adaptive.reference_bandwidth);
-    j["tracking_bandwidth_hz"] = num(c.adaptive.tracking_bandwidth);
+    j["reference_bandwidth_hz"] = num(number(c, "reference_bandwidth"));
+    j["tracking_bandwidth_hz"] = num(number(c, "tracking_bandwidth"));
     feedback.reason =
         "the adaptive law's feedback changes with its estimates b-hat and c-hat: Eq. (17) has no "
         "fixed PD to analyse";
@@ -107,23 +110,24 @@ json surface_section(const Scenario& s, FeedbackGains& feedback) {
 json switching_section(const Scenario& s) {
   const ControllerConfig& c = s.controller;
   json j;
-  const bool applies = c.kind == ControllerKind::kSm || c.kind == ControllerKind::kIsm ||
-                       c.kind == ControllerKind::kIla || c.kind == ControllerKind::kIlar;
+  const bool applies = declares(c, "switching_gain");
   j["applies"] = applies;
   if (!applies) return j;
-  j["switching_gain"] = num(c.switching_gain);
+  j["switching_gain"] = num(number(c, "switching_gain"));
   // v = Jm (theta_h'' - estimate) of Eq. (11) is dominated while |v| < g.
-  j["acceleration_error_covered"] = num(c.switching_gain / c.nominal.motor_inertia);
-  j["boundary_layer"] = has_boundary_layer(c.kind) ? num(c.boundary_layer) : json(nullptr);
+  j["acceleration_error_covered"] = num(number(c, "switching_gain") / c.nominal().motor_inertia);
+  j["boundary_layer"] =
+      declares(c, "boundary_layer") ? num(number(c, "boundary_layer")) : json(nullptr);
+  const bool* reinitialize = find_flag(c, "reinitialize");
   j["reset_threshold"] =
-      c.reinitialize && c.kind != ControllerKind::kSm ? num(c.reset_threshold) : json(nullptr);
+      reinitialize != nullptr && *reinitialize ? num(number(c, "reset_threshold")) : json(nullptr);
   return j;
 }
 
 json margin_point(const Scenario& s, const FeedbackGains& f, const AnalyzeSettings& settings,
                   const SampledLoopSettings& sampling, double human_inertia) {
   const SeaParameters& plant = s.plant;
-  const NominalModel& n = s.controller.nominal;
+  const NominalModel& n = s.controller.nominal();
   const double actuation = plant.torque_constant / n.torque_constant;
   const double scale = actuation * n.spring_stiffness / plant.spring_stiffness;
   PdLoop loop;
@@ -161,7 +165,7 @@ json margins_section(const Scenario& s, const FeedbackGains& f, const AnalyzeSet
     return j;
   }
   const SeaParameters& plant = s.plant;
-  const NominalModel& n = s.controller.nominal;
+  const NominalModel& n = s.controller.nominal();
   const double actuation = plant.torque_constant / n.torque_constant;
   j["loop"] = f.law;
   j["human_model"] = "pure inertia J_h, Eq. (15) (its stiffness and damping are left out)";
@@ -213,19 +217,20 @@ double relative_error_gain(const BoundaryDynamics& ilar, double frequency) {
 json boundary_section(const Scenario& s) {
   const ControllerConfig& c = s.controller;
   json j;
-  j["applies"] = has_boundary_layer(c.kind) && c.switching_gain > 0.0;
-  if (!has_boundary_layer(c.kind)) {
+  const bool boundary_layer = declares(c, "boundary_layer");
+  j["applies"] = boundary_layer && number(c, "switching_gain") > 0.0;
+  if (!boundary_layer) {
     j["reason"] = "only ILA and ILAR have a linear boundary layer";
     return j;
   }
-  if (!(c.switching_gain > 0.0)) {
+  if (!(number(c, "switching_gain") > 0.0)) {
     j["reason"] = "switching gain 0: the boundary layer has no feedback";
     return j;
   }
   BoundaryDynamics d = boundary_dynamics_from(c);
-  // ILA: show what ILAR with the configured resonator would give.
-  d.resonator_gain = c.resonator.gain;
-  j["resonator_active"] = c.kind == ControllerKind::kIlar;
+  // ILA: show what ILAR with its preset resonator would give.
+  d.resonator_gain = c.parameters<IntegralSlidingModeController::Parameters>().resonator.gain;
+  j["resonator_active"] = declares(c, "resonator.gain");
   j["switching_gain"] = num(d.switching_gain);
   j["boundary_layer"] = num(d.boundary_layer);
   j["plant_gain"] = num(d.switching_gain * d.spring_stiffness / d.motor_inertia);
@@ -286,8 +291,8 @@ json analyze_scenario(const Scenario& s, const AnalyzeSettings& settings) {
   settings.validate_or_throw();
   json j;
   j["scenario"] = s.name;
-  j["controller"] = to_string(s.controller.kind);
-  const NominalModel& n = s.controller.nominal;
+  j["controller"] = to_string(s.controller.kind());
+  const NominalModel& n = s.controller.nominal();
   j["nominal"] = {{"spring_stiffness", num(n.spring_stiffness)},
                   {"motor_inertia", num(n.motor_inertia)},
                   {"link_inertia", num(n.link_inertia)},

@@ -181,13 +181,13 @@ nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
         {"torque_periods", r.fault_torque_periods},
         {"max_abs_torque_nm", r.fault_max_abs_torque}}},
       {"final_controller",
-       {{"kind", std::string(to_string(r.final_controller.kind))},
+       {{"kind", std::string(to_string(r.final_controller.kind()))},
         {"parameter_version", r.final_parameter_version},
         {"nominal",
-         {{"spring_stiffness", r.final_controller.nominal.spring_stiffness},
-          {"motor_inertia", r.final_controller.nominal.motor_inertia},
-          {"link_inertia", r.final_controller.nominal.link_inertia},
-          {"torque_constant", r.final_controller.nominal.torque_constant}}}}},
+         {{"spring_stiffness", r.final_controller.nominal().spring_stiffness},
+          {"motor_inertia", r.final_controller.nominal().motor_inertia},
+          {"link_inertia", r.final_controller.nominal().link_inertia},
+          {"torque_constant", r.final_controller.nominal().torque_constant}}}}},
       {"trace", {{"records", r.trace_records}, {"dropped", r.trace_dropped}}},
       {"parameter_updates", r.parameter_updates},
       {"requests_rejected", r.requests_rejected},
@@ -360,7 +360,7 @@ void run(const RunOptions& o) {
       [dt](const ControllerConfig& c) { return make_controller(c, dt); }, options);
 
   std::cout << "seaforce run: " << scenario.name << " on " << hardware->name() << ", "
-            << to_string(scenario.controller.kind) << " at " << scenario.sim.control_rate
+            << to_string(scenario.controller.kind()) << " at " << scenario.sim.control_rate
             << " Hz for ";
   if (options.duration > 0) {
     std::cout << options.duration << " s" << std::endl;

@@ -5,6 +5,7 @@
 
 #include "run_metrics.hpp"
 #include "seaforce/analysis/metrics.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 #include "tools/run_summary.hpp"
@@ -31,10 +32,6 @@ std::optional<double> at(const json& j, std::initializer_list<const char*> path)
   if (*node == "inf") return kInf;
   if (*node == "-inf") return -kInf;
   return std::nullopt;
-}
-
-bool has_boundary_layer(ControllerKind kind) {
-  return kind == ControllerKind::kIla || kind == ControllerKind::kIlar;
 }
 
 void add(RunSummary& r, std::optional<double> value) {
@@ -93,11 +90,14 @@ RunSummary summarize_for_sweep(const Scenario& s, const Trace& trace) {
   // The sliding variable: undefined for the controllers that have none (PID, PD); a NaN of a
   // controller that has one propagates.
   const std::span<const double> w = trace.column("w");
-  const bool has_w = outputs_sliding_variable(s.controller.kind) && !w.empty();
+  const bool has_w = outputs_sliding_variable(s.controller.kind()) && !w.empty();
   std::size_t inside = 0;
-  for (const double x : w) inside += std::abs(x) <= s.controller.boundary_layer ? 1 : 0;
+  const double* boundary_layer = find_number(s.controller, "boundary_layer");
+  for (const double x : w) {
+    inside += boundary_layer != nullptr && std::abs(x) <= *boundary_layer ? 1 : 0;
+  }
   add(r, has_w ? std::optional<double>(max_abs(w)) : std::nullopt);
-  add(r, has_w && has_boundary_layer(s.controller.kind)
+  add(r, has_w && boundary_layer != nullptr
              ? std::optional<double>(static_cast<double>(inside) / static_cast<double>(w.size()))
              : std::nullopt);
 

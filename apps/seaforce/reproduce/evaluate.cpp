@@ -15,9 +15,17 @@
 #include "seaforce/analysis/transfer_function.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/surface_gains.hpp"
+#include "seaforce/core/field_values.hpp"
 
 namespace seaforce::reproduce {
 namespace {
+
+// A field of a run's law, or, for a law without it (SM has no boundary layer), ILAR's preset
+// value: the value the flat configuration of earlier versions held for every kind.
+double law_number(const ControllerConfig& c, std::string_view field) {
+  if (const double* value = find_number(c, field)) return *value;
+  return *find_number(ControllerConfig(ControllerKind::kIlar), field);
+}
 
 using nlohmann::json;
 
@@ -211,7 +219,7 @@ void Evaluator::hold_release(ExperimentResult& e, const std::string& paper_figur
   h.diverged = divergence.diverged;
   hold_release_[e.spec->id] = h;
 
-  const std::string file = e.spec->id + "_" + std::string(to_string(s.controller.kind)) + ".png";
+  const std::string file = e.spec->id + "_" + std::string(to_string(s.controller.kind())) + ".png";
   json fig = {{"file", file},
               {"kind", "four_panel"},
               {"title", paper_figure + ": " + r.spec.label + ", " +
@@ -286,8 +294,9 @@ void Evaluator::hold_release(ExperimentResult& e, const std::string& paper_figur
                      mnm(first).c_str(), mnm(last).c_str());
       report_.summary["fig8"]["held_first_two_periods_rms_nm"] = first;
       report_.summary["fig8"]["held_last_two_periods_rms_nm"] = last;
-      const double psi = s.controller.resonator.damping;
-      const double time_constant = 1.0 / (psi * hz_to_rad_per_s(s.controller.resonator.frequency));
+      const double psi = law_number(s.controller, "resonator.damping");
+      const double time_constant =
+          1.0 / (psi * hz_to_rad_per_s(law_number(s.controller, "resonator.frequency")));
       claim("fig8", "ILAR's resonator needs some time to acquire the oscillating energy (Fig. 8)",
             last < 0.8 * first ? Verdict::kYes : Verdict::kNo,
             format("held-phase RMS error %s in the first two periods, %s in the last two "
@@ -331,7 +340,7 @@ void Evaluator::steps(ExperimentResult& e) {
   const Scenario& s0 = e.runs.front().scenario;
   const double step_time = s0.reference.start_time;
   // |w| within 5 % of the boundary layer counts as on the surface.
-  const double w_band = 0.05 * s0.controller.boundary_layer;
+  const double w_band = 0.05 * law_number(s0.controller, "boundary_layer");
 
   std::string body = format(
       "Scenario `configs/step.yaml` (frame held for the whole run), step at %.2f s. Surface "
@@ -377,9 +386,9 @@ void Evaluator::steps(ExperimentResult& e) {
   // opposing the motor, lambda A Jm / ((g - f) k).
   const Scenario& sm = e.run("fig10_sm_0.5").scenario;
   const SurfaceGains gains = resolve_surface_gains(sm.controller);
-  const double g = sm.controller.switching_gain;
+  const double g = law_number(sm.controller, "switching_gain");
   const double jm_over_k =
-      sm.controller.nominal.motor_inertia / sm.controller.nominal.spring_stiffness;
+      sm.controller.nominal().motor_inertia / sm.controller.nominal().spring_stiffness;
   const double friction = sm.plant.motor_friction;
   double ideal[2], with_friction[2];
   for (int a = 0; a < 2; ++a) {
@@ -530,10 +539,10 @@ void Evaluator::zero_gain(ExperimentResult& e) {
   // (Jm/k) s^2 + gamma k_d s + (1 - gamma) = 0, gamma = kt_true / kt_nominal, so one pole sits at
   // s ~ (gamma - 1) / (gamma k_d) > 0 for gamma > 1, and at 0 for gamma = 1 (ERRATA 12).
   const Scenario& s = e.run("zero_gain_sm_mismatch").scenario;
-  const double gamma = s.plant.torque_constant / s.controller.nominal.torque_constant;
+  const double gamma = s.plant.torque_constant / s.controller.nominal().torque_constant;
   const SurfaceGains gains = resolve_surface_gains(s.controller);
   const double jm_over_k =
-      s.controller.nominal.motor_inertia / s.controller.nominal.spring_stiffness;
+      s.controller.nominal().motor_inertia / s.controller.nominal().spring_stiffness;
   const double k_d = jm_over_k * gains.lambda1;
   const double disc = gamma * gamma * k_d * k_d + 4.0 * jm_over_k * (gamma - 1.0);
   const double pole = (-gamma * k_d + std::sqrt(std::max(0.0, disc))) / (2.0 * jm_over_k);
@@ -792,7 +801,7 @@ void Evaluator::sweep(ExperimentResult& e) {
   const RunResult& ila = e.run("sweep_ila");
   sweep_ila_rms_ = ila.metrics.periodic.rms_mean;
   ControllerConfig ilar_config = ila.scenario.controller;
-  ilar_config.kind = ControllerKind::kIlar;
+  ilar_config.set_kind(ControllerKind::kIlar);
   const BoundaryDynamics base = boundary_dynamics_from(ilar_config);
 
   json rms = json::array(), bound = json::array(), predicted = json::array();
@@ -894,7 +903,7 @@ void Evaluator::sweep(ExperimentResult& e) {
 void Evaluator::margins() {
   const Scenario s = load_scenario(context_.configs_dir / "sine_hold_release.yaml");
   PdMarginSweepSettings settings;
-  settings.model = s.controller.nominal;
+  settings.model = s.controller.nominal();
   settings.lambda1 = resolve_surface_gains(s.controller).lambda1;
   settings.min_human_inertia = 1e-5;
   settings.max_human_inertia = 1.0;
@@ -923,12 +932,13 @@ void Evaluator::margins() {
       "| J_h [kg m²] | SM μ_g = k_p + c0 | SM gain margin, continuous [dB] | SM sampled [dB] | ISM "
       "μ_g | ISM continuous | ISM sampled [dB] |\n|---|---|---|---|---|---|---|\n",
       s.plant.link_inertia,
-      s.controller.nominal.motor_inertia * settings.lambda1 / s.controller.nominal.spring_stiffness,
+      s.controller.nominal().motor_inertia * settings.lambda1 /
+          s.controller.nominal().spring_stiffness,
       settings.sampling.control_rate, settings.sampling.delay_samples);
   json table = json::array();
   for (double j : {0.0, held, 0.01, 0.1}) {
-    const PdLoop sm_loop = sm_equivalent_loop(s.controller.nominal, j, settings.lambda1);
-    const PdLoop ism_loop = ism_equivalent_loop(s.controller.nominal, j, settings.lambda1,
+    const PdLoop sm_loop = sm_equivalent_loop(s.controller.nominal(), j, settings.lambda1);
+    const PdLoop ism_loop = ism_equivalent_loop(s.controller.nominal(), j, settings.lambda1,
                                                 resolve_surface_gains(s.controller).lambda2);
     const PdLoopMargins sm = pd_loop_margins(sm_loop, settings.sampling);
     const PdLoopMargins ism = pd_loop_margins(ism_loop, settings.sampling);
@@ -946,9 +956,9 @@ void Evaluator::margins() {
   }
   report_.summary["margins"] = {{"points", table}};
   const PdLoopMargins sm_held = pd_loop_margins(
-      sm_equivalent_loop(s.controller.nominal, held, settings.lambda1), settings.sampling);
+      sm_equivalent_loop(s.controller.nominal(), held, settings.lambda1), settings.sampling);
   const PdLoopMargins ism_held =
-      pd_loop_margins(ism_equivalent_loop(s.controller.nominal, held, settings.lambda1,
+      pd_loop_margins(ism_equivalent_loop(s.controller.nominal(), held, settings.lambda1,
                                           resolve_surface_gains(s.controller).lambda2),
                       settings.sampling);
   body +=
@@ -990,7 +1000,7 @@ void Evaluator::margins() {
 void Evaluator::bode() {
   Scenario s = load_scenario(context_.configs_dir / "sine_hold_release.yaml");
   // The file's default controller is ILA; its resonator settings are ILAR's.
-  s.controller.kind = ControllerKind::kIlar;
+  s.controller.set_kind(ControllerKind::kIlar);
   const BoundaryDynamics configured = boundary_dynamics_from(s.controller);
   // The literal reading of "slightly < 1" (the shipped config), a lightly damped resonator at
   // half its stability bound on k_r, and the best cell of the simulated sweep.

@@ -33,7 +33,7 @@ RunResult execute(const RunSpec& spec, const Scenario& scenario) {
   settings.window.begin = spec.settle_time;
   settings.reference_frequency =
       scenario.reference.kind == ReferenceKind::kSine ? scenario.reference.frequency : 0.0;
-  settings.divergence.torque_limit = scenario.controller.torque_limit;
+  settings.divergence.torque_limit = scenario.controller.torque_limit();
   result.metrics = summarize_run(signals_of(simulation.trace, scenario), settings);
   result.non_finite = cli::describe_non_finite(simulation.trace);
   if (spec.keep_trace) result.trace = std::move(simulation.trace);
@@ -57,7 +57,7 @@ Scenario load_run_scenario(const RunSpec& spec, const std::filesystem::path& con
 }
 
 const char* reference_column(const Scenario& scenario) noexcept {
-  return scenario.controller.kind == ControllerKind::kAdaptive ? "tau_r" : "tau_d";
+  return scenario.controller.kind() == ControllerKind::kAdaptive ? "tau_r" : "tau_d";
 }
 
 RunSignals signals_of(const Trace& trace, const Scenario& scenario) {

@@ -64,6 +64,8 @@ struct BoundaryDynamics {
 
 /// The boundary dynamics of a controller configuration: switching gain, boundary layer, nominal
 /// k and Jm, resonator and surface gains (NaN lambdas resolved as ControllerConfig documents).
+/// Throws ConfigError for a kind without a linear boundary layer (all but ila and ilar); for
+/// ila the resonator is its preset's, with gain 0.
 [[nodiscard]] BoundaryDynamics boundary_dynamics_from(const ControllerConfig& config);
 
 struct CubicCoefficients {

@@ -4,9 +4,12 @@
 /// out, the generated docs/configuration.md and the Python bindings (dict <-> Scenario).
 ///
 /// Paths are the struct layout with the C++ field names: `plant.spring_stiffness` is
-/// Scenario::plant.spring_stiffness. Values cross the table as text, exactly as they are written
-/// in a YAML file: numbers in shortest round-trip form, enums as lowercase snake names, booleans
-/// as true/false, `auto` for a surface gain derived from the nominal model (NaN in the struct).
+/// Scenario::plant.spring_stiffness. Under `controller.` they are the names the chosen kind's
+/// law declares in its Parameters::visit() (`controller.switching_gain` is
+/// SlidingModeController::Parameters::switching_gain); a key of another kind's law is refused.
+/// Values cross the table as text, exactly as they are written in a YAML file: numbers in shortest
+/// round-trip form, enums as lowercase snake names, booleans as true/false, `auto` for a surface
+/// gain derived from the nominal model (NaN in the struct).
 ///
 ///   for (const FieldInfo& f : scenario_fields()) std::cout << f.path << " = " << f.get(s);
 ///   set_field(s, "controller.kind", "ilar");          // throws ConfigError on a bad value
@@ -43,15 +46,27 @@ struct FieldInfo {
   /// Ranges are enforced by Scenario::validate(); a test keeps this text and validate() in step.
   std::string allowed;
   std::vector<std::string> choices;  ///< the allowed names of an enum, in declaration order
+  /// For a field of a controller law: the controller kinds whose law declares it (the others
+  /// refuse it, naming the key and the kind). Empty: every scenario has the field.
+  std::vector<std::string> kinds;
   /// The value as text (the form set() accepts back).
   std::function<std::string(const Scenario&)> get;
   /// Parses text and assigns the field; throws ConfigError naming the path, the value and what
   /// was expected (type and syntax only: ranges are Scenario::validate()'s job).
   std::function<void(Scenario&, std::string_view)> set;
 
-  /// The value of this field in a default-constructed Scenario.
-  [[nodiscard]] std::string default_value() const { return get(Scenario{}); }
+  /// The value of this field in a default-constructed Scenario; for a field the default
+  /// controller kind does not declare, in the preset of the first kind that does.
+  [[nodiscard]] std::string default_value() const;
 };
+
+/// Whether the scenario has this field: always, but for a controller field whose kind's law
+/// does not declare it. get() and set() throw ConfigError on a field that does not apply.
+[[nodiscard]] bool field_applies(const FieldInfo& field, const Scenario& scenario);
+
+/// The default Scenario, with the controller kind set to the first kind that declares the field
+/// when the default kind does not: a scenario in which get() and set() work.
+[[nodiscard]] Scenario default_scenario_for(const FieldInfo& field);
 
 /// How a value was written: plain (a YAML scalar without quotes, a Python number or bool), or as
 /// text (a quoted YAML scalar, a Python str).

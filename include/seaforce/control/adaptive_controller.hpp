@@ -36,6 +36,7 @@
 #include <string>
 
 #include "seaforce/control/controller.hpp"
+#include "seaforce/control/law_fields.hpp"
 #include "seaforce/control/reference_model.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
@@ -54,6 +55,9 @@ inline constexpr double kMinTrackingBandwidthRatio = 0.9;
 
 class AdaptiveController {
  public:
+  static constexpr bool kOutputsSlidingVariable = false;
+  static constexpr bool kOutputsReferenceModelTorque = true;
+
   /// |r| entering the reference model is clipped to this times torque_limit [-].
   static constexpr double kReferenceEnvelope = 2.0;
   /// The largest change of an estimate in one sample, as a fraction of estimate_limit [-].
@@ -71,6 +75,36 @@ class AdaptiveController {
     double initial_c = 1.0;            ///< c-hat(0) [-]
     double estimate_limit = 50.0;      ///< |b-hat|, |c-hat| <= this
     double torque_limit = 2.0;         ///< |tau_m| <= torque_limit [Nm]
+
+    /// The fields a scenario file sets (controller.reference_bandwidth, ...). Cross-field rules
+    /// (initial estimates within estimate_limit, the law's scale) are in validate().
+    template <class V>
+    void visit(V& v) {
+      v.section("nominal", nominal);
+      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      v.field("reference_bandwidth", reference_bandwidth,
+              {"Hz", positive(law_fields::kMaxFrequency),
+               "critically damped reference model of Eq. (26)"});
+      v.field(
+          "tracking_bandwidth", tracking_bandwidth,
+          {"Hz", positive(law_fields::kMaxFrequency), "lambda of s = e' + lambda e in Eq. (27)"});
+      v.field("adaptation_rate_b", adaptation_rate_b,
+              {"s^2/Nm^2", closed(0.0, 1.0e9),
+               "rho for b-hat (regressor tau_s'), Eq. (28) (ERRATA 10)"});
+      v.field("adaptation_rate_c", adaptation_rate_c,
+              {"1/Nm^2", closed(0.0, 1.0e9), "rho for c-hat (regressor tau_s), Eq. (28)"});
+      v.field("forgetting", forgetting,
+              {"", closed(0.0, 1.0e6), "forgetting factor sigma of Eq. (28)"});
+      v.field("robust_gain", robust_gain,
+              {"s^2/rad", closed(0.0, 1.0), "epsilon of delta = epsilon s theta_e'"});
+      v.field("initial_b", initial_b,
+              {"s", closed(-1.0e6, 1.0e6), "b-hat at start; within +-estimate_limit"});
+      v.field("initial_c", initial_c,
+              {"", closed(-1.0e6, 1.0e6),
+               "c-hat at start (1 = the spring alone); within +-estimate_limit"});
+      v.field("estimate_limit", estimate_limit,
+              {"", positive(1.0e6), "safety bound on |b-hat| and |c-hat|"});
+    }
 
     [[nodiscard]] std::optional<std::string> validate(
         const std::string& prefix = "controller") const;

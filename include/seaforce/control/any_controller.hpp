@@ -1,5 +1,5 @@
 #pragma once
-/// Any of the paper's controllers behind one value type, chosen at run time from a
+/// Any of the registered controllers behind one value type, chosen at run time from a
 /// ControllerConfig (the CLI, Python, scenario files), without virtual calls:
 ///
 ///   AnyController c = make_controller(config, 1.0 / 3000.0);   // throws ConfigError
@@ -7,43 +7,22 @@
 ///   ControllerOutput out = c.update(input);                     // real-time safe
 ///
 /// It satisfies the Controller concept with Parameters = ControllerConfig. update() and reset()
-/// dispatch through std::visit over a std::variant of the five law types (ISM, ILA and ILAR are
-/// one type with a boundary option; PID and PD one type with two gain sets).
+/// dispatch through std::visit over the std::variant of the law classes of ControllerLaws
+/// (controller_registry.hpp); the config's law Parameters configure the law as they are.
 
 #include <variant>
 
-#include "seaforce/control/adaptive_controller.hpp"
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/controller_config.hpp"
-#include "seaforce/control/integral_sliding_mode_controller.hpp"
-#include "seaforce/control/passive_pid_controller.hpp"
-#include "seaforce/control/sliding_mode_controller.hpp"
-#include "seaforce/control/super_twisting_controller.hpp"
+#include "seaforce/control/controller_registry.hpp"
 
 namespace seaforce {
-
-/// The flat config mapped onto each law's parameters (no validation here: configure() does it).
-[[nodiscard]] SlidingModeController::Parameters sliding_mode_parameters(
-    const ControllerConfig& config) noexcept;
-/// kind picks the boundary: kIsm sign, kIla linear, kIlar linear + resonator (others: sign).
-[[nodiscard]] IntegralSlidingModeController::Parameters integral_sliding_mode_parameters(
-    const ControllerConfig& config) noexcept;
-[[nodiscard]] SuperTwistingController::Parameters super_twisting_parameters(
-    const ControllerConfig& config) noexcept;
-/// kind picks the gain set: kPd uses config.pd, every other kind config.pid.
-[[nodiscard]] PassivePidController::Parameters passive_pid_parameters(
-    const ControllerConfig& config) noexcept;
-[[nodiscard]] AdaptiveController::Parameters adaptive_parameters(
-    const ControllerConfig& config) noexcept;
 
 class AnyController {
  public:
   using Parameters = ControllerConfig;
-  using Law = std::variant<SlidingModeController, IntegralSlidingModeController,
-                           SuperTwistingController, PassivePidController, AdaptiveController>;
-  using State = std::variant<SlidingModeController::State, IntegralSlidingModeController::State,
-                             SuperTwistingController::State, PassivePidController::State,
-                             AdaptiveController::State>;
+  using Law = ControllerLaws::Variant;
+  using State = ControllerLaws::States;
 
   /// The default ControllerConfig (ILA) at 3 kHz.
   AnyController();
@@ -61,7 +40,7 @@ class AnyController {
   /// A copy of the active law's state.
   [[nodiscard]] State state() const noexcept;
   [[nodiscard]] const ControllerConfig& parameters() const noexcept { return config_; }
-  [[nodiscard]] ControllerKind kind() const noexcept { return config_.kind; }
+  [[nodiscard]] ControllerKind kind() const noexcept { return config_.kind(); }
   [[nodiscard]] double dt() const noexcept { return dt_; }
 
   /// The active law, for typed access: std::get_if<IntegralSlidingModeController>(&c.law()).

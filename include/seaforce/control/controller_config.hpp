@@ -1,100 +1,96 @@
 #pragma once
-/// The configuration of any controller, as it appears in a scenario file under `controller:`.
-/// One flat struct so that `controller.switching_gain` means the same thing for SM, ISM, ILA and
-/// ILAR; make_controller() (any_controller.hpp) turns it into the parameters of the chosen law.
+/// The configuration of any controller, as a scenario file's `controller:` section holds it:
+/// the kind (a row of the registry, controller_registry.hpp) and the Parameters of that kind's
+/// law, nothing else. The fields every law declares (the nominal model and the torque limit)
+/// are reached through nominal() and torque_limit(); the others through the law's Parameters:
 ///
-/// Defaults are Section 5's values with the ERRATA corrections:
-///   lambda1 = 2 sqrt(k/Jm) = 100.73 rad/s, lambda2 = k/Jm = 2536.6 rad^2/s^2 (ERRATA 2): the
-///   critically damped 8.0 Hz dynamics with k_p = 0 (Appendix A), switching gain 0.5 Nm,
-///   Phi = 20 Nm/s, w_th = 30 Nm/s, resonator at 4 Hz.
+///   ControllerConfig c(ControllerKind::kIlar);               // ILAR's preset
+///   c.parameters<IntegralSlidingModeController::Parameters>().resonator.gain = 0.3;
+///   c.nominal().spring_stiffness = 1.2;
+///   c.set_kind(ControllerKind::kIla);                        // see set_kind()
+///
+/// A scenario file names the same fields flat under `controller:` (controller.switching_gain,
+/// controller.resonator.gain): only the fields the kind's law declares in its visit() exist.
 
-#include <cstdint>
+#include <cstddef>
 #include <optional>
 #include <string>
-#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
-#include "seaforce/core/numeric.hpp"
+#include "seaforce/control/controller_registry.hpp"
+#include "seaforce/control/surface_gains.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
 
-enum class ControllerKind : std::uint8_t {
-  kSm,        ///< standard surface (12), equivalent control (14), sign switching
-  kIsm,       ///< integral surface (18), equivalent control (19), re-initialisation (20)
-  kIla,       ///< ISM with the linear boundary of Eq. (7)
-  kIlar,      ///< ILA with the resonator inside the boundary, Eqs. (21)-(22)
-  kStw,       ///< super-twisting on the integral surface
-  kPid,       ///< passive PID with a rolled-off (leaky) integral
-  kPd,        ///< passive PD, pole placement on the wood load
-  kAdaptive,  ///< Appendix B, Eqs. (26)-(28)
-};
+/// f(the active alternative) without std::visit's bad_variant_access path (the alternatives are
+/// plain structs, so the variant is never valueless): safe in the real-time loop.
+template <std::size_t I = 0, class Variant, class F>
+decltype(auto) visit_law(Variant& law, F&& f) noexcept {
+  if constexpr (I + 1 == std::variant_size_v<std::remove_const_t<Variant>>) {
+    return f(*std::get_if<I>(&law));
+  } else {
+    if (law.index() == I) return f(*std::get_if<I>(&law));
+    return visit_law<I + 1>(law, std::forward<F>(f));
+  }
+}
 
-/// "sm", "ism", ... ; parse returns nullopt for an unknown name.
-[[nodiscard]] std::string_view to_string(ControllerKind kind) noexcept;
-[[nodiscard]] std::optional<ControllerKind> parse_controller_kind(std::string_view name) noexcept;
-/// One line describing the law, for `seaforce controllers`.
-[[nodiscard]] std::string_view describe(ControllerKind kind) noexcept;
+class ControllerConfig {
+ public:
+  /// ILA, Section 5's values with the ERRATA corrections.
+  ControllerConfig() : ControllerConfig(ControllerKind::kIla) {}
+  /// The kind's preset.
+  explicit ControllerConfig(ControllerKind kind);
 
-struct ResonatorConfig {
-  double frequency = 4.0;  ///< omega_r / 2 pi [Hz]: the task frequency
-  double damping = 0.9;    ///< psi [-]: "slightly < 1" (ERRATA 6)
-  double gain = 0.2;       ///< k_r [s/Nm]: not given by the paper; see docs/controllers.md
-};
+  [[nodiscard]] ControllerKind kind() const noexcept { return kind_; }
+  /// Changes the law. Every field the new kind declares keeps its value here when that value
+  /// differs from the current kind's preset (it was set on purpose); every other field takes
+  /// the new kind's preset. Setting the current kind changes nothing.
+  void set_kind(ControllerKind kind);
 
-struct SuperTwistingConfig {
-  /// alpha of u = -alpha |w|^(1/2) sign(w) + z [Nm/(Nm/s)^(1/2)]; the default is Levant's
-  /// 1.5 sqrt(beta Jm/k) for beta = 20 (docs/controllers.md)
-  double proportional_gain = 0.13;
-  /// beta of z' = -beta sign(w) [Nm/s]
-  double integral_gain = 20.0;
-  /// |z| <= this: "the amplitude of the term with the discontinuous derivative", 0.2 Nm (Table 2)
-  double integral_limit = 0.2;
-};
+  [[nodiscard]] const LawParameters& law() const noexcept { return law_; }
+  /// The active law's Parameters; std::bad_variant_access when the kind's law is another.
+  template <class P>
+  [[nodiscard]] P& parameters() {
+    return std::get<P>(law_);
+  }
+  template <class P>
+  [[nodiscard]] const P& parameters() const {
+    return std::get<P>(law_);
+  }
 
-struct PassivePidConfig {
-  double p_gain = 10.0;              ///< P [-]
-  double i_gain = 4.0;               ///< I [1/s], integral rolled off as I / (s + 2 pi f_ro)
-  double d_gain = 0.1;               ///< D [s]
-  double integral_rolloff = 1.0;     ///< f_ro [Hz] (ERRATA 7)
-  double derivative_cutoff = 300.0;  ///< first-order roll-off of the derivative [Hz]; 0 = none
-  double feedforward_gain = 1.0;     ///< tau_m += feedforward_gain tau_d
-};
+  [[nodiscard]] NominalModel& nominal() noexcept {
+    return visit_law(law_, [](auto& p) noexcept -> NominalModel& { return p.nominal; });
+  }
+  [[nodiscard]] const NominalModel& nominal() const noexcept {
+    return visit_law(law_, [](const auto& p) noexcept -> const NominalModel& { return p.nominal; });
+  }
+  [[nodiscard]] double& torque_limit() noexcept {
+    return visit_law(law_, [](auto& p) noexcept -> double& { return p.torque_limit; });
+  }
+  [[nodiscard]] double torque_limit() const noexcept {
+    return visit_law(law_, [](const auto& p) noexcept { return p.torque_limit; });
+  }
 
-struct AdaptiveConfig {
-  double reference_bandwidth = 8.0;  ///< critically damped reference model (26) [Hz]
-  double tracking_bandwidth = 16.0;  ///< lambda of s = e' + lambda e, in Eq. (27) [Hz]; not
-                                     ///< in the paper, tuned in docs/controllers.md
-  double adaptation_rate_b = 0.5;    ///< rho for b-hat (regressor tau_s') (ERRATA 10)
-  double adaptation_rate_c = 50.0;   ///< rho for c-hat (regressor tau_s)
-  double forgetting = 1.0e-4;        ///< sigma, the forgetting factor of Eq. (28) [-] (SI)
-  double robust_gain = 1.0e-4;       ///< epsilon of delta = epsilon s theta_e'
-  double initial_b = 0.0;            ///< b-hat(0) [s]
-  double initial_c = 1.0;            ///< c-hat(0) [-]: the spring alone
-  double estimate_limit = 50.0;      ///< |b-hat|, |c-hat| bounded for safety
-};
+  /// The active law's fields (its Parameters::visit()).
+  template <class V>
+  void visit(V& v) {
+    std::visit([&v](auto& p) { p.visit(v); }, law_);
+  }
 
-struct ControllerConfig {
-  ControllerKind kind = ControllerKind::kIla;
-  NominalModel nominal;
-  /// Surface gains; NaN = derive from the nominal model with k_p = 0 (lambda2 = k/Jm) and
-  /// critical damping (lambda1 = 2 sqrt(k/Jm)), Appendix A.
-  double lambda1 = kNaN;                 ///< [rad/s]
-  double lambda2 = kNaN;                 ///< [rad^2/s^2]
-  double switching_gain = 0.5;           ///< g [Nm] (Table 2's k; ERRATA 3)
-  double boundary_layer = 20.0;          ///< Phi [Nm/s]
-  double reset_threshold = 30.0;         ///< w_th [Nm/s]
-  bool reinitialize = true;              ///< Eq. (20) on |w| > w_th and at start
-  bool acceleration_feedforward = true;  ///< the + Jm theta_h''-hat term of Eqs. (14), (19)
-  double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
-  ResonatorConfig resonator;
-  SuperTwistingConfig stw;
-  PassivePidConfig pid;
-  /// Passive PD: Section 5 gains, static inverse of the wood-load plant as feed-forward
-  /// (ERRATA 8): (1 + Jm/J_W) = 2.64.
-  PassivePidConfig pd{1.3, 0.0, 0.078, 1.0, 300.0, 2.64};
-  AdaptiveConfig adaptive;
-
+  /// The law's own validate(), after checking that its Parameters are the kind's law with the
+  /// kind's fields (a boundary changed by hand is refused). Messages name `<prefix>.<field>`.
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "controller") const;
+
+ private:
+  ControllerKind kind_;
+  LawParameters law_;
 };
+
+/// The surface gains with NaN replaced (resolve_surface_gains(lambda1, lambda2, nominal)): a
+/// law that declares no lambda2 (SM) or no surface at all uses k/Jm and 2 sqrt(k/Jm).
+[[nodiscard]] SurfaceGains resolve_surface_gains(const ControllerConfig& config);
 
 }  // namespace seaforce

@@ -36,8 +36,8 @@
 
 #include "seaforce/control/boundary_function.hpp"
 #include "seaforce/control/controller.hpp"
-#include "seaforce/control/controller_config.hpp"
 #include "seaforce/control/integral_sliding_surface.hpp"
+#include "seaforce/control/law_fields.hpp"
 #include "seaforce/control/resonator.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/model/nominal_model.hpp"
@@ -46,6 +46,9 @@ namespace seaforce {
 
 class IntegralSlidingModeController {
  public:
+  static constexpr bool kOutputsSlidingVariable = true;
+  static constexpr bool kOutputsReferenceModelTorque = false;
+
   struct Parameters {
     NominalModel nominal;
     BoundaryKind boundary = BoundaryKind::kSign;
@@ -58,6 +61,26 @@ class IntegralSlidingModeController {
     bool acceleration_feedforward = true;  ///< the + Jm theta_h''-hat term of Eq. (19)
     double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
     ResonatorConfig resonator;             ///< omega_r, psi, k_r (ILAR only)
+
+    /// The fields a scenario file sets. The boundary is the controller kind's (ism, ila, ilar),
+    /// not a field; a field the boundary does not use is not declared, so that setting it is an
+    /// error: Phi for sign(w) (ISM), the resonator for all but ILAR.
+    template <class V>
+    void visit(V& v) {
+      v.section("nominal", nominal);
+      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      v.field("lambda1", lambda1, law_fields::kLambda1);
+      v.field("lambda2", lambda2, law_fields::kLambda2);
+      v.field("switching_gain", switching_gain, law_fields::kSwitchingGain);
+      if (boundary != BoundaryKind::kSign) {
+        v.field("boundary_layer", boundary_layer, law_fields::kBoundaryLayer);
+      }
+      v.field("reset_threshold", reset_threshold, law_fields::kResetThreshold);
+      v.field("reinitialize", reinitialize, law_fields::kReinitialize);
+      v.field("acceleration_feedforward", acceleration_feedforward,
+              law_fields::kAccelerationFeedforward);
+      if (boundary == BoundaryKind::kLinearResonator) v.section("resonator", resonator);
+    }
 
     [[nodiscard]] std::optional<std::string> validate(
         const std::string& prefix = "controller") const;

@@ -21,12 +21,16 @@
 
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/first_order_filter.hpp"
+#include "seaforce/control/law_fields.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
 
 class PassivePidController {
  public:
+  static constexpr bool kOutputsSlidingVariable = false;
+  static constexpr bool kOutputsReferenceModelTorque = false;
+
   struct Parameters {
     NominalModel nominal;              ///< only k is used, to measure tau_s
     double p_gain = 10.0;              ///< P [-]
@@ -36,6 +40,27 @@ class PassivePidController {
     double derivative_cutoff = 300.0;  ///< low-pass of e_p' [Hz]; 0 = none
     double feedforward_gain = 1.0;     ///< f [-]
     double torque_limit = 2.0;         ///< |tau_m| <= torque_limit [Nm]
+
+    /// The fields a scenario file sets (controller.p_gain, ...).
+    template <class V>
+    void visit(V& v) {
+      v.section("nominal", nominal);
+      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      v.field("p_gain", p_gain,
+              {"", closed(0.0, 1.0e3), "proportional gain P on the torque error"});
+      v.field("i_gain", i_gain,
+              {"1/s", closed(0.0, 1.0e5),
+               "integral gain I, the integral rolled off as I / (s + 2 pi f_ro)"});
+      v.field("d_gain", d_gain,
+              {"s", closed(0.0, 10.0), "derivative gain D on the torque-error rate"});
+      v.field("integral_rolloff", integral_rolloff,
+              {"Hz", closed(0.0, law_fields::kMaxFrequency),
+               "roll-off f_ro of the leaky integral (ERRATA 7); 0 = a pure integrator"});
+      v.field("derivative_cutoff", derivative_cutoff,
+              {"Hz", closed(0.0, 1.0e5), "first-order roll-off of the derivative; 0 = none"});
+      v.field("feedforward_gain", feedforward_gain,
+              {"", closed(0.0, 100.0), "f of tau_m += f tau_d"});
+    }
 
     [[nodiscard]] std::optional<std::string> validate(
         const std::string& prefix = "controller") const;

@@ -22,7 +22,25 @@
 #include <complex>
 #include <string>
 
+#include "seaforce/core/field_spec.hpp"
+
 namespace seaforce {
+
+/// The resonator of ILAR as configured: R(s) and the gain k_r of Eq. (21).
+struct ResonatorConfig {
+  double frequency = 4.0;  ///< omega_r / 2 pi [Hz]: the task frequency
+  double damping = 0.9;    ///< psi [-]: "slightly < 1" (ERRATA 6)
+  double gain = 0.2;       ///< k_r [s/Nm]: not given by the paper; see docs/controllers.md
+
+  template <class V>
+  void visit(V& v) {
+    v.field("frequency", frequency,
+            {"Hz", positive(1.0e3), "resonator frequency omega_r / 2 pi: the task frequency"});
+    v.field("damping", damping,
+            {"", positive(10.0), "resonator damping psi of Eq. (22) (ERRATA 6)"});
+    v.field("gain", gain, {"s/Nm", closed(0.0, 100.0), "resonator gain k_r of Eq. (21)"});
+  }
+};
 
 class Resonator {
  public:

@@ -9,7 +9,7 @@
 /// is a PD with k_p = -1 (positive feedback): its gain margin is only Jm / (Jl + Jh) (Eq. (17)),
 /// which is why SM with g = 0 goes unstable on a real plant (Section 5, ERRATA 12).
 ///
-/// Parameters: nominal model, lambda (NaN = 2 sqrt(k/Jm), the lambda1 of Appendix A), g, the
+/// Parameters: nominal model, lambda1 (NaN = 2 sqrt(k/Jm), as in Appendix A), g, the
 /// acceleration feed-forward switch and the torque limit.
 ///
 ///   SlidingModeController sm;
@@ -20,6 +20,7 @@
 #include <string>
 
 #include "seaforce/control/controller.hpp"
+#include "seaforce/control/law_fields.hpp"
 #include "seaforce/control/sliding_surface.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
@@ -27,12 +28,26 @@ namespace seaforce {
 
 class SlidingModeController {
  public:
+  static constexpr bool kOutputsSlidingVariable = true;
+  static constexpr bool kOutputsReferenceModelTorque = false;
+
   struct Parameters {
     NominalModel nominal;
-    double lambda = kNaN;                  ///< [rad/s]; NaN = 2 sqrt(k/Jm)
+    double lambda1 = kNaN;                 ///< [rad/s]; NaN = 2 sqrt(k/Jm)
     double switching_gain = 0.5;           ///< g [Nm] (Table 2)
     bool acceleration_feedforward = true;  ///< the + Jm theta_h''-hat term of Eq. (14)
     double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
+
+    /// The fields a scenario file sets (controller.lambda1, ...): see law_fields.hpp.
+    template <class V>
+    void visit(V& v) {
+      v.section("nominal", nominal);
+      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      v.field("lambda1", lambda1, law_fields::kLambda1);
+      v.field("switching_gain", switching_gain, law_fields::kSwitchingGain);
+      v.field("acceleration_feedforward", acceleration_feedforward,
+              law_fields::kAccelerationFeedforward);
+    }
 
     [[nodiscard]] std::optional<std::string> validate(
         const std::string& prefix = "controller") const;

@@ -24,6 +24,7 @@
 
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/integral_sliding_surface.hpp"
+#include "seaforce/control/law_fields.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
@@ -31,6 +32,9 @@ namespace seaforce {
 
 class SuperTwistingController {
  public:
+  static constexpr bool kOutputsSlidingVariable = true;
+  static constexpr bool kOutputsReferenceModelTorque = false;
+
   struct Parameters {
     NominalModel nominal;
     double lambda1 = kNaN;                 ///< [rad/s]; NaN = 2 sqrt(lambda2)
@@ -42,6 +46,26 @@ class SuperTwistingController {
     bool reinitialize = true;              ///< Eq. (20)
     bool acceleration_feedforward = true;  ///< the + Jm theta_h''-hat term of Eq. (19)
     double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
+
+    /// The fields a scenario file sets (controller.proportional_gain, ...).
+    template <class V>
+    void visit(V& v) {
+      v.section("nominal", nominal);
+      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      v.field("lambda1", lambda1, law_fields::kLambda1);
+      v.field("lambda2", lambda2, law_fields::kLambda2);
+      v.field("proportional_gain", proportional_gain,
+              {"Nm/(Nm/s)^0.5", closed(0.0, 100.0),
+               "super-twisting alpha of u = -alpha |w|^(1/2) sign(w) + z"});
+      v.field("integral_gain", integral_gain,
+              {"Nm/s", closed(0.0, 1.0e6), "super-twisting beta of z' = -beta sign(w)"});
+      v.field("integral_limit", integral_limit,
+              {"Nm", closed(0.0, 100.0), "bound z_max on |z| (Table 2's 0.2 Nm)"});
+      v.field("reset_threshold", reset_threshold, law_fields::kResetThreshold);
+      v.field("reinitialize", reinitialize, law_fields::kReinitialize);
+      v.field("acceleration_feedforward", acceleration_feedforward,
+              law_fields::kAccelerationFeedforward);
+    }
 
     [[nodiscard]] std::optional<std::string> validate(
         const std::string& prefix = "controller") const;

@@ -10,7 +10,7 @@
 /// large the error; with critical damping lambda1 = 2 sqrt(k/Jm). With Table 1 this is
 /// 50.4 rad/s = 8.0 Hz (ERRATA 2: Section 5 swaps the two).
 
-#include "seaforce/control/controller_config.hpp"
+#include "seaforce/core/numeric.hpp"
 #include "seaforce/model/nominal_model.hpp"
 
 namespace seaforce {
@@ -46,11 +46,8 @@ struct EquivalentControlGains {
 [[nodiscard]] EquivalentControlGains equivalent_control_gains(const SurfaceGains& gains,
                                                               const NominalModel& nominal) noexcept;
 
-/// The config's lambda1, lambda2 with NaN replaced: lambda2 = NaN gives k/Jm (k_p = 0), then
-/// lambda1 = NaN gives 2 sqrt(lambda2) (critical damping of whatever lambda2 is).
-[[nodiscard]] SurfaceGains resolve_surface_gains(const ControllerConfig& config) noexcept;
-
-/// The same rule for a pair of possibly-NaN gains and a nominal model.
+/// lambda1, lambda2 with NaN replaced: lambda2 = NaN gives k/Jm (k_p = 0), then lambda1 = NaN
+/// gives 2 sqrt(lambda2) (critical damping of whatever lambda2 is).
 [[nodiscard]] SurfaceGains resolve_surface_gains(double lambda1, double lambda2,
                                                  const NominalModel& nominal) noexcept;
 

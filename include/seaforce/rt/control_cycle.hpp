@@ -97,7 +97,7 @@ class ControlCycle {
     const ControllerInput input{r.tau_d,   r.tau_d_dot, r.tau_d_ddot, m.theta_m,
                                 m.theta_h, m.omega_m,   m.omega_h,    alpha_h};
 
-    const double nominal_stiffness = slot.config.nominal.spring_stiffness;
+    const double nominal_stiffness = slot.config.nominal().spring_stiffness;
     const double tau_s = nominal_stiffness * (m.theta_m - m.theta_h);
     ControllerOutput output;
     output.tau_m = 0.0;
@@ -119,7 +119,7 @@ class ControlCycle {
       }
     }
     const double setpoint = mode_ == CommandMode::kCurrent
-                                ? command.torque / slot.config.nominal.torque_constant
+                                ? command.torque / slot.config.nominal().torque_constant
                                 : command.torque;
     hardware_.write({mode_, setpoint});
 

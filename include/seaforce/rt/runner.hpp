@@ -98,7 +98,7 @@ class Runner {
   RunReport run() {
     RunReport report;
     report.hardware = std::string(hardware_.name());
-    report.controller = std::string(to_string(scenario_.controller.kind));
+    report.controller = std::string(to_string(scenario_.controller.kind()));
     report.control_rate = scenario_.sim.control_rate;
     report.requested_duration = options_.duration;
     if (options_.keep_trace && options_.duration > 0) {

@@ -56,18 +56,6 @@ void run_closed_loop(SimulatedSea& sea, C& controller, const ReferenceGenerator&
   }
 }
 
-/// Whether a controller kind outputs a sliding variable (ControllerOutput::w): the sliding-mode
-/// family (SM, ISM, ILA, ILAR, STW). PID, PD and the adaptive law leave it NaN (the adaptive
-/// law keeps its tracking measure s in its state, not in ControllerOutput::w).
-[[nodiscard]] constexpr bool outputs_sliding_variable(ControllerKind kind) noexcept {
-  return kind != ControllerKind::kPid && kind != ControllerKind::kPd &&
-         kind != ControllerKind::kAdaptive;
-}
-/// Whether a controller kind outputs a reference-model torque (ControllerOutput::tau_r).
-[[nodiscard]] constexpr bool outputs_reference_model_torque(ControllerKind kind) noexcept {
-  return kind == ControllerKind::kAdaptive;
-}
-
 struct SimulationResult {
   Scenario scenario;  ///< what was run
   Trace trace;        ///< one row per control period
