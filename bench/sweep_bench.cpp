@@ -62,7 +62,7 @@ void BM_SweepRunStoredTrace(benchmark::State& state) {
                                        r.trace.column("tau_contact")};
     seaforce::RunMetricsSettings settings;
     settings.reference_frequency = s.reference.frequency;
-    settings.divergence.torque_limit = s.controller.torque_limit;
+    settings.divergence.torque_limit = s.controller.torque_limit();
     for (const seaforce::TimeWindow& w : kWindows) {
       settings.window = w;
       benchmark::DoNotOptimize(seaforce::summarize_run(signals, settings));
@@ -80,7 +80,7 @@ void BM_SweepRunStreamed(benchmark::State& state) {
   settings.windows = kWindows;
   settings.reference_frequency = plants.front().reference.frequency;
   settings.command_window = kWindows.front();
-  settings.divergence.torque_limit = plants.front().controller.torque_limit;
+  settings.divergence.torque_limit = plants.front().controller.torque_limit();
   seaforce::StreamedRunner runner;
   std::size_t i = 0;
   for (auto _ : state) {

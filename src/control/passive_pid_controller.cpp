@@ -1,7 +1,8 @@
 #include "seaforce/control/passive_pid_controller.hpp"
 
-#include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_checks.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -15,12 +16,8 @@ constexpr double kUnusedDerivativeLimit = 1.0e9;
 }  // namespace
 
 std::optional<std::string> PassivePidLaw::Parameters::validate(const std::string& prefix) const {
-  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
-  Validator v(prefix);
-  control_checks::passive_pid(v, "", p_gain, i_gain, d_gain, integral_rolloff, derivative_cutoff,
-                              feedforward_gain);
-  control_checks::torque_limit(v, torque_limit);
-  return v.error();
+  if (auto error = check_fields(*this, prefix)) return error->message();
+  return std::nullopt;
 }
 
 PassivePidLaw::Parameters PassivePidLaw::configure(const Parameters& parameters, double dt) {

@@ -1,27 +1,26 @@
 #include "seaforce/control/sliding_mode_controller.hpp"
 
-#include "parameter_checks.hpp"
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/control/surface_gains.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_checks.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
 
 std::optional<std::string> SlidingModeLaw::Parameters::validate(const std::string& prefix) const {
-  if (auto error = nominal.validate(control_checks::nominal_prefix(prefix))) return error;
-  Validator v(prefix);
-  control_checks::positive_or_auto(v, "lambda", lambda, control_checks::kMaxLambda1, "rad/s");
-  v.in_range("switching_gain", switching_gain, 0.0, control_checks::kMaxSwitchingGain, "Nm");
-  control_checks::torque_limit(v, torque_limit);
-  return v.error();
+  if (auto error = check_fields(*this, prefix)) return error->message();
+  return std::nullopt;
 }
 
 SlidingModeLaw::Parameters SlidingModeLaw::configure(const Parameters& parameters, double /*dt*/) {
   Parameters resolved = parameters;
-  if (resolved.lambda != resolved.lambda) {
-    resolved.lambda = surface_gains_without_proportional_action(parameters.nominal).lambda1;
+  if (resolved.lambda1 != resolved.lambda1) {
+    resolved.lambda1 = surface_gains_without_proportional_action(parameters.nominal).lambda1;
   }
-  surface = SlidingSurface(resolved.lambda);
+  // A derived lambda1 must be in range too (a tiny Jm makes 2 sqrt(k/Jm) absurd).
+  if (auto error = check_fields(resolved, "controller")) throw ConfigError(error->message());
+  surface = SlidingSurface(resolved.lambda1);
   jm_over_k = resolved.nominal.motor_time_constant_sq();
   return resolved;
 }
@@ -32,7 +31,7 @@ double SlidingModeLaw::command(const LawStep<Parameters, State>& step) const noe
   const double e_dot = measured.tau_s_dot - in.tau_d_dot;
   out.w = surface.evaluate(e, e_dot);
   // Eq. (13): the effort that keeps w' = 0 on the nominal plant (10).
-  double tau_eq = measured.tau_s + jm_over_k * (in.tau_d_ddot - p.lambda * e_dot);
+  double tau_eq = measured.tau_s + jm_over_k * (in.tau_d_ddot - p.lambda1 * e_dot);
   if (p.acceleration_feedforward) tau_eq += p.nominal.motor_inertia * in.alpha_h;
   next.w = out.w;
   next.tau_eq = tau_eq;
@@ -41,7 +40,7 @@ double SlidingModeLaw::command(const LawStep<Parameters, State>& step) const noe
 
 EquivalentPdGains SlidingModeLaw::equivalent_pd_gains(const Parameters& p) const noexcept {
   // tau_eq of Eq. (14) holds tau_s: k_p = -1 on e = tau_d - tau_s; k_d = Jm/k lambda.
-  return fixed_pd(-1.0, p.nominal.motor_inertia / p.nominal.spring_stiffness * p.lambda,
+  return fixed_pd(-1.0, p.nominal.motor_inertia / p.nominal.spring_stiffness * p.lambda1,
                   "equivalent control (14)");
 }
 

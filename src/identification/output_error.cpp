@@ -15,7 +15,7 @@ OutputError::OutputError(const Scenario& scenario, const LoggedRun& log,
     : scenario_(scenario),
       log_(log),
       output_(output),
-      nominal_stiffness_(scenario.controller.nominal.spring_stiffness),
+      nominal_stiffness_(scenario.controller.nominal().spring_stiffness),
       rows_(log.size()) {
   for (const FittedParameter& p : parameters) paths_.push_back(p.path);
   const double count = EncoderQuantizer(scenario.sensors.encoder_resolution_deg).resolution();

@@ -2,6 +2,8 @@
 
 #include "seaforce/analysis/boundary_dynamics.hpp"
 #include "seaforce/analysis/pd_loop.hpp"
+#include "seaforce/control/any_controller.hpp"
+#include "seaforce/control/controller_registry.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/core/validation.hpp"
 
@@ -13,29 +15,20 @@ struct EquivalentPd {
   double k_d = 0.0;
 };
 
-// The PD of the sliding-mode laws' equivalent control, in the controller's nominal terms.
-std::optional<EquivalentPd> equivalent_pd(const ControllerConfig& c) {
-  switch (c.kind) {
-    case ControllerKind::kSm: {
-      const double lambda = resolve_surface_gains(c).lambda1;
-      return EquivalentPd{-1.0, c.nominal.motor_inertia / c.nominal.spring_stiffness * lambda};
-    }
-    case ControllerKind::kIsm:
-    case ControllerKind::kIla:
-    case ControllerKind::kIlar:
-    case ControllerKind::kStw: {
-      const EquivalentControlGains e =
-          equivalent_control_gains(resolve_surface_gains(c), c.nominal);
-      return EquivalentPd{e.k_p, e.k_d};
-    }
-    default:
-      return std::nullopt;
-  }
+// The PD of the sliding-mode laws' equivalent control, as each law reports it (PID, PD and the
+// adaptive law are not screened: their gains are the tuned quantities themselves, or vary).
+std::optional<EquivalentPd> equivalent_pd(const Scenario& s) {
+  if (!outputs_sliding_variable(s.controller.kind())) return std::nullopt;
+  const AnyController controller = make_controller(s.controller, s.sim.control_period());
+  const EquivalentPdGains gains = std::visit(
+      [](const auto& law) noexcept { return law.equivalent_pd_gains(); }, controller.law());
+  if (!gains.defined) return std::nullopt;
+  return EquivalentPd{gains.k_p, gains.k_d};
 }
 
 std::optional<std::string> margin_rejection(const Scenario& s, const EquivalentPd& pd,
                                             const char* label, double human_inertia) {
-  const NominalModel& n = s.controller.nominal;
+  const NominalModel& n = s.controller.nominal();
   const double scale = (s.plant.torque_constant / n.torque_constant) *
                        (n.spring_stiffness / s.plant.spring_stiffness);
   PdLoop loop;
@@ -66,7 +59,7 @@ std::optional<std::string> margin_rejection(const Scenario& s, const EquivalentP
 }  // namespace
 
 std::optional<std::string> analytic_rejection(const Scenario& s) {
-  if (const std::optional<EquivalentPd> pd = equivalent_pd(s.controller)) {
+  if (const std::optional<EquivalentPd> pd = equivalent_pd(s)) {
     if (s.human.schedule != HumanSchedule::kFree) {
       if (auto why = margin_rejection(s, *pd, "held", s.human.inertia)) return why;
     }
@@ -74,7 +67,7 @@ std::optional<std::string> analytic_rejection(const Scenario& s) {
       if (auto why = margin_rejection(s, *pd, "released", s.human.released_inertia)) return why;
     }
   }
-  if (s.controller.kind == ControllerKind::kIlar) {
+  if (s.controller.kind() == ControllerKind::kIlar) {
     const BoundaryDynamics d = boundary_dynamics_from(s.controller);
     if (!boundary_stable(d)) {
       const ResonatorGainBound bound = resonator_gain_bound(d);

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "seaforce/control/any_controller.hpp"
+#include "seaforce/control/controller_registry.hpp"
 
 namespace seaforce {
 
@@ -20,7 +21,8 @@ SimulationResult simulate(const Scenario& scenario) {
   const ReferenceGenerator reference(scenario.reference, scenario.sim.duration);
   AnyController controller = make_controller(scenario.controller, scenario.sim.control_period());
   Trace trace(scenario.sim);
-  const std::array<bool, Trace::kDoubleColumns> defined = defined_columns(scenario.controller.kind);
+  const std::array<bool, Trace::kDoubleColumns> defined =
+      defined_columns(scenario.controller.kind());
   for (std::size_t c = 0; c < defined.size(); ++c) {
     if (!defined[c]) trace.mark_undefined(c);
   }

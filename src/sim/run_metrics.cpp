@@ -59,7 +59,7 @@ ScenarioRunMetrics evaluate_run_metrics(const Scenario& s, const Trace& trace) {
   result.samples = trace.size();
   RunMetricsSettings settings;
   settings.reference_frequency = result.periodic ? s.reference.frequency : 0.0;
-  settings.divergence.torque_limit = s.controller.torque_limit;
+  settings.divergence.torque_limit = s.controller.torque_limit();
   const RunSignals signals{trace.column("t"), trace.column("tau_d"), trace.column("tau_s"),
                            trace.column("tau_m"), trace.column("tau_contact")};
 

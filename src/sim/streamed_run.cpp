@@ -2,6 +2,7 @@
 
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -26,8 +27,10 @@ const StreamedRun& StreamedRunner::run(const Scenario& scenario,
     stream_.emplace(settings);
   }
   stream_->reset();
-  StreamingTraceSink sink(*stream_, defined_columns(scenario.controller.kind),
-                          scenario.controller.boundary_layer);
+  // Periods inside the boundary layer count only for the laws that have one (ILA, ILAR).
+  const double* boundary_layer = find_number(scenario.controller, "boundary_layer");
+  StreamingTraceSink sink(*stream_, defined_columns(scenario.controller.kind()),
+                          boundary_layer != nullptr ? *boundary_layer : kNaN);
   controller.reset();
   run_closed_loop(sea, controller, reference_, sink);
   sink.counts(result_);

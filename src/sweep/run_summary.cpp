@@ -3,16 +3,13 @@
 #include <cmath>
 
 #include "seaforce/analysis/metrics.hpp"
-#include "seaforce/sim/run_metrics.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/sim/closed_loop.hpp"
+#include "seaforce/sim/run_metrics.hpp"
 
 namespace seaforce {
 namespace {
-
-bool has_boundary_layer(ControllerKind kind) {
-  return kind == ControllerKind::kIla || kind == ControllerKind::kIlar;
-}
 
 void add(RunSummary& r, std::optional<double> value) {
   r.values.push_back(value.value_or(kNaN));
@@ -77,11 +74,14 @@ RunSummary summarize_for_sweep(const Scenario& s, const Trace& trace) {
   // The sliding variable: undefined for the controllers that have none (PID, PD); a NaN of a
   // controller that has one propagates.
   const std::span<const double> w = trace.column("w");
-  const bool has_w = outputs_sliding_variable(s.controller.kind) && !w.empty();
+  const bool has_w = outputs_sliding_variable(s.controller.kind()) && !w.empty();
   std::size_t inside = 0;
-  for (const double x : w) inside += std::abs(x) <= s.controller.boundary_layer ? 1 : 0;
+  const double* boundary_layer = find_number(s.controller, "boundary_layer");
+  for (const double x : w) {
+    inside += boundary_layer != nullptr && std::abs(x) <= *boundary_layer ? 1 : 0;
+  }
   add(r, has_w ? std::optional<double>(max_abs(w)) : std::nullopt);
-  add(r, has_w && has_boundary_layer(s.controller.kind)
+  add(r, has_w && boundary_layer != nullptr
              ? std::optional<double>(static_cast<double>(inside) / static_cast<double>(w.size()))
              : std::nullopt);
 
@@ -109,7 +109,7 @@ RunMetricsStreamSettings sweep_stream_settings(const Scenario& s) {
   settings.reference_frequency = has_periodic_reference(s.reference) ? s.reference.frequency : 0.0;
   for (const MetricWindow& w : metric_windows(s)) settings.windows.push_back(w.window);
   settings.command_window = settings.windows.front();  // whole_run
-  settings.divergence.torque_limit = s.controller.torque_limit;
+  settings.divergence.torque_limit = s.controller.torque_limit();
   return settings;
 }
 
@@ -139,9 +139,10 @@ RunSummary summarize_for_sweep(const Scenario& s, const StreamedRun& run) {
   const auto samples = static_cast<double>(run.samples);
   add(r, run.samples > 0 ? std::optional<double>(static_cast<double>(run.saturated) / samples)
                          : std::nullopt);
-  const bool has_w = outputs_sliding_variable(s.controller.kind) && run.samples > 0;
+  const bool has_w = outputs_sliding_variable(s.controller.kind()) && run.samples > 0;
+  const bool has_boundary_layer = find_number(s.controller, "boundary_layer") != nullptr;
   add(r, has_w ? std::optional<double>(run.max_abs_w) : std::nullopt);
-  add(r, has_w && has_boundary_layer(s.controller.kind)
+  add(r, has_w && has_boundary_layer
              ? std::optional<double>(static_cast<double>(run.inside_boundary) / samples)
              : std::nullopt);
 

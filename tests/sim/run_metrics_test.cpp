@@ -46,7 +46,7 @@ TEST(RunMetrics, EveryWindowHoldsSummarizeRunOverIt) {
   ASSERT_EQ(m.windows.size(), 3u);
   RunMetricsSettings settings;
   settings.reference_frequency = 4.0;
-  settings.divergence.torque_limit = s.controller.torque_limit;
+  settings.divergence.torque_limit = s.controller.torque_limit();
   const RunSignals signals{r.trace.column("t"), r.trace.column("tau_d"), r.trace.column("tau_s"),
                            r.trace.column("tau_m"), r.trace.column("tau_contact")};
   for (const WindowMetrics& w : m.windows) {

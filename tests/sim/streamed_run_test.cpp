@@ -9,6 +9,7 @@
 
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_values.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace seaforce {
@@ -32,7 +33,7 @@ RunMetricsStreamSettings settings_for(const Scenario& s, std::vector<TimeWindow>
   settings.windows = std::move(windows);
   settings.reference_frequency = frequency;
   settings.command_window = {0.0, s.sim.duration};
-  settings.divergence.torque_limit = s.controller.torque_limit;
+  settings.divergence.torque_limit = s.controller.torque_limit();
   return settings;
 }
 
@@ -94,10 +95,13 @@ void expect_equal_to_stored_trace(const Scenario& s, const RunMetricsStreamSetti
   for (const std::uint16_t flags : trace.status()) saturated += (flags & kStatusSaturated) ? 1 : 0;
   EXPECT_EQ(streamed.saturated, saturated);
   const auto w = trace.column("w");
-  if (outputs_sliding_variable(s.controller.kind)) {
+  if (outputs_sliding_variable(s.controller.kind())) {
     expect_same(streamed.max_abs_w, max_abs(w), "max_abs_w");
     std::size_t inside = 0;
-    for (const double x : w) inside += std::abs(x) <= s.controller.boundary_layer ? 1 : 0;
+    const double* boundary_layer = find_number(s.controller, "boundary_layer");
+    for (const double x : w) {
+      inside += boundary_layer != nullptr && std::abs(x) <= *boundary_layer ? 1 : 0;
+    }
     EXPECT_EQ(streamed.inside_boundary, inside);
   } else {
     EXPECT_TRUE(std::isnan(streamed.max_abs_w));
@@ -112,7 +116,7 @@ void expect_equal_to_stored_trace(const Scenario& s, const RunMetricsStreamSetti
 
 Scenario ism_tracking() {
   Scenario s;  // Table 1 plant, 4 Hz 0.2 Nm sine, hand held until 1.4 s
-  s.controller.kind = ControllerKind::kIsm;
+  s.controller.set_kind(ControllerKind::kIsm);
   s.sim.duration = 2.0;
   return s;
 }
@@ -133,7 +137,7 @@ TEST(StreamedRun, ReusedRunnerGivesEachScenarioItsOwnMetrics) {
   for (const ControllerKind kind : {ControllerKind::kIla, ControllerKind::kPid,
                                     ControllerKind::kAdaptive, ControllerKind::kIsm}) {
     Scenario s = ism_tracking();
-    s.controller.kind = kind;
+    s.controller.set_kind(kind);
     s.plant.spring_stiffness *= kind == ControllerKind::kPid ? 1.05 : 0.97;
     s.sim.duration = 1.0;
     s.human.release_time = 0.6;
@@ -155,7 +159,7 @@ TEST(StreamedRun, FindsTheSameDivergenceAsTheTrace) {
   // and loses the reference, and the metrics must say so exactly as the stored trace does.
   Scenario s = ism_tracking();
   s.reference.amplitude = 50.0;
-  s.controller.torque_limit = 0.2;
+  s.controller.torque_limit() = 0.2;
   s.sim.duration = 1.0;
   s.human.release_time = 0.5;
   const RunMetricsStreamSettings settings = settings_for(s, {{0.0, 1.0}}, 4.0);

@@ -34,7 +34,7 @@ void expect_streamed_equals_stored(const Scenario& s, StreamedRunner& runner) {
 
 Scenario short_run(ControllerKind kind) {
   Scenario s;
-  s.controller.kind = kind;
+  s.controller.set_kind(kind);
   s.sim.duration = 0.6;
   s.human.release_time = 0.3;
   s.reference.frequency = 10.0;
@@ -76,7 +76,7 @@ TEST(StreamedSummary, EqualsTheStoredTraceSummaryOfADivergedRun) {
   // A reference far beyond a small torque limit: the loop saturates and loses the reference.
   Scenario s = short_run(ControllerKind::kIsm);
   s.reference.amplitude = 50.0;
-  s.controller.torque_limit = 0.2;
+  s.controller.torque_limit() = 0.2;
   StreamedRunner runner;
   expect_streamed_equals_stored(s, runner);
   EXPECT_TRUE(summarize_for_sweep(s, runner.run(s, sweep_stream_settings(s))).diverged);

@@ -42,7 +42,7 @@ TEST(SweepPlan, PerturbedPlantKeepsTheNominalModelOfItsPoint) {
     EXPECT_NE(s.plant.spring_stiffness, point.plant.spring_stiffness);
     EXPECT_LE(std::abs(values[0] / point.plant.spring_stiffness - 1.0), 0.1);
     EXPECT_LE(std::abs(values[1] / point.plant.motor_inertia - 1.0), 0.05);
-    EXPECT_EQ(s.controller.nominal.spring_stiffness, point.controller.nominal.spring_stiffness);
+    EXPECT_EQ(s.controller.nominal().spring_stiffness, point.controller.nominal().spring_stiffness);
   }
 }
 

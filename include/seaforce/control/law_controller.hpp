@@ -74,6 +74,9 @@ class LawController {
  public:
   using Parameters = typename Law::Parameters;
   using State = typename Law::State;
+  /// Which ControllerOutput fields the law fills (controller_registry.hpp reads them).
+  static constexpr bool kOutputsSlidingVariable = Law::kOutputsSlidingVariable;
+  static constexpr bool kOutputsReferenceModelTorque = Law::kOutputsReferenceModelTorque;
 
   LawController() { configure(Parameters{}, kDefaultControlPeriod); }
   LawController(const Parameters& parameters, double dt) { configure(parameters, dt); }

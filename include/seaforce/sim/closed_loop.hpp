@@ -76,20 +76,9 @@ void run_closed_loop(SimulatedSea& sea, C& controller, const R& reference, S& tr
   }
 }
 
-/// Whether a controller kind outputs a sliding variable (ControllerOutput::w): the sliding-mode
-/// family (SM, ISM, ILA, ILAR, STW). PID, PD and the adaptive law leave it NaN (the adaptive
-/// law keeps its tracking measure s in its state, not in ControllerOutput::w).
-[[nodiscard]] constexpr bool outputs_sliding_variable(ControllerKind kind) noexcept {
-  return kind != ControllerKind::kPid && kind != ControllerKind::kPd &&
-         kind != ControllerKind::kAdaptive;
-}
-/// Whether a controller kind outputs a reference-model torque (ControllerOutput::tau_r).
-[[nodiscard]] constexpr bool outputs_reference_model_torque(ControllerKind kind) noexcept {
-  return kind == ControllerKind::kAdaptive;
-}
-
 /// Which trace columns a controller kind defines (simulate() marks the others undefined): w
-/// only for outputs_sliding_variable(), tau_r only for outputs_reference_model_torque().
+/// only for outputs_sliding_variable(), tau_r only for outputs_reference_model_torque()
+/// (controller_registry.hpp).
 [[nodiscard]] std::array<bool, Trace::kDoubleColumns> defined_columns(ControllerKind kind) noexcept;
 
 struct SimulationResult {

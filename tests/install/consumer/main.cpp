@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   ilar_update();
 
   const seaforce::Scenario scenario = seaforce::load_scenario(argv[1]);
-  check(scenario.controller.kind == seaforce::ControllerKind::kIla, "the scenario asks for ILA");
+  check(scenario.controller.kind() == seaforce::ControllerKind::kIla, "the scenario asks for ILA");
   const seaforce::SimulationResult result = seaforce::simulate(scenario);
   std::printf("simulated %zu periods, RMS tracking error %.5f Nm\n", result.trace.size(),
               tracking_rms(result));

@@ -30,7 +30,7 @@ void Bode::evaluate(const ExperimentResult&, const EvaluationContext& context, F
                     Report& report) const {
   Scenario s = load_scenario(context.configs_dir / "sine_hold_release.yaml");
   // The file's default controller is ILA; its resonator settings are ILAR's.
-  s.controller.kind = ControllerKind::kIlar;
+  s.controller.set_kind(ControllerKind::kIlar);
   const BoundaryDynamics configured = boundary_dynamics_from(s.controller);
   // The literal reading of "slightly < 1" (the shipped config), a lightly damped resonator at
   // half its stability bound on k_r, and the best cell of the simulated sweep.

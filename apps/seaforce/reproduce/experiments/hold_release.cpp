@@ -85,7 +85,7 @@ void HoldRelease::evaluate(const ExperimentResult& e, const EvaluationContext& c
   h.diverged = divergence.diverged;
   h.passive = figure_.passive;
 
-  const std::string file = fmt::format("{}_{}.png", id, to_string(s.controller.kind));
+  const std::string file = fmt::format("{}_{}.png", id, to_string(s.controller.kind()));
   json fig = {
       {"file", file},
       {"kind", "four_panel"},

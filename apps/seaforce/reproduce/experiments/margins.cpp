@@ -34,7 +34,7 @@ void Margins::evaluate(const ExperimentResult&, const EvaluationContext& context
                        Report& report) const {
   const Scenario s = load_scenario(context.configs_dir / "sine_hold_release.yaml");
   PdMarginSweepSettings settings;
-  settings.model = s.controller.nominal;
+  settings.model = s.controller.nominal();
   const SurfaceGains gains = resolve_surface_gains(s.controller);
   settings.lambda1 = gains.lambda1;
   settings.min_human_inertia = 1e-5;
@@ -62,15 +62,16 @@ void Margins::evaluate(const ExperimentResult&, const EvaluationContext& context
       "| J_h [kg m²] | SM μ_g = k_p + c0 | SM gain margin, continuous [dB] | SM sampled [dB] | ISM "
       "μ_g | ISM continuous | ISM sampled [dB] |\n|---|---|---|---|---|---|---|\n",
       s.plant.link_inertia,
-      s.controller.nominal.motor_inertia * settings.lambda1 / s.controller.nominal.spring_stiffness,
+      s.controller.nominal().motor_inertia * settings.lambda1 /
+          s.controller.nominal().spring_stiffness,
       settings.sampling.control_rate, settings.sampling.delay_samples);
   auto margins_at = [&](double human_inertia) {
     return std::pair{
-        pd_loop_margins(sm_equivalent_loop(s.controller.nominal, human_inertia, gains.lambda1),
+        pd_loop_margins(sm_equivalent_loop(s.controller.nominal(), human_inertia, gains.lambda1),
                         settings.sampling),
-        pd_loop_margins(
-            ism_equivalent_loop(s.controller.nominal, human_inertia, gains.lambda1, gains.lambda2),
-            settings.sampling)};
+        pd_loop_margins(ism_equivalent_loop(s.controller.nominal(), human_inertia, gains.lambda1,
+                                            gains.lambda2),
+                        settings.sampling)};
   };
   json table = json::array();
   for (double j : {0.0, held, 0.01, 0.1}) {

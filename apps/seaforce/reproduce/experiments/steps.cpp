@@ -10,6 +10,7 @@
 #include "reproduce/trace_measures.hpp"
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/control/surface_gains.hpp"
+#include "seaforce/core/field_values.hpp"
 
 namespace seaforce::reproduce {
 namespace {
@@ -73,8 +74,10 @@ void Steps::evaluate(const ExperimentResult& e, const EvaluationContext& context
   double surface[3][2], settling[3][2], difference[3];
   const Scenario& s0 = e.runs.front().scenario;
   const double step_time = s0.reference.start_time;
-  // |w| within 5 % of the boundary layer counts as on the surface.
-  const double w_band = 0.05 * s0.controller.boundary_layer;
+  // |w| within 5 % of ILA's boundary layer counts as on the surface (SM and ISM have none).
+  const double* boundary_layer =
+      find_number(e.run(run_id("ila", "0.5")).scenario.controller, "boundary_layer");
+  const double w_band = 0.05 * (boundary_layer != nullptr ? *boundary_layer : kNaN);
 
   std::string body = fmt::format(
       "Scenario `configs/step.yaml` (frame held for the whole run), step at {:.2f} s. Surface "
@@ -120,9 +123,10 @@ void Steps::evaluate(const ExperimentResult& e, const EvaluationContext& context
   // opposing the motor, lambda A Jm / ((g - f) k).
   const Scenario& sm = e.run(run_id("sm", "0.5")).scenario;
   const SurfaceGains gains = resolve_surface_gains(sm.controller);
-  const double g = sm.controller.switching_gain;
+  const double* switching_gain = find_number(sm.controller, "switching_gain");
+  const double g = switching_gain != nullptr ? *switching_gain : kNaN;
   const double jm_over_k =
-      sm.controller.nominal.motor_inertia / sm.controller.nominal.spring_stiffness;
+      sm.controller.nominal().motor_inertia / sm.controller.nominal().spring_stiffness;
   const double friction = sm.plant.motor_friction;
   double ideal[2], with_friction[2];
   for (int a = 0; a < 2; ++a) {

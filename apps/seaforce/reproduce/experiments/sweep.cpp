@@ -85,7 +85,7 @@ void Sweep::evaluate(const ExperimentResult& e, const EvaluationContext& context
   const RunResult& ila = e.run(kIlaRun);
   const double ila_rms = ila.metrics.periodic.rms_mean;
   ControllerConfig ilar_config = ila.scenario.controller;
-  ilar_config.kind = ControllerKind::kIlar;
+  ilar_config.set_kind(ControllerKind::kIlar);
   const BoundaryDynamics base = boundary_dynamics_from(ilar_config);
 
   json rms = json::array(), bound = json::array(), predicted = json::array();

@@ -107,10 +107,10 @@ void ZeroGain::evaluate(const ExperimentResult& e, const EvaluationContext& cont
   // (Jm/k) s^2 + gamma k_d s + (1 - gamma) = 0, gamma = kt_true / kt_nominal, so one pole sits at
   // s ~ (gamma - 1) / (gamma k_d) > 0 for gamma > 1, and at 0 for gamma = 1 (ERRATA 12).
   const Scenario& s = e.run(run_id(kCases[0])).scenario;
-  const double gamma = s.plant.torque_constant / s.controller.nominal.torque_constant;
+  const double gamma = s.plant.torque_constant / s.controller.nominal().torque_constant;
   const SurfaceGains gains = resolve_surface_gains(s.controller);
   const double jm_over_k =
-      s.controller.nominal.motor_inertia / s.controller.nominal.spring_stiffness;
+      s.controller.nominal().motor_inertia / s.controller.nominal().spring_stiffness;
   const double k_d = jm_over_k * gains.lambda1;
   const double disc = gamma * gamma * k_d * k_d + 4.0 * jm_over_k * (gamma - 1.0);
   const double pole = (-gamma * k_d + std::sqrt(std::max(0.0, disc))) / (2.0 * jm_over_k);
