@@ -7,10 +7,10 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/types.hpp>
 
-#include "seaforce/sim/analytic_limits.hpp"
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
+#include "seaforce/sim/analytic_limits.hpp"
 #include "seaforce/sweep/run_summary.hpp"
 #include "seaforce/sweep/sweep.hpp"
 #include "seaforce/sweep/sweep_plan.hpp"

@@ -4,10 +4,10 @@
 
 #include "seaforce/model/human_parameters.hpp"
 #include "seaforce/model/plant_engine.hpp"
+#include "seaforce/model/plant_integration.hpp"
 #include "seaforce/model/sea_parameters.hpp"
 #include "seaforce/model/sea_plant.hpp"
 #include "seaforce/model/unilateral_contact.hpp"
-#include "seaforce/model/plant_integration.hpp"
 
 namespace seaforce {
 

@@ -9,7 +9,6 @@
 /// one per sub-step cost a few ns against the ~40 ns budget of a sub-step, and let an engine from
 /// another library plug in without templates. All calls after construction are real-time safe.
 
-
 #include "seaforce/model/link_load.hpp"
 #include "seaforce/model/plant_integration.hpp"
 #include "seaforce/model/sea_state.hpp"

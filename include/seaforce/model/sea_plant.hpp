@@ -44,9 +44,9 @@
 
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/model/link_load.hpp"
+#include "seaforce/model/plant_integration.hpp"
 #include "seaforce/model/sea_parameters.hpp"
 #include "seaforce/model/sea_state.hpp"
-#include "seaforce/model/plant_integration.hpp"
 
 namespace seaforce {
 
