@@ -459,6 +459,17 @@ std::string get_field(const Scenario& scenario, std::string_view path) {
   return field->get(scenario);
 }
 
+double get_number_field(const Scenario& scenario, std::string_view path) {
+  const std::string text = get_field(scenario, path);
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  return kNaN;
+}
+
 bool same_fields(const Scenario& a, const Scenario& b) {
   if (a.controller.kind() != b.controller.kind()) return false;
   return std::all_of(scenario_fields().begin(), scenario_fields().end(), [&](const FieldInfo& f) {

@@ -26,17 +26,6 @@ std::string joined(const std::vector<std::string>& items) {
   return text;
 }
 
-double field_number(const Scenario& s, const std::string& key) {
-  const std::string text = get_field(s, key);
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  return kNaN;  // `auto`: a surface gain derived at configure time
-}
-
 void check_monte_carlo(const SweepSpec& spec, const SweepGrid& grid,
                        const std::vector<Perturbation>& perturb) {
   if (spec.monte_carlo > 0 && perturb.empty()) {
@@ -167,7 +156,7 @@ SweepPlan::SweepPlan(const ScenarioBuilder& base, const SweepSpec& spec) {
       }
       const Scenario& point = points_.emplace_back(builder.build());
       for (std::size_t p = 0; p < perturb.size(); ++p) {
-        const double nominal = field_number(point, perturb[p].key);
+        const double nominal = get_number_field(point, perturb[p].key);
         if (!std::isfinite(nominal)) {
           throw ConfigError("--perturb '" + perturb[p].spec + "': " + perturb[p].key + " is " +
                             get_field(point, perturb[p].key) +
@@ -213,7 +202,7 @@ std::vector<double> SweepPlan::perturbed_values(std::size_t run) const {
   std::vector<double> values;
   values.reserve(layout_.perturbations.size());
   for (const Perturbation& p : layout_.perturbations) {
-    values.push_back(field_number(point, p.key) *
+    values.push_back(get_number_field(point, p.key) *
                      perturbation_factor(layout_.seed, at.sample, p, layout_.distribution));
   }
   return values;

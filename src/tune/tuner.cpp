@@ -26,17 +26,6 @@ constexpr double kInvalidPenalty = 4.0e6;
 constexpr double kInitialStep = 0.3;  // CMA-ES sigma0 on the unit box
 constexpr std::size_t kMaxBudget = 100000;
 
-double field_number(const Scenario& s, const std::string& key) {
-  const std::string text = get_field(s, key);
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  return kNaN;
-}
-
 // The usual CMA-ES lambda, and at least the six individuals that give pagmo's CMA-ES (which
 // needs five) a usable first generation in one dimension.
 std::size_t population_size(std::size_t parameters) {
@@ -133,7 +122,7 @@ Tuner::Tuner(const ScenarioBuilder& base, TuneSpec spec) : base_(base), spec_(st
   std::vector<double> nothing;
   const Scenario configured = scenario_at(nothing);
   for (const TunedParameter& p : parameters_) {
-    const double v = field_number(configured, p.key);
+    const double v = get_number_field(configured, p.key);
     if (!std::isfinite(v)) {
       throw ConfigError("--param '" + p.spec + "': the start value of " + p.key + " is " +
                         get_field(configured, p.key) + ", not a number: give one with --set");

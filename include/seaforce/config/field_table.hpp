@@ -103,6 +103,10 @@ void set_field(Scenario& scenario, std::string_view path, std::string_view value
 /// One field as text; throws ConfigError for an unknown path.
 [[nodiscard]] std::string get_field(const Scenario& scenario, std::string_view path);
 
+/// A numeric field's value; NaN for `auto` (a surface gain derived at configure time) or any
+/// other text that is not a whole number. Throws ConfigError for an unknown path.
+[[nodiscard]] double get_number_field(const Scenario& scenario, std::string_view path);
+
 /// "unknown key 'plant.spring_stifness' (did you mean 'plant.spring_stiffness'?)", or with the
 /// keys of the section listed when nothing is close. Used by every layer that meets a bad key.
 [[nodiscard]] std::string unknown_key_message(std::string_view path);
