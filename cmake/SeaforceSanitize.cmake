@@ -51,6 +51,14 @@ if(SEAFORCE_SANITIZE_LIST)
   target_compile_options(seaforce_sanitize INTERFACE -fsanitize=${joined}
                                                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(seaforce_sanitize INTERFACE ${SEAFORCE_SANITIZE_LINK_FLAGS})
+  if("address" IN_LIST SEAFORCE_SANITIZE_LIST)
+    # Under ASan, Eigen stops trusting malloc's 16-byte alignment and switches to its own
+    # over-allocating aligned_malloc/free. Debian's pagmo (not instrumented) was built with
+    # the plain malloc path, so an Eigen vector it allocates and our code frees would be freed
+    # the other way: ASan reports it as a heap-buffer-overflow. glibc's and ASan's malloc both
+    # align to 16, so keep Eigen on the path the rest of the system uses.
+    target_compile_definitions(seaforce_sanitize INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
   message(STATUS "seaforce: sanitizers ${joined}")
 
   if("address" IN_LIST SEAFORCE_SANITIZE_LIST)

@@ -8,6 +8,12 @@ if(TARGET seaforce_rt)
   string(APPEND SEAFORCE_PC_REQUIRES " libsodium")
   set(SEAFORCE_PC_LIBS "-lseaforce_rt ${SEAFORCE_PC_LIBS} -pthread")
 endif()
+# A sanitized build's archives call into the sanitizer runtime, which only the compiler driver
+# links: a pkg-config user must link with the same -fsanitize flags (cmake users get them from
+# the exported seaforce_sanitize target).
+if(SEAFORCE_SANITIZE_LINK_FLAGS)
+  string(APPEND SEAFORCE_PC_LIBS " ${SEAFORCE_SANITIZE_LINK_FLAGS}")
+endif()
 # The prefix is found from the .pc file's own place, so that an install with
 # `cmake --install --prefix` elsewhere (tests/install) is found where it landed (with the
 # relative CMAKE_INSTALL_LIBDIR that GNUInstallDirs gives).

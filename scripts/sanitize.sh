@@ -23,10 +23,4 @@ cmake --build "$build" --parallel "$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1}
-# Left out, and run by the normal suite only: the tune tests (Debian's pagmo, not instrumented,
-# allocates Eigen objects that the instrumented code frees: ASan reports Eigen's
-# handmade_aligned_free across that boundary) and install.find_package (its consumer links the
-# instrumented static libraries without the sanitizer runtime). Both failed here, 2026-12-17.
-ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 900 \
-      -E '^(Tuner\.|ToolsTune\.|install\.find_package$)'
-
+ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 900
