@@ -6,6 +6,8 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <pagmo/types.hpp>
+#include <stdexcept>
+#include <utility>
 
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/core/config_error.hpp"
@@ -46,6 +48,14 @@ double ranked_value(const CandidateOutcome& c, bool higher_is_better) {
   return kLimitPenalty + std::min(c.limit_violation, 1.0e5);
 }
 
+// The values, in the fields' units, of a point of the unit box.
+std::vector<double> values_of(const Tuner& tuner, const pagmo::vector_double& unit) {
+  const std::vector<TunedParameter>& p = tuner.parameters();
+  std::vector<double> values(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) values[i] = p[i].from_unit(unit[i]);
+  return values;
+}
+
 struct SearchLog {
   const Tuner* tuner = nullptr;
   std::vector<TuneEvaluation>* evaluations = nullptr;
@@ -69,21 +79,113 @@ struct SearchLog {
   }
 };
 
-// pagmo's user-defined problem: the unit box, one objective.
+// pagmo's user-defined problem: the unit box, one objective, each candidate evaluated at once.
 struct UnitBoxProblem {
   SearchLog* log = nullptr;
   std::size_t dimension = 1;
 
   [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& unit) const {
-    const std::vector<TunedParameter>& p = log->tuner->parameters();
-    std::vector<double> values(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) values[i] = p[i].from_unit(unit[i]);
-    return {log->record(log->tuner->evaluate(values, log->tuner->spec().seed))};
+    return {
+        log->record(log->tuner->evaluate(values_of(*log->tuner, unit), log->tuner->spec().seed))};
   }
   [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {pagmo::vector_double(dimension, 0.0), pagmo::vector_double(dimension, 1.0)};
   }
 };
+
+// Thrown by ReplayProblem once the next generation has been drawn in full: it ends that replay,
+// whose population is discarded.
+struct GenerationDrawn {};
+
+// One replay of the search for run_batched(): the candidates already evaluated get their recorded
+// values back, in the order the search asks for them (the same order, since the search depends
+// only on its seed and those values); the first unknown generation is collected. Its members
+// are drawn before any of them is evaluated, so the placeholders returned until the generation
+// is complete are never used.
+struct Replay {
+  const Tuner* tuner = nullptr;
+  const std::vector<TuneEvaluation>* known = nullptr;
+  std::size_t calls = 0;
+  std::vector<std::vector<double>> drawn;
+
+  double fitness(std::vector<double> values) {
+    const std::size_t k = calls++;
+    if (k < known->size()) {
+      const CandidateOutcome& c = (*known)[k].outcome;
+      if (c.values != values) {
+        throw std::logic_error("tune: the replayed search drew candidate " + std::to_string(k) +
+                               " differently");
+      }
+      return ranked_value(c, tuner->higher_is_better());
+    }
+    drawn.push_back(std::move(values));
+    if (drawn.size() == tuner->population()) throw GenerationDrawn{};
+    return 0.0;
+  }
+};
+
+struct ReplayProblem {
+  Replay* replay = nullptr;
+  std::size_t dimension = 1;
+
+  [[nodiscard]] pagmo::vector_double fitness(const pagmo::vector_double& unit) const {
+    return {replay->fitness(values_of(*replay->tuner, unit))};
+  }
+  [[nodiscard]] std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {pagmo::vector_double(dimension, 0.0), pagmo::vector_double(dimension, 1.0)};
+  }
+};
+
+// The search on a problem whose fitness evaluates (or replays) each candidate as it is asked
+// for: the configured gains are the first individual, the population seed draws the rest of the
+// first generation, then CMA-ES evolves it.
+void search(const Tuner& tuner, const pagmo::problem& problem) {
+  const std::vector<TunedParameter>& p = tuner.parameters();
+  const auto seed = static_cast<unsigned>(tuner.spec().seed & 0xffffffffu);
+  pagmo::population population(problem, 0u, seed);
+  pagmo::vector_double start_unit(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) start_unit[i] = p[i].to_unit(tuner.start()[i]);
+  population.push_back(start_unit);
+  while (population.size() < tuner.population()) {
+    population.push_back(population.random_decision_vector());
+  }
+  const pagmo::cmaes cmaes(static_cast<unsigned>(tuner.generations()), -1, -1, -1, -1, kInitialStep,
+                           1e-9, 1e-9, false, true, seed);
+  (void)cmaes.evolve(population);
+}
+
+std::optional<std::size_t> best_feasible(const std::vector<TuneEvaluation>& evaluations,
+                                         bool higher_is_better) {
+  std::optional<std::size_t> best;
+  for (const TuneEvaluation& e : evaluations) {
+    if (!e.outcome.feasible) continue;
+    if (!best) {
+      best = e.index;
+      continue;
+    }
+    const double b = evaluations[*best].outcome.objective;
+    if (higher_is_better ? e.outcome.objective > b : e.outcome.objective < b) best = e.index;
+  }
+  return best;
+}
+
+std::vector<CandidateOutcome> checked_batch(const BatchEvaluation& evaluate_batch,
+                                            const std::vector<std::vector<double>>& candidates,
+                                            std::uint64_t seed) {
+  std::vector<CandidateOutcome> outcomes = evaluate_batch(candidates, seed);
+  if (outcomes.size() != candidates.size()) {
+    throw std::runtime_error("tune: a batch of " + std::to_string(candidates.size()) +
+                             " candidates returned " + std::to_string(outcomes.size()) +
+                             " outcomes");
+  }
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    if (outcomes[i].values != candidates[i]) {
+      throw std::runtime_error("tune: outcome " + std::to_string(i) +
+                               " of a batch is not that of its candidate");
+    }
+  }
+  return outcomes;
+}
 
 }  // namespace
 
@@ -258,6 +360,10 @@ CandidateOutcome Tuner::evaluate(std::span<const double> values, std::uint64_t s
   return c;
 }
 
+bool TuneResult::tuned_is_trustworthy() const noexcept {
+  return best.has_value() && std::isfinite(held_out_tuned.objective);
+}
+
 TuneResult Tuner::run(const std::function<void(const TuneEvaluation&)>& on_evaluation) const {
   TuneResult result;
   result.start = start_;
@@ -266,37 +372,46 @@ TuneResult Tuner::run(const std::function<void(const TuneEvaluation&)>& on_evalu
   result.generations = generations();
 
   SearchLog log{this, &result.evaluations, &on_evaluation, kNaN};
-  const pagmo::problem problem{UnitBoxProblem{&log, parameters_.size()}};
-  // The configured gains are the first individual; the population seed draws the others.
-  const auto seed = static_cast<unsigned>(spec_.seed & 0xffffffffu);
-  pagmo::population population(problem, 0u, seed);
-  pagmo::vector_double start_unit(parameters_.size());
-  for (std::size_t i = 0; i < parameters_.size(); ++i)
-    start_unit[i] = parameters_[i].to_unit(start_[i]);
-  population.push_back(start_unit);
-  while (population.size() < result.population) {
-    population.push_back(population.random_decision_vector());
-  }
-  const pagmo::cmaes cmaes(static_cast<unsigned>(result.generations), -1, -1, -1, -1, kInitialStep,
-                           1e-9, 1e-9, false, true, seed);
-  (void)cmaes.evolve(population);
+  search(*this, pagmo::problem{UnitBoxProblem{&log, parameters_.size()}});
 
-  for (const TuneEvaluation& e : result.evaluations) {
-    if (!e.outcome.feasible) continue;
-    if (!result.best) {
-      result.best = e.index;
-      continue;
-    }
-    const double best = result.evaluations[*result.best].outcome.objective;
-    if (higher_is_better_ ? e.outcome.objective > best : e.outcome.objective < best) {
-      result.best = e.index;
-    }
-  }
+  result.best = best_feasible(result.evaluations, higher_is_better_);
   result.held_out_start = evaluate(start_, result.held_out_seed);
   if (result.best) {
     result.held_out_tuned =
         evaluate(result.evaluations[*result.best].outcome.values, result.held_out_seed);
   }
+  return result;
+}
+
+TuneResult Tuner::run_batched(
+    const BatchEvaluation& evaluate_batch,
+    const std::function<void(const TuneEvaluation&)>& on_evaluation) const {
+  TuneResult result;
+  result.start = start_;
+  result.held_out_seed = held_out_seed();
+  result.population = population();
+  result.generations = generations();
+
+  SearchLog log{this, &result.evaluations, &on_evaluation, kNaN};
+  for (;;) {
+    Replay replay{this, &result.evaluations, 0, {}};
+    try {
+      search(*this, pagmo::problem{ReplayProblem{&replay, parameters_.size()}});
+      break;  // the search ended with every candidate it asked for known
+    } catch (const GenerationDrawn&) {
+    }
+    for (CandidateOutcome& c : checked_batch(evaluate_batch, replay.drawn, spec_.seed)) {
+      (void)log.record(std::move(c));
+    }
+  }
+
+  result.best = best_feasible(result.evaluations, higher_is_better_);
+  std::vector<std::vector<double>> held_out = {start_};
+  if (result.best) held_out.push_back(result.evaluations[*result.best].outcome.values);
+  std::vector<CandidateOutcome> outcomes =
+      checked_batch(evaluate_batch, held_out, result.held_out_seed);
+  result.held_out_start = std::move(outcomes[0]);
+  if (result.best) result.held_out_tuned = std::move(outcomes[1]);
   return result;
 }
 

@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "seaforce/core/config_error.hpp"
 
@@ -127,6 +130,92 @@ TEST(Tuner, SameSeedGivesTheSameResultWhateverTheThreads) {
   spec.seed = 9;
   const TuneResult c = Tuner(ScenarioBuilder{}, spec).run();
   EXPECT_NE(a.evaluations[1].outcome.values, c.evaluations[1].outcome.values);
+}
+
+// What a cluster does with a generation: evaluates each candidate, here in reverse order, and
+// hands the outcomes back in the candidates' order.
+struct CountingBatches {
+  const Tuner* tuner = nullptr;
+  std::vector<std::size_t> sizes;
+  std::vector<std::uint64_t> seeds;
+
+  std::vector<CandidateOutcome> operator()(const std::vector<std::vector<double>>& candidates,
+                                           std::uint64_t seed) {
+    sizes.push_back(candidates.size());
+    seeds.push_back(seed);
+    std::vector<CandidateOutcome> out(candidates.size());
+    for (std::size_t i = candidates.size(); i-- > 0;) out[i] = tuner->evaluate(candidates[i], seed);
+    return out;
+  }
+};
+
+void expect_same_outcome(const CandidateOutcome& a, const CandidateOutcome& b,
+                         const std::string& what) {
+  EXPECT_EQ(a.values, b.values) << what;
+  EXPECT_EQ(a.feasible, b.feasible) << what;
+  EXPECT_EQ(a.infeasible_reason, b.infeasible_reason) << what;
+  EXPECT_EQ(a.sample_values, b.sample_values) << what;
+  EXPECT_TRUE(a.objective == b.objective || (std::isnan(a.objective) && std::isnan(b.objective)))
+      << what;
+}
+
+TEST(Tuner, BatchedGenerationsGiveTheLocalResult) {
+  // Two parameters (population 6) and three (population 7, an odd number of normal draws per
+  // generation), with analytic rejections in the second.
+  TuneSpec two = small_ila_problem();
+  two.parameters.push_back("controller.switching_gain=0.3:0.8");
+  two.budget = 18;
+  TuneSpec three = small_ila_problem();
+  three.controller = "ilar";
+  three.overrides.push_back("controller.resonator.damping=0.3");
+  three.overrides.push_back("controller.resonator.gain=0.05");
+  three.overrides.push_back("controller.resonator.frequency=10");
+  three.parameters = {"controller.resonator.gain=0:0.4", "controller.boundary_layer=5:40",
+                      "controller.switching_gain=0.3:0.8"};
+  three.monte_carlo = 2;
+  three.budget = 21;
+  for (const TuneSpec& spec : {two, three}) {
+    const Tuner tuner(ScenarioBuilder{}, spec);
+    const TuneResult local = tuner.run();
+    CountingBatches batches{&tuner, {}, {}};
+    std::vector<std::size_t> seen;
+    const TuneResult batched =
+        tuner.run_batched([&](const std::vector<std::vector<double>>& c,
+                              std::uint64_t seed) { return batches(c, seed); },
+                          [&](const TuneEvaluation& e) { seen.push_back(e.index); });
+    ASSERT_EQ(batched.evaluations.size(), local.evaluations.size());
+    for (std::size_t i = 0; i < local.evaluations.size(); ++i) {
+      expect_same_outcome(batched.evaluations[i].outcome, local.evaluations[i].outcome,
+                          "evaluation " + std::to_string(i));
+      EXPECT_EQ(seen[i], i);
+    }
+    EXPECT_EQ(batched.best, local.best);
+    expect_same_outcome(batched.held_out_start, local.held_out_start, "held-out start");
+    expect_same_outcome(batched.held_out_tuned, local.held_out_tuned, "held-out tuned");
+    // One batch per generation on the training seed, then start and choice on the held-out one.
+    const std::size_t generations = local.evaluations.size() / tuner.population();
+    ASSERT_EQ(batches.sizes.size(), generations + 1);
+    for (std::size_t g = 0; g < generations; ++g) {
+      EXPECT_EQ(batches.sizes[g], tuner.population());
+      EXPECT_EQ(batches.seeds[g], spec.seed);
+    }
+    EXPECT_EQ(batches.sizes.back(), local.best ? 2u : 1u);
+    EXPECT_EQ(batches.seeds.back(), tuner.held_out_seed());
+  }
+}
+
+TEST(Tuner, ABatchThatReturnsOtherCandidatesIsRefused) {
+  const Tuner tuner(ScenarioBuilder{}, small_ila_problem());
+  const auto shuffled = [&](const std::vector<std::vector<double>>& c, std::uint64_t seed) {
+    std::vector<CandidateOutcome> out;
+    for (std::size_t i = c.size(); i-- > 0;) out.push_back(tuner.evaluate(c[i], seed));
+    return out;
+  };
+  EXPECT_THROW((void)tuner.run_batched(shuffled), std::runtime_error);
+  const auto short_batch = [&](const std::vector<std::vector<double>>& c, std::uint64_t seed) {
+    return std::vector<CandidateOutcome>{tuner.evaluate(c[0], seed)};
+  };
+  EXPECT_THROW((void)tuner.run_batched(short_batch), std::runtime_error);
 }
 
 TEST(Tuner, BadSpecsAreRejectedNamingTheOption) {

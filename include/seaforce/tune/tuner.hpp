@@ -36,6 +36,17 @@
 ///   spec.perturbations = {"human.stiffness=50%", "plant.torque_constant=5%"};
 ///   const Tuner tuner(base, spec);      // validates everything; throws ConfigError
 ///   TuneResult r = tuner.run();         // r.held_out_tuned.objective < r.held_out_start...
+///
+/// Elsewhere (another process, a cluster): run_batched() hands each generation's candidates to a
+/// BatchEvaluation at once, while the optimiser stays in this process, and gives the result run()
+/// gives (the same candidates in the same order) when the batch returns what evaluate() would:
+///
+///   TuneResult r = tuner.run_batched([&](const std::vector<std::vector<double>>& candidates,
+///                                        std::uint64_t seed) {
+///     std::vector<CandidateOutcome> out;   // e.g. sent out and gathered in order
+///     for (const auto& c : candidates) out.push_back(tuner.evaluate(c, seed));
+///     return out;
+///   });
 
 #include <cstddef>
 #include <cstdint>
@@ -104,7 +115,17 @@ struct TuneResult {
   CandidateOutcome held_out_tuned;  ///< only when best is set
   std::size_t population = 0;       ///< CMA-ES lambda
   std::size_t generations = 0;      ///< after the first population
+
+  /// The choice can be used: a feasible candidate was found and it ran on the held-out samples
+  /// without diverging, with a finite objective (a broken limit there is reported, not fatal).
+  [[nodiscard]] bool tuned_is_trustworthy() const noexcept;
 };
+
+/// The candidates of one generation (one vector of parameter values each, in the fields' units)
+/// evaluated on the samples of seed: one outcome per candidate, in their order, each equal to
+/// what Tuner::evaluate(candidate, seed) returns.
+using BatchEvaluation = std::function<std::vector<CandidateOutcome>(
+    const std::vector<std::vector<double>>& candidates, std::uint64_t seed)>;
 
 class Tuner {
  public:
@@ -131,6 +152,16 @@ class Tuner {
   [[nodiscard]] CandidateOutcome evaluate(std::span<const double> values, std::uint64_t seed) const;
   /// The whole search and the held-out check; on_evaluation sees every candidate as it is done.
   [[nodiscard]] TuneResult run(
+      const std::function<void(const TuneEvaluation&)>& on_evaluation = {}) const;
+  /// run() with every evaluation done by evaluate_batch, a generation (and then the held-out
+  /// start and choice) per call. pagmo's CMA-ES draws a whole generation before it evaluates any
+  /// of it but evaluates one candidate at a time, so the search is replayed from its seed for each
+  /// generation, with the evaluations known so far, until the next generation has been drawn:
+  /// negligible next to the simulations for any budget that fits in a day, but quadratic in the
+  /// number of generations. Throws std::runtime_error when a batch returns outcomes of other
+  /// candidates or another number of them; an exception of evaluate_batch passes through.
+  [[nodiscard]] TuneResult run_batched(
+      const BatchEvaluation& evaluate_batch,
       const std::function<void(const TuneEvaluation&)>& on_evaluation = {}) const;
 
  private:
