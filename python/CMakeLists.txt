@@ -24,6 +24,12 @@ if(NOT TARGET seaforce_config)
 endif()
 
 file(GLOB SEAFORCE_PYTHON_EXTENSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+foreach(library seaforce_tune seaforce_identification)
+  if(NOT TARGET ${library})
+    message(WARNING "${library} not built: Python bindings disabled")
+    return()
+  endif()
+endforeach()
 # NO_EXTRAS: no link-time optimisation, which would double the build time on a small machine for
 # no gain (the hot loops run inside the static core library).
 pybind11_add_module(seaforce_python MODULE NO_EXTRAS ${SEAFORCE_PYTHON_EXTENSION_SOURCES})
@@ -32,6 +38,10 @@ set_target_properties(seaforce_python PROPERTIES OUTPUT_NAME _seaforce
 target_include_directories(seaforce_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(seaforce_python PRIVATE seaforce::seaforce seaforce::config seaforce::sweep Python::NumPy
                                               seaforce::build_info seaforce_warnings)
+# seaforce.tune() and seaforce.identify(): both libraries are static and bring their own
+# dependencies (seaforce_tune links Pagmo::pagmo, seaforce_identification the Ceres target that
+# src/identification/CMakeLists.txt makes where Debian's Ceres package cannot be loaded).
+target_link_libraries(seaforce_python PRIVATE seaforce_tune seaforce_identification)
 # With the MuJoCo backend linked in (the module registers its engine factory at import),
 # scenarios with sim.engine = mujoco run from Python as from the CLI.
 if(TARGET seaforce_mujoco)

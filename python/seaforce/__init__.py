@@ -25,9 +25,12 @@ from . import results  # noqa: F401  (adds the Mapping protocol and helpers to S
 from .sweep_table import SweepTable, load_sweep  # noqa: F401
 from .sweep_runs import SweepResult, sweep  # noqa: F401  (seaforce.sweep(), local or on dask)
 from .traces import TraceFile, load_trace  # noqa: F401  (trace files, CSV or HDF5)
+from .tuning import TuneResult, tune  # noqa: F401  (seaforce.tune(), local or on dask)
+from .identification import IdentificationResult, identify, simulate_logged_run  # noqa: F401
 
 __all__ = [name for name in dir(_seaforce) if not name.startswith("_")] + [
-    "results", "SweepTable", "load_sweep", "SweepResult", "sweep"]
+    "results", "SweepTable", "load_sweep", "SweepResult", "sweep", "TuneResult", "tune",
+    "IdentificationResult", "identify"]
 
 
 def __getattr__(name):

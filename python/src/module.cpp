@@ -37,4 +37,6 @@ PYBIND11_MODULE(_seaforce, m) {
   seaforce::python::bind_analysis(m);
   seaforce::python::bind_filters(m);
   seaforce::python::bind_sweep(m);
+  seaforce::python::bind_tune(m);
+  seaforce::python::bind_identify(m);
 }

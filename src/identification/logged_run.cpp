@@ -27,9 +27,11 @@ constexpr std::array<LoggedColumn, 5> kColumns = {{
     {"tau_d", kReferenceSources, false},
 }};
 
-std::vector<double>& member(LoggedRun& run, std::size_t quantity) {
-  std::array<std::vector<double>*, kColumns.size()> members = {&run.t, &run.tau_m, &run.theta_m,
-                                                               &run.theta_h, &run.tau_d};
+// Run is LoggedRun or const LoggedRun.
+template <typename Run>
+auto& member(Run& run, std::size_t quantity) {
+  const std::array members = {&run.t, &run.tau_m, &run.theta_m, &run.theta_h, &run.tau_d};
+  static_assert(members.size() == kColumns.size());
   return *members[quantity];
 }
 
@@ -58,6 +60,37 @@ std::optional<double> parse_cell(std::string_view cell) {
 }  // namespace
 
 std::span<const LoggedColumn> logged_run_columns() noexcept { return kColumns; }
+
+std::vector<double>& logged_quantity(LoggedRun& run, std::size_t quantity) {
+  return member(run, quantity);
+}
+const std::vector<double>& logged_quantity(const LoggedRun& run, std::size_t quantity) {
+  return member(run, quantity);
+}
+
+void check_logged_run(const LoggedRun& run) {
+  if (run.size() < 2) {
+    throw std::invalid_argument("the log has " + std::to_string(run.size()) +
+                                " rows: at least two are needed");
+  }
+  for (std::size_t q = 0; q < kColumns.size(); ++q) {
+    const std::vector<double>& column = logged_quantity(run, q);
+    const std::string name(kColumns[q].quantity);
+    if (!kColumns[q].required && column.empty()) continue;
+    if (column.size() != run.size()) {
+      throw std::invalid_argument("the log's " + name + " has " + std::to_string(column.size()) +
+                                  " rows, its t " + std::to_string(run.size()));
+    }
+    if (!kColumns[q].required) continue;
+    for (std::size_t i = 0; i < column.size(); ++i) {
+      if (!std::isfinite(column[i])) {
+        throw std::invalid_argument("the log's " + name + " is not finite at row " +
+                                    std::to_string(i) +
+                                    ": a log with failed samples cannot be replayed");
+      }
+    }
+  }
+}
 
 LoggedRun read_logged_run_csv(const std::filesystem::path& file) {
   std::ifstream in(file);

@@ -181,7 +181,7 @@ void run(const TuneOptions& o) {
 
   const std::vector<double>& tuned = r.best ? r.evaluations[*r.best].outcome.values : r.start;
   // Only a choice that held on the held-out samples is written as a scenario to use.
-  const bool trustworthy = r.best && std::isfinite(r.held_out_tuned.objective);
+  const bool trustworthy = r.tuned_is_trustworthy();
   if (trustworthy) {
     write_text_file(output.path() / "tuned.yaml", to_yaml(tuner.scenario_at(tuned)));
   }

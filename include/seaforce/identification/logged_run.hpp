@@ -38,6 +38,16 @@ struct LoggedColumn {
 /// The quantities of a LoggedRun, in struct order.
 [[nodiscard]] std::span<const LoggedColumn> logged_run_columns() noexcept;
 
+/// The member of run that holds logged_run_columns()[quantity] (quantity < the column count).
+[[nodiscard]] std::vector<double>& logged_quantity(LoggedRun& run, std::size_t quantity);
+[[nodiscard]] const std::vector<double>& logged_quantity(const LoggedRun& run,
+                                                         std::size_t quantity);
+
+/// For a LoggedRun assembled in memory: throws std::invalid_argument naming the quantity (and
+/// the row) when a column other than the optional empty one has another length than t, a
+/// required one holds a non-finite value, or there are fewer than two rows.
+void check_logged_run(const LoggedRun& run);
+
 /// Reads a CSV trace (a header line of column names, then one row per period; lines starting
 /// with '#' are comments, as in seaforce's traces; `nan` and empty cells read as NaN). Throws
 /// std::runtime_error naming the file, and the row and column, when it cannot be read, lacks a
