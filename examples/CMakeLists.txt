@@ -11,9 +11,11 @@ if(TARGET seaforce_config)
     set_target_properties(seaforce_example_${name} PROPERTIES OUTPUT_NAME ${name})
     target_link_libraries(seaforce_example_${name} PRIVATE seaforce::seaforce seaforce::config
                                                            seaforce_warnings)
-    if(TARGET seaforce_sweep)
-      target_link_libraries(seaforce_example_${name} PRIVATE seaforce::sweep)
-    endif()
+    foreach(library seaforce_sweep seaforce_tune seaforce_identification)
+      if(TARGET ${library})
+        target_link_libraries(seaforce_example_${name} PRIVATE ${library})
+      endif()
+    endforeach()
     # The shipped scenarios, read from the source tree (an argument overrides it).
     target_compile_definitions(seaforce_example_${name}
                                PRIVATE SEAFORCE_EXAMPLES_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -17,7 +17,10 @@ TRUTH = {"human.schedule": "held", "plant.spring_stiffness": 1.2, "plant.motor_i
          "human.damping": 0.12, "human.inertia": 0.002, "reference.kind": "chirp",
          "reference.amplitude": 0.2, "reference.frequency": 1.0, "reference.frequency_end": 15.0,
          "sensors.encoder_resolution_deg": 0.018, "sensors.angle_noise": 2e-5,
-         "sim.duration": 2.0}
+         "sim.duration": 2.0,
+         # The controller (and the drive's current) use the datasheet values, not the truth.
+         "controller.nominal.spring_stiffness": 1.04, "controller.nominal.motor_inertia": 0.00041,
+         "controller.nominal.link_inertia": 0.00025, "controller.nominal.torque_constant": 0.42}
 
 
 def scenario(**changes):
