@@ -27,6 +27,7 @@ export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1}
 # allocates Eigen objects that the instrumented code frees: ASan reports Eigen's
 # handmade_aligned_free across that boundary) and install.find_package (its consumer links the
 # instrumented static libraries without the sanitizer runtime). Both failed here, 2026-12-17.
+# seaforce.tune() and example 07 run the same pagmo search from Python and C++.
 ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" --timeout 900 \
-      -E '^(Tuner\.|ToolsTune\.|install\.find_package$)'
+      -E '^(Tuner\.|ToolsTune\.|install\.find_package$|python\.test_tune$|example\.07_robust_tuning\.)'
 
