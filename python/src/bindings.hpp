@@ -15,7 +15,7 @@ void bind_sim(pybind11::module_& m);            ///< simulate, SimulationResult,
 void bind_analysis(pybind11::module_& m);       ///< transfer functions, Eq. (17), Eq. (25)
 void bind_filters(pybind11::module_& m);        ///< the discrete filters of the laws and sensors
 void bind_sweep(pybind11::module_& m);          ///< SweepPlan: the runs of a sweep
-void bind_tune(pybind11::module_& m);      ///< Tuner, TuneCandidate: robust tuning
-void bind_identify(pybind11::module_& m);  ///< identify_fields, simulate_logged_run
+void bind_tune(pybind11::module_& m);           ///< Tuner, TuneCandidate: robust tuning
+void bind_identify(pybind11::module_& m);       ///< identify_fields, simulate_logged_run
 
 }  // namespace seaforce::python
