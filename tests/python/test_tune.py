@@ -100,6 +100,20 @@ def test_dask_cluster_equals_local(local):
     assert remote.scenario == local.scenario
 
 
+def test_worker_processes_equal_local():
+    # Workers in other processes: the options go out and the candidates come back pickled.
+    distributed = pytest.importorskip("distributed")
+    options = dict(OPTIONS, params={"controller.boundary_layer": (5, 40)}, budget=12)
+    local = seaforce.tune(seaforce.Scenario(), "ila", **options)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        remote = seaforce.tune(seaforce.Scenario(), "ila", client=client, **options)
+    assert same(remote.values, local.values)
+    assert same(remote.sample_values, local.sample_values)
+    assert remote.held_out_tuned.objective == local.held_out_tuned.objective
+
+
 def test_a_candidate_pickles_as_a_worker_sends_it(local):
     c = pickle.loads(pickle.dumps(local.held_out_tuned))
     assert same(c.values, local.held_out_tuned.values)
