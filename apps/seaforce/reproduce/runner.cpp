@@ -11,6 +11,7 @@
 #include "run_metrics.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/sim/closed_loop.hpp"
+#include "seaforce/sim/experiment_measures.hpp"
 
 namespace seaforce::reproduce {
 namespace {
@@ -29,12 +30,7 @@ RunResult execute(const RunSpec& spec, const Scenario& scenario) {
   result.scenario = simulation.scenario;
   result.simulated_seconds = scenario.sim.duration;
 
-  RunMetricsSettings settings;
-  settings.window.begin = spec.settle_time;
-  settings.reference_frequency =
-      scenario.reference.kind == ReferenceKind::kSine ? scenario.reference.frequency : 0.0;
-  settings.divergence.torque_limit = scenario.controller.torque_limit();
-  result.metrics = summarize_run(signals_of(simulation.trace, scenario), settings);
+  result.metrics = settled_run_metrics(scenario, simulation.trace, spec.settle_time);
   result.non_finite = describe_non_finite(simulation.trace);
   if (spec.keep_trace) result.trace = std::move(simulation.trace);
   result.wall_seconds =
@@ -54,15 +50,6 @@ const RunResult& ExperimentResult::run(const std::string& id) const {
 
 Scenario load_run_scenario(const RunSpec& spec, const std::filesystem::path& configs_dir) {
   return load_scenario(configs_dir / spec.config, spec.overrides);
-}
-
-const char* reference_column(const Scenario& scenario) noexcept {
-  return scenario.controller.kind() == ControllerKind::kAdaptive ? "tau_r" : "tau_d";
-}
-
-RunSignals signals_of(const Trace& trace, const Scenario& scenario) {
-  return {trace.column("t"), trace.column(reference_column(scenario)), trace.column("tau_s"),
-          trace.column("tau_m"), trace.column("tau_contact")};
 }
 
 std::vector<ExperimentResult> run_plan(const std::vector<ExperimentSpec>& plan,

@@ -60,11 +60,4 @@ using ExperimentDone = std::function<void(ExperimentResult&)>;
 [[nodiscard]] Scenario load_run_scenario(const RunSpec& spec,
                                          const std::filesystem::path& configs_dir);
 
-/// The column the tracking error is measured against: "tau_r" for the adaptive controller, which
-/// tracks its reference model (26) (Appendix B: e = tau_s - tau_r), "tau_d" for every other law.
-[[nodiscard]] const char* reference_column(const Scenario& scenario) noexcept;
-
-/// The signals of a trace as analysis/metrics.hpp takes them, tau_d being the reference column.
-[[nodiscard]] RunSignals signals_of(const Trace& trace, const Scenario& scenario);
-
 }  // namespace seaforce::reproduce

@@ -22,17 +22,6 @@ double error_peak_after(const Trace& trace, double begin) {
   return peak;
 }
 
-double surface_reaching_time(const Trace& trace, double step_time, double band) {
-  const auto t = trace.column("t");
-  const auto w = trace.column("w");
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < step_time) continue;
-    if (!std::isfinite(w[i])) return kNaN;
-    if (std::abs(w[i]) <= band) return t[i] - step_time;
-  }
-  return kNaN;
-}
-
 double normalised_difference(const Trace& a, double amplitude_a, const Trace& b, double amplitude_b,
                              double step_time) {
   const auto ta = a.column("t");

@@ -1,6 +1,7 @@
 #pragma once
 /// Measures of one trace that the figures need beyond analysis/metrics.hpp: the shared error
-/// scale of Figs. 4-9 and the reaching phase of Fig. 10's steps.
+/// scale of Figs. 4-9 and the shape of Fig. 10's steps (their reaching time is
+/// sim/experiment_measures.hpp's).
 
 #include "seaforce/sim/trace.hpp"
 
@@ -11,10 +12,6 @@ namespace seaforce::reproduce {
 
 /// The largest |tau_s - tau_d| from `begin` on [Nm], skipping non-finite samples.
 [[nodiscard]] double error_peak_after(const Trace& trace, double begin);
-
-/// The first time after step_time at which |w| <= band, the end of the reaching phase [s after
-/// the step]; NaN when w is undefined or never gets there.
-[[nodiscard]] double surface_reaching_time(const Trace& trace, double step_time, double band);
 
 /// max over t >= step_time of |tau_s,a / a - tau_s,b / b| [-]: zero when the responses to the
 /// amplitudes a and b [Nm] have the same shape.

@@ -11,6 +11,7 @@
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/control/surface_gains.hpp"
 #include "seaforce/core/field_values.hpp"
+#include "seaforce/sim/experiment_measures.hpp"
 
 namespace seaforce::reproduce {
 namespace {
@@ -75,9 +76,7 @@ void Steps::evaluate(const ExperimentResult& e, const EvaluationContext& context
   const Scenario& s0 = e.runs.front().scenario;
   const double step_time = s0.reference.start_time;
   // |w| within 5 % of ILA's boundary layer counts as on the surface (SM and ISM have none).
-  const double* boundary_layer =
-      find_number(e.run(run_id("ila", "0.5")).scenario.controller, "boundary_layer");
-  const double w_band = 0.05 * (boundary_layer != nullptr ? *boundary_layer : kNaN);
+  const double w_band = surface_reaching_band(e.run(run_id("ila", "0.5")).scenario);
 
   std::string body = fmt::format(
       "Scenario `configs/step.yaml` (frame held for the whole run), step at {:.2f} s. Surface "
