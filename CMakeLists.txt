@@ -92,6 +92,8 @@ add_subdirectory(src/io)
 # Identification from logged runs (Ceres): needs the field table of seaforce_config.
 if(TARGET seaforce_config)
   add_subdirectory(src/identification)
+  # Calibration to the paper's reported numbers (NLopt): needs the field table too.
+  add_subdirectory(src/calibration)
 endif()
 
 if(SEAFORCE_WITH_MUJOCO)
@@ -149,10 +151,11 @@ if(TARGET seaforce_mujoco)
   install(EXPORT seaforceMujocoTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})
   install(FILES cmake/seaforceFindMujoco.cmake DESTINATION ${seaforce_package_dir})
 endif()
-# tune (pagmo) and identification (Ceres, whose Debian CMake config is broken: see
-# src/identification/CMakeLists.txt) are not packaged yet, so their headers are not installed.
+# tune (pagmo), identification (Ceres, whose Debian CMake config is broken: see
+# src/identification/CMakeLists.txt) and calibration (NLopt) are not packaged yet, so their
+# headers are not installed.
 install(DIRECTORY include/seaforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        PATTERN tune EXCLUDE PATTERN identification EXCLUDE)
+        PATTERN tune EXCLUDE PATTERN identification EXCLUDE PATTERN calibration EXCLUDE)
 configure_package_config_file(cmake/seaforceConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/seaforceConfig.cmake
                               INSTALL_DESTINATION ${seaforce_package_dir})

@@ -30,7 +30,8 @@ packages=(
   libc++-14-dev libc++abi-14-dev
   # pagmo's CMA-ES for `seaforce tune` (src/tune; it brings Boost.Serialization and TBB).
   libpagmo-dev
-  # NLopt, for the optimiser comparison beside it (bench/tune_optimizer_comparison.cpp).
+  # NLopt: BOBYQA / Sbplx of `seaforce calibrate` (src/calibration), and the optimiser comparison
+  # beside the tuner (bench/tune_optimizer_comparison.cpp).
   libnlopt-cxx-dev
   clang-format
   # Ceres: the bounded least-squares fit and its covariance of `seaforce identify`
