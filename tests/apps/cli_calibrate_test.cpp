@@ -59,6 +59,32 @@ TEST(CliCalibrate, PaperSpecFitsTheFitTargetsAndPredictsTheOthers) {
     const std::string key = path.substr(path.rfind('.') + 1);
     EXPECT_NE(yaml.find(key + ": "), std::string::npos) << yaml;
   }
+
+  // reproduce measures what calibrate reported: its Table 4 with the shipped scenarios is the
+  // "before" column, and with --model calibrated.yaml the "after" column.
+  const auto table4 = [&](const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> args = {"reproduce", "--quick", "--no-plots",
+                                     "-q",        "--out",   (dir.path() / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CommandResult rr = run_seaforce(args, dir.path());
+    EXPECT_EQ(rr.exit_code, 0) << rr.err;
+    return nlohmann::json::parse(read_file(dir.path() / name / "summary.json"))["table4_nm"];
+  };
+  const auto shipped = table4({}, "shipped");
+  const auto calibrated = table4({"--model", (out / "calibrated.yaml").string()}, "calibrated");
+  std::size_t compared = 0;
+  for (const auto& t : j["targets"]) {
+    if (t["metric"] != "rms_mean" && t["metric"] != "max_mean") continue;
+    // "high_ila_rms" -> table4_nm's "high_ila"; AD is "adaptive" there.
+    std::string id = t["id"];
+    std::string cell = id.substr(0, id.rfind('_'));
+    if (cell.ends_with("_ad")) cell += "aptive";
+    const std::string metric = t["metric"];
+    EXPECT_DOUBLE_EQ(shipped[cell][metric].get<double>(), t["before"].get<double>()) << id;
+    EXPECT_DOUBLE_EQ(calibrated[cell][metric].get<double>(), t["after"].get<double>()) << id;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 12u);
 }
 
 TEST(CliCalibrate, NoFiniteEvaluationExitsFiveWithoutCalibratedYaml) {
@@ -104,6 +130,18 @@ TEST(CliCalibrate, ASeedWithOneStartIsAConfigurationError) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("seed = 4: the seed only draws the starts after the first, and starts = 1"),
             std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
+TEST(CliCalibrate, ReproduceRefusesAModelFileThatIsNotThere) {
+  ScratchDir dir("calibrate_model_missing");
+  const auto missing = dir.path() / "missing.yaml";
+  const CommandResult r = run_seaforce({"reproduce", "--quick", "--no-plots", "-q", "--model",
+                                        missing.string(), "--out", (dir.path() / "out").string()},
+                                       dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--model " + missing.string() + ": no such file"), std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
 }

@@ -22,6 +22,7 @@
 #include "reproduce/report.hpp"
 #include "reproduce/reproduction.hpp"
 #include "reproduce/runner.hpp"
+#include "seaforce/core/config_error.hpp"
 #include "trace_format_option.hpp"
 
 namespace {
@@ -36,6 +37,7 @@ struct Options {
   bool quiet = false;
   unsigned jobs = 0;  // 0 = min(2, hardware threads)
   std::string configs;
+  std::string model;
   seaforce::io::TraceFormat trace_format = seaforce::io::TraceFormat::kCsv;
 };
 
@@ -52,20 +54,26 @@ void run(const Options& options) {
   seaforce::reproduce::RunnerSettings runner;
   runner.configs_dir =
       options.configs.empty() ? seaforce::cli::configs_dir() : fs::path(options.configs);
+  runner.model = options.model;
+  if (!runner.model.empty() && !fs::is_regular_file(runner.model)) {
+    throw seaforce::ConfigError("--model " + options.model + ": no such file");
+  }
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   runner.threads = options.jobs != 0 ? options.jobs : std::min(2u, hardware);
 
   seaforce::reproduce::Report report;
   report.threads = runner.threads;
+  report.model = options.model;
   seaforce::reproduce::Reproduction reproduction(
-      {plan_settings, runner.configs_dir, out, options.trace_format}, report);
+      {plan_settings, runner.configs_dir, out, options.trace_format, runner.model}, report);
   const auto& plan = reproduction.plan();
 
   std::size_t runs = 0;
   for (const auto& e : plan) runs += e.runs.size();
   std::cout << "seaforce reproduce" << (options.quick ? " --quick" : "") << ": " << plan.size()
             << " experiments, " << runs << " simulations on " << runner.threads
-            << " thread(s), configs from " << runner.configs_dir.string() << std::endl;
+            << " thread(s), configs from " << runner.configs_dir.string()
+            << (options.model.empty() ? "" : ", model " + options.model) << std::endl;
 
   seaforce::cli::ProgressReporter progress("reproduce", runs, "runs",
                                            seaforce::cli::progress_style(options.quiet));
@@ -142,6 +150,9 @@ void add_reproduce(CLI::App& app) {
   cmd->add_option("--jobs", options->jobs, "Simulation threads (default: min(2, cores))");
   cmd->add_option("--configs", options->configs,
                   "Directory of the scenario files (default: the shipped configs/)");
+  cmd->add_option("--model", options->model,
+                  "A partial scenario merged after every scenario file, before each run's "
+                  "overrides (e.g. calibrate's calibrated.yaml)");
   seaforce::cli::add_trace_format_option(*cmd, options->trace_format);
   cmd->add_flag("--no-plots", options->no_plots,
                 "Skip rendering the PNGs (manifest, CSVs and report only)");

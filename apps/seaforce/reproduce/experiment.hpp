@@ -29,6 +29,10 @@ struct EvaluationContext {
   std::filesystem::path configs_dir;  ///< for the analyses' nominal model and gains
   std::filesystem::path out_dir;      ///< traces/ are written under it
   io::TraceFormat trace_format = io::TraceFormat::kCsv;
+  std::filesystem::path model;  ///< merged after every config file (`--model`); empty: none
+
+  /// configs_dir / config with the model, as the runs load it (runner.hpp load_run_scenario()).
+  [[nodiscard]] Scenario load(const std::string& config) const;
 
   /// traces/<run id>.csv or .h5, relative to out_dir.
   [[nodiscard]] std::string trace_file(const RunSpec& run) const;

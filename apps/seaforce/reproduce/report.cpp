@@ -110,6 +110,12 @@ void write_report(const std::filesystem::path& directory, const Report& report,
       "(docs/reproduction.md describes every run). Every number below was computed by this run; "
       "the paper's values are quoted as the paper's.\n\n",
       report.quick ? " --quick" : "");
+  if (!report.model.empty()) {
+    md += fmt::format(
+        "Model: every scenario file is merged with `{}` before each run's overrides "
+        "(`--model`).\n\n",
+        report.model);
+  }
   md += fmt::format(
       "Mode: {}. {:.0f} s simulated on {} threads in {:.2f} s of compute; figures {}; total wall "
       "time {:.2f} s.\n\n",
@@ -144,6 +150,7 @@ void write_report(const std::filesystem::path& directory, const Report& report,
   summary["build"] = cli::build_info_json();
   summary["quick"] = report.quick;
   summary["threads"] = report.threads;
+  if (!report.model.empty()) summary["model"] = report.model;
   summary["simulated_seconds"] = report.simulated_seconds;
   summary["simulation_wall_seconds"] = report.simulation_wall_seconds;
   summary["plot_wall_seconds"] = plot_seconds < 0.0 ? json(nullptr) : number(plot_seconds);

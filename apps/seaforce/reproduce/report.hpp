@@ -65,6 +65,7 @@ struct Report {
   double simulation_wall_seconds = 0.0;
   double simulated_seconds = 0.0;
   unsigned threads = 1;
+  std::string model;  ///< the --model file; empty: the scenario files as shipped
 };
 
 /// "fig10: <statement>" for every undetermined claim.

@@ -6,6 +6,10 @@
 
 namespace seaforce::reproduce {
 
+Scenario EvaluationContext::load(const std::string& config) const {
+  return load_run_scenario({"", "", config, {}}, configs_dir, model);
+}
+
 std::string EvaluationContext::trace_file(const RunSpec& run) const {
   return "traces/" + run.id + std::string(io::file_extension(trace_format));
 }

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "run_metrics.hpp"
-#include "seaforce/config/scenario_yaml.hpp"
+#include "seaforce/config/scenario_builder.hpp"
 #include "seaforce/sim/closed_loop.hpp"
 #include "seaforce/sim/experiment_measures.hpp"
 
@@ -48,8 +48,13 @@ const RunResult& ExperimentResult::run(const std::string& id) const {
                           "' has no run '" + id + "'");
 }
 
-Scenario load_run_scenario(const RunSpec& spec, const std::filesystem::path& configs_dir) {
-  return load_scenario(configs_dir / spec.config, spec.overrides);
+Scenario load_run_scenario(const RunSpec& spec, const std::filesystem::path& configs_dir,
+                           const std::filesystem::path& model) {
+  ScenarioBuilder builder;
+  builder.merge_file(configs_dir / spec.config);
+  if (!model.empty()) builder.merge_file(model);
+  for (const std::string& o : spec.overrides) builder.apply_override(o);
+  return builder.build();
 }
 
 std::vector<ExperimentResult> run_plan(const std::vector<ExperimentSpec>& plan,
@@ -64,7 +69,8 @@ std::vector<ExperimentResult> run_plan(const std::vector<ExperimentSpec>& plan,
     results[e].runs.resize(plan[e].runs.size());
     remaining[e] = plan[e].runs.size();
     for (std::size_t r = 0; r < plan[e].runs.size(); ++r) {
-      jobs.push_back({e, r, load_run_scenario(plan[e].runs[r], settings.configs_dir)});
+      jobs.push_back(
+          {e, r, load_run_scenario(plan[e].runs[r], settings.configs_dir, settings.model)});
     }
   }
 

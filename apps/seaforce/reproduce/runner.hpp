@@ -41,7 +41,9 @@ struct ExperimentResult {
 
 struct RunnerSettings {
   std::filesystem::path configs_dir;  ///< where the plan's config files live
-  unsigned threads = 2;               ///< worker threads (>= 1)
+  /// Merged after every config file, before the run's overrides (`--model`); empty: none.
+  std::filesystem::path model;
+  unsigned threads = 2;  ///< worker threads (>= 1)
   /// Called on the worker thread after each simulation (progress): must be thread-safe.
   std::function<void(const RunResult&)> on_run_done;
 };
@@ -56,8 +58,10 @@ using ExperimentDone = std::function<void(ExperimentResult&)>;
                                                      const RunnerSettings& settings,
                                                      const ExperimentDone& on_done);
 
-/// The scenario of one run: configs_dir / spec.config with spec.overrides.
+/// The scenario of one run: configs_dir / spec.config, then the model file (when not empty),
+/// then spec.overrides.
 [[nodiscard]] Scenario load_run_scenario(const RunSpec& spec,
-                                         const std::filesystem::path& configs_dir);
+                                         const std::filesystem::path& configs_dir,
+                                         const std::filesystem::path& model = {});
 
 }  // namespace seaforce::reproduce

@@ -28,7 +28,7 @@ class Bode final : public Experiment {
 
 void Bode::evaluate(const ExperimentResult&, const EvaluationContext& context, Findings& findings,
                     Report& report) const {
-  Scenario s = load_scenario(context.configs_dir / "sine_hold_release.yaml");
+  Scenario s = context.load("sine_hold_release.yaml");
   // The file's default controller is ILA; its resonator settings are ILAR's.
   s.controller.set_kind(ControllerKind::kIlar);
   const BoundaryDynamics configured = boundary_dynamics_from(s.controller);

@@ -32,7 +32,7 @@ class Margins final : public Experiment {
 
 void Margins::evaluate(const ExperimentResult&, const EvaluationContext& context, Findings&,
                        Report& report) const {
-  const Scenario s = load_scenario(context.configs_dir / "sine_hold_release.yaml");
+  const Scenario s = context.load("sine_hold_release.yaml");
   PdMarginSweepSettings settings;
   settings.model = s.controller.nominal();
   const SurfaceGains gains = resolve_surface_gains(s.controller);
