@@ -11,7 +11,8 @@
 ///      be trusted
 ///   5  a fit or a search found no result to trust: `seaforce identify` did not converge, or
 ///      `seaforce tune` found no feasible candidate (or its choice diverged on the held-out
-///      samples); the JSON says why, and no identified.yaml / tuned.yaml is written
+///      samples), or `seaforce calibrate` found no finite fit (or a target has no value with
+///      it); the JSON says why, and no identified.yaml / tuned.yaml / calibrated.yaml is written
 
 #include <stdexcept>
 #include <string>

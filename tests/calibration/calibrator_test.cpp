@@ -84,6 +84,17 @@ TEST(Calibrator, RecoversFrictionAndFilterCutoffFromTargetsTheModelMade) {
   EXPECT_LE(r.evaluations.size(), spec.budget);
 }
 
+TEST(Calibrator, OneStartCanStopInTheOtherValleyOfTheFilter) {
+  // The free RMS has its minimum near 24 Hz of cut-off: for a truth at 28 Hz, a local search
+  // from 15 Hz settles near 19 Hz, where the free RMS matches and the free max does not. This
+  // is why configs/calibration/paper.yaml draws a second start.
+  const std::vector<double> truth = {0.09, 28.0};
+  const CalibrationResult r = Calibrator(made_at(truth)).run();
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_LT(r.fitted[1], 21.0);
+  EXPECT_GT(r.cost_after, 0.01);
+}
+
 TEST(Calibrator, StartsAfterTheFirstAreDrawnFromTheSeedAndShareTheBudget) {
   CalibrationSpec spec = made_at({0.09, 11.0});
   spec.starts = 2;

@@ -133,7 +133,8 @@ json calibrate_json(const CalibrateOptions& o, const Calibrator& c, const Calibr
 std::string percent(double relative) {
   if (!std::isfinite(relative)) return "n/a";
   char text[32];
-  std::snprintf(text, sizeof(text), "%+.0f %%", 100.0 * relative);
+  // + 0.0 turns a rounded -0 into 0, so that a match prints as +0 %.
+  std::snprintf(text, sizeof(text), "%+.0f %%", std::round(100.0 * relative) + 0.0);
   return text;
 }
 
