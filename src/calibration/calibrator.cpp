@@ -77,6 +77,14 @@ double target_value(const CalibrationTarget& t, const RunOutcome& run, std::stri
 }  // namespace
 
 Scenario Calibrator::scenario(std::size_t target, std::span<const double> values) const {
+  if (!values.empty() && values.size() != spec_.parameters.size()) {
+    throw ConfigError("calibration: " + std::to_string(values.size()) + " values for " +
+                      std::to_string(spec_.parameters.size()) + " parameters");
+  }
+  if (target >= spec_.targets.size()) {
+    throw ConfigError("calibration: no target " + std::to_string(target) + " of " +
+                      std::to_string(spec_.targets.size()));
+  }
   const Run& run = runs_[target_run_[target]];
   ScenarioBuilder b = bases_[run.config];
   for (std::size_t j = 0; j < values.size(); ++j) {
@@ -89,6 +97,14 @@ Scenario Calibrator::scenario(std::size_t target, std::span<const double> values
 TargetValues Calibrator::evaluate(std::span<const double> values,
                                   const std::vector<bool>& include) const {
   const std::size_t n = spec_.targets.size();
+  if (include.size() != n) {
+    throw ConfigError("calibration: include has " + std::to_string(include.size()) +
+                      " entries for " + std::to_string(n) + " targets");
+  }
+  if (!values.empty() && values.size() != spec_.parameters.size()) {
+    throw ConfigError("calibration: " + std::to_string(values.size()) + " values for " +
+                      std::to_string(spec_.parameters.size()) + " parameters");
+  }
   std::vector<std::size_t> wanted;  // runs, each once
   std::vector<std::size_t> first_target(runs_.size(), n);
   for (std::size_t t = 0; t < n; ++t) {

@@ -10,6 +10,7 @@
 
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/config/scenario_builder.hpp"
+#include "seaforce/core/config_error.hpp"
 
 namespace seaforce::testing {
 namespace {
@@ -131,6 +132,13 @@ TEST(Calibrator, TheResultDoesNotDependOnTheThreadCount) {
   spec.threads = 3;
   const TargetValues three = Calibrator(spec).evaluate(point, all);
   EXPECT_EQ(one.values, three.values);
+}
+
+TEST(Calibrator, EvaluateRefusesValuesThatAreNotOnePerParameter) {
+  const Calibrator calibrator(synthetic_spec());
+  const std::vector<bool> all(5, true);
+  EXPECT_THROW((void)calibrator.evaluate(std::vector<double>{0.05}, all), ConfigError);
+  EXPECT_THROW((void)calibrator.evaluate(std::vector<double>{0.05, 15.0}, {true}), ConfigError);
 }
 
 TEST(Calibrator, CalibratedYamlMergedAfterAConfigGivesItTheFittedValues) {

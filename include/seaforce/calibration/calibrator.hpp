@@ -103,9 +103,11 @@ class Calibrator {
   [[nodiscard]] const CalibrationSpec& spec() const noexcept { return spec_; }
 
   /// The scenario of target t with these parameter values (empty: the shipped file as is).
+  /// Throws ConfigError for a value the scenario rejects, or values not one per parameter.
   [[nodiscard]] Scenario scenario(std::size_t target, std::span<const double> values) const;
   /// The metric of the targets with `include` true, at these values (empty: shipped), each run
-  /// once however many targets read it.
+  /// once however many targets read it. include holds one entry per target (ConfigError
+  /// otherwise); a run that fails gives its targets a failure instead of a value.
   [[nodiscard]] TargetValues evaluate(std::span<const double> values,
                                       const std::vector<bool>& include) const;
   /// The weighted sum of squared relative residuals of the fit targets; NaN when one is missing.
