@@ -207,6 +207,14 @@ void run(const CalibrateOptions& o) {
     throw ExitFailure("calibrate: " + r.failure + "; no calibrated.yaml written", kExitNoResult);
 }
 
+std::string metric_names() {
+  std::string names;
+  for (const TargetMetricInfo& m : target_metrics()) {
+    names += (names.empty() ? "" : ", ") + std::string(m.name);
+  }
+  return names;
+}
+
 void add_calibrate(CLI::App& app) {
   auto options = std::make_shared<CalibrateOptions>();
   CLI::App* cmd = app.add_subcommand(
@@ -214,7 +222,8 @@ void add_calibrate(CLI::App& app) {
       "Fit open model parameters to numbers the paper reports and predict the others; write "
       "calibrated.yaml, calibrate.json and calibrate.txt");
   cmd->add_option("--spec", options->spec,
-                  "Calibration spec (YAML; configs/calibration/paper.yaml)")
+                  "Calibration spec (YAML; configs/calibration/paper.yaml); target metrics: " +
+                      metric_names())
       ->required();
   cmd->add_option("-o,--out", options->out,
                   "Output directory, replaced as a whole at the end of a run")
@@ -223,7 +232,8 @@ void add_calibrate(CLI::App& app) {
   cmd->add_option("--seed", options->seed,
                   "Seed of the starts after the first (default: the spec's; needs starts >= 2)");
   cmd->add_flag("--quick", options->quick,
-                "Periodic targets over at most 12 periods (reproduce --quick's count)");
+                "Periodic targets over at most " + std::to_string(kQuickPeriods) +
+                    " periods (reproduce --quick's count)");
   cmd->add_option("-j,--threads", options->threads, "Simulation threads (default 2)")
       ->check(CLI::Range(1u, 256u));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress on stderr");

@@ -40,11 +40,12 @@
 
 #include "seaforce/calibration/target_metric.hpp"
 #include "seaforce/core/numeric.hpp"
+#include "seaforce/sim/experiment_measures.hpp"
 
 namespace seaforce {
 
 /// --quick: periodic targets average at most this many periods (reproduce --quick's count).
-inline constexpr std::size_t kQuickPeriods = 12;
+inline constexpr std::size_t kQuickPeriods = kTable4QuickPeriods;
 
 /// A free model parameter: a numeric scenario field (config/field_table.hpp) in [lower, upper],
 /// searched on the unit interval, linearly or, with log, geometrically (lower > 0).

@@ -10,6 +10,8 @@
 ///   surface_reaching_time(r.trace, scenario.reference.start_time,
 ///                         surface_reaching_band(scenario));   // Fig. 10 [s]
 
+#include <cstddef>
+
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/sim/scenario.hpp"
 #include "seaforce/sim/trace.hpp"
@@ -28,6 +30,11 @@ namespace seaforce {
 /// periods from settle_time on.
 [[nodiscard]] RunMetrics settled_run_metrics(const Scenario& scenario, const Trace& trace,
                                              double settle_time);
+
+/// Whole reference periods per Table 4 cell: the paper's 120 (30 s at 4 Hz), and the shorter
+/// count of `reproduce --quick` and `calibrate --quick`.
+inline constexpr std::size_t kTable4Periods = 120;
+inline constexpr std::size_t kTable4QuickPeriods = 12;
 
 /// The share of the boundary layer Phi within which |w| counts as on the surface [-].
 inline constexpr double kSurfaceBandFraction = 0.05;

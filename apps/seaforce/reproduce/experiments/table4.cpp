@@ -8,6 +8,7 @@
 #include "json_number.hpp"
 #include "reproduce/experiments/experiments.hpp"
 #include "reproduce/text.hpp"
+#include "seaforce/sim/experiment_measures.hpp"
 
 namespace seaforce::reproduce {
 namespace {
@@ -28,10 +29,12 @@ constexpr double kPaperRms[6] = {13.9e-3, 5.3e-3, 6.0e-3, 21.0e-3, 9.5e-3, 6.2e-
 constexpr double kPaperRmsStd[6] = {0.3e-3, 0.4e-3, 0.19e-3, 0.3e-3, 0.8e-3, 0.27e-3};
 constexpr double kPaperMax[6] = {22.4e-3, 10.8e-3, 13.6e-3, 32.0e-3, 18.6e-3, 13.5e-3};
 constexpr double kPaperMaxStd[6] = {1.2e-3, 1.0e-3, 1.0e-3, 1.0e-3, 2.4e-3, 2.1e-3};
-constexpr std::size_t kPaperPeriods = 120;  // 30 s at 4 Hz
+constexpr std::size_t kPaperPeriods = kTable4Periods;
 
 /// Whole reference periods averaged per controller and condition.
-int periods(const PlanSettings& settings) { return settings.quick ? 12 : 120; }
+int periods(const PlanSettings& settings) {
+  return static_cast<int>(settings.quick ? kTable4QuickPeriods : kTable4Periods);
+}
 
 std::string run_id(const char* condition, const char* kind) {
   return fmt::format("table4_{}_{}", condition, kind);
