@@ -104,8 +104,7 @@ std::string origin_of(const std::vector<RealtimeAssignment>& given, std::string_
 template <class T>
 void check_ranges(const T& settings, const SectionRow& row,
                   const std::vector<RealtimeAssignment>& given) {
-  if (const auto e =
-          rt::check_settings(settings, std::string(kTop) + "." + std::string(row.name))) {
+  if (const auto e = check_fields(settings, std::string(kTop) + "." + std::string(row.name))) {
     throw ConfigError(origin_of(given, e->path) + e->message());
   }
 }

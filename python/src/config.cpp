@@ -165,6 +165,22 @@ void bind_config(py::module_& m) {
       .def_readonly("unit", &FieldInfo::unit)
       .def_readonly("description", &FieldInfo::description)
       .def_readonly("allowed", &FieldInfo::allowed, "allowed range or values, as text")
+      .def_property_readonly(
+          "range",
+          [](const FieldInfo& f) -> py::object {
+            if (f.type != FieldType::kNumber && f.type != FieldType::kNumberOrAuto &&
+                f.type != FieldType::kInteger) {
+              return py::none();
+            }
+            py::dict range;
+            range["lo"] = f.range.lo;
+            range["hi"] = f.range.hi;
+            range["lo_open"] = f.range.lo_open;
+            range["hi_open"] = f.range.hi_open;
+            return range;
+          },
+          "the declared range of a number or integer field: {'lo', 'hi', 'lo_open', 'hi_open'}; "
+          "None for other types")
       .def_readonly("choices", &FieldInfo::choices, "the names of an enum field")
       .def_readonly("kinds", &FieldInfo::kinds,
                     "controller fields: the kinds whose law declares it; empty: every scenario")

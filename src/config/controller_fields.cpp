@@ -57,6 +57,7 @@ FieldInfo law_field(const FieldValue& field) {
   f.unit = std::string(field.spec.unit);
   f.description = std::string(field.spec.doc);
   f.allowed = is_flag ? "true, false" : to_string(field.spec.range);
+  f.range = field.spec.range;
   f.kinds = kinds_declaring(sub);
   f.get = [path, sub, automatic](const Scenario& s) -> std::string {
     if (const double* x = find_number(s.controller, sub)) {

@@ -333,8 +333,8 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
 
     std::vector<std::string_view> inputs;
     std::string how;
-    std::optional<std::string> problem;
-    if (lambda1_auto && (problem = with_lambda1.validate_fields())) {
+    std::optional<ValidationError> problem;
+    if (lambda1_auto && (problem = with_lambda1.field_error())) {
       if (lambda2_auto) {
         inputs.assign(kModel.begin(), kModel.end());
         how =
@@ -346,7 +346,7 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
         how = "controller.lambda1 was derived (auto) as 2 sqrt(lambda2) from " +
               value_and_origin(s, "controller.lambda2");
       }
-    } else if (lambda2 != nullptr && lambda2_auto && (problem = with_lambda2.validate_fields())) {
+    } else if (lambda2 != nullptr && lambda2_auto && (problem = with_lambda2.field_error())) {
       inputs.assign(kModel.begin(), kModel.end());
       how =
           "controller.lambda2 was derived (auto) as k/J_m = spring_stiffness/motor_inertia from " +
@@ -354,47 +354,46 @@ void ScenarioBuilder::check_derived_values(const Scenario& s) const {
     } else {
       throw ConfigError(last_source_ + ": " + e.what());
     }
-    throw ConfigError(input_origin(inputs) + ": " + *problem + "; " + how +
+    throw ConfigError(input_origin(inputs) + ": " + problem->message() + "; " + how +
                       " (set the gain, or the nominal model, explicitly)");
   }
 }
 
 Scenario ScenarioBuilder::build() const {
   Scenario s = resolve();
-  const std::optional<std::string> problem = s.validate_fields();
-  if (!problem) {
-    // The controller's derived gains first: a plant that makes them absurd also makes the
-    // integrator check fail, and the gain's message names the inputs the user set.
-    check_derived_values(s);
-    // A model check is about no single field: it names the fields itself.
-    if (const auto model = s.validate_model()) throw ConfigError(last_source_ + ": " + *model);
-    return s;
+  if (const std::optional<ValidationError> error = s.field_error()) {
+    throw ConfigError(where_set(error->path) + error->message() + how_set(s, error->path));
   }
+  // The rules of the controller's law are about the law as a whole.
+  if (const auto law = s.controller.validate("controller")) {
+    throw ConfigError(last_source_ + ": " + *law);
+  }
+  // The controller's derived gains first: a plant that makes them absurd also makes the
+  // integrator check fail, and the gain's message names the inputs the user set.
+  check_derived_values(s);
+  // A model check is about no single field: it names the fields itself.
+  if (const auto model = s.validate_model()) throw ConfigError(last_source_ + ": " + *model);
+  return s;
+}
 
-  // Find the field the message is about (messages start with its path) and say where it was set.
-  const std::string& message = *problem;
-  const FieldInfo* named = nullptr;
-  for (const FieldInfo& f : scenario_fields()) {
-    if (message.rfind(f.path, 0) != 0) continue;
-    const char next = message.size() > f.path.size() ? message[f.path.size()] : ' ';
-    if ((next == ' ' || next == ':' || next == '=') &&
-        (named == nullptr || f.path.size() > named->path.size())) {
-      named = &f;
-    }
+std::string ScenarioBuilder::where_set(const std::string& path) const {
+  if (const std::string where = origin(path); !where.empty()) return where + ": ";
+  const std::string_view nominal_prefix = "controller.nominal.";
+  if (path.starts_with(nominal_prefix)) {
+    const std::string plant = "plant." + path.substr(nominal_prefix.size());
+    if (const std::string where = origin(plant); !where.empty()) return where + ": ";
   }
-  if (named == nullptr) throw ConfigError(last_source_ + ": " + message);
-  if (const std::string where = origin(named->path); !where.empty()) {
-    throw ConfigError(where + ": " + message);
+  return last_source_ + ": ";
+}
+
+std::string ScenarioBuilder::how_set(const Scenario& resolved, const std::string& path) const {
+  if (!origin(path).empty()) return "";
+  const std::string_view nominal_prefix = "controller.nominal.";
+  if (path.starts_with(nominal_prefix)) {
+    const std::string plant = "plant." + path.substr(nominal_prefix.size());
+    if (!origin(plant).empty()) return " (" + path + " follows " + plant + ")";
   }
-  const std::string nominal_prefix = "controller.nominal.";
-  if (named->path.rfind(nominal_prefix, 0) == 0) {
-    const std::string plant = "plant." + named->path.substr(nominal_prefix.size());
-    if (const std::string where = origin(plant); !where.empty()) {
-      throw ConfigError(where + ": " + message + " (" + named->path + " follows " + plant + ")");
-    }
-  }
-  throw ConfigError(last_source_ + ": " + message + " (" + named->path +
-                    " is not set: it has its default value " + named->get(s) + ")");
+  return " (" + path + " is not set: it has its default value " + get_field(resolved, path) + ")";
 }
 
 }  // namespace seaforce

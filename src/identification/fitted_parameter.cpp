@@ -28,23 +28,6 @@ std::optional<double> number(std::string_view text) {
   return value;
 }
 
-struct Interval {
-  double lower = 0.0;
-  double upper = 0.0;
-  bool lower_open = false;
-};
-
-// FieldInfo::allowed writes a numeric range as an interval, "[0, 100]" or "(0, 1e+06]".
-std::optional<Interval> interval(std::string_view allowed) {
-  if (allowed.size() < 5 || (allowed.front() != '[' && allowed.front() != '(')) return {};
-  const std::size_t comma = allowed.find(',');
-  if (comma == std::string_view::npos) return {};
-  const auto lower = number(allowed.substr(1, comma - 1));
-  const auto upper = number(allowed.substr(comma + 1, allowed.size() - comma - 2));
-  if (!lower || !upper) return {};
-  return Interval{*lower, *upper, allowed.front() == '('};
-}
-
 // Rejects a bound the scenario would reject, with validate()'s message (field, value, range).
 void check_in_allowed_range(const Scenario& scenario, const std::string& path, double value,
                             std::string_view spec) {
@@ -78,14 +61,14 @@ FittedParameter fitted_parameter(const Scenario& scenario, std::string_view spec
   p.initial = *number(get_field(scenario, path));
 
   if (equals == std::string_view::npos) {
-    const std::optional<Interval> range = interval(field->allowed);
-    if (!range) {
+    // The field's declared range (FieldInfo::range), not its text.
+    const Range& range = field->range;
+    if (!std::isfinite(range.lo) || !std::isfinite(range.hi)) {
       throw ConfigError("--param " + path + ": the field's allowed values '" + field->allowed +
-                        "' are not an interval: give the bounds as " + path + "=LO:HI");
+                        "' are not a bounded interval: give the bounds as " + path + "=LO:HI");
     }
-    p.lower =
-        range->lower_open ? range->lower + kOpenBoundFraction * std::fabs(p.initial) : range->lower;
-    p.upper = range->upper;
+    p.lower = range.lo_open ? range.lo + kOpenBoundFraction * std::fabs(p.initial) : range.lo;
+    p.upper = range.hi;
     // A cross-field rule may narrow the field's own range (a release time within the run).
     check_in_allowed_range(scenario, path, p.lower, spec);
     check_in_allowed_range(scenario, path, p.upper, spec);

@@ -49,7 +49,7 @@ bool parse_setting(std::string_view name, SafeReaction& out) noexcept {
 }
 
 std::optional<std::string> SupervisorConfig::validate(const std::string& prefix) const {
-  if (const std::optional<SettingError> e = check_settings(*this, prefix)) return e->message();
+  if (const std::optional<ValidationError> e = check_fields(*this, prefix)) return e->message();
   Validator v(prefix);
   v.in_range_int("oscillation_reversals", oscillation_reversals, 1, oscillation_window)
       .in_range("reaction_torque_cap", reaction_torque_cap, 0.0, torque_limit, "Nm");

@@ -11,30 +11,12 @@ namespace seaforce::rt {
 
 namespace {
 
-std::string end_text(double x, bool integer) {
-  if (integer && std::isfinite(x) && std::abs(x) < 9e15) {
-    return std::to_string(static_cast<long long>(x));
-  }
-  return format_number(x);
-}
-
 [[noreturn]] void bad_value(std::string_view path, std::string_view text, std::string_view what) {
   throw ConfigError(std::string(path) + " = '" + std::string(text) + "' is not " +
                     std::string(what));
 }
 
 }  // namespace
-
-std::string to_string(const SettingRange& range, bool integer) {
-  std::string text(range.lo_open ? "(" : "[");
-  text.append(end_text(range.lo, integer)).append(", ").append(end_text(range.hi, integer));
-  return text.append("]");
-}
-
-std::string SettingError::message() const {
-  return path + " = " + value + " is out of range: allowed " + allowed +
-         (unit.empty() ? "" : " " + unit);
-}
 
 namespace settings_detail {
 

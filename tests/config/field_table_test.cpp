@@ -10,6 +10,8 @@
 #include "seaforce/control/controller_config.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/field_values.hpp"
+#include "seaforce/core/numeric.hpp"
+#include "seaforce/core/validation.hpp"
 
 namespace seaforce {
 namespace {
@@ -135,38 +137,84 @@ TEST(FieldTable, EveryFieldHasADescriptionAndAllowedValues) {
   }
 }
 
-// The documented range of a plain numeric field is read from Scenario::validate(): it must be
-// found for every one, i.e. validate() checks every numeric field with a standard message.
-TEST(FieldTable, NumericRangesComeFromScenarioValidate) {
+// Every row's range is the one its declaration states and Scenario::field_error() enforces:
+// a value just outside either end is refused with an error about that row (its path, the
+// row's range and unit), a value at an allowed end is not refused for that range. Nothing is
+// read from a message.
+TEST(FieldTable, EveryRowsRangeIsEnforcedAtItsPath) {
+  std::size_t ends_checked = 0;
   for (const FieldInfo& f : scenario_fields()) {
-    if (f.type != FieldType::kNumber && f.type != FieldType::kNumberOrAuto &&
-        f.type != FieldType::kInteger) {
-      continue;
+    const bool integer = f.type == FieldType::kInteger;
+    if (f.type != FieldType::kNumber && f.type != FieldType::kNumberOrAuto && !integer) continue;
+    Range shown = f.range;
+    shown.automatic = false;
+    EXPECT_EQ(f.allowed, to_string(f.range, integer)) << f.path;
+    struct End {
+      double bound;
+      bool open;
+      double outward;
+    };
+    for (const End end :
+         {End{f.range.lo, f.range.lo_open, -kInf}, End{f.range.hi, f.range.hi_open, kInf}}) {
+      if (!std::isfinite(end.bound)) continue;
+      const double step = integer ? std::copysign(1.0, end.outward) : 0.0;
+      const double outside =
+          end.open ? end.bound
+                   : (integer ? end.bound + step : std::nextafter(end.bound, end.outward));
+      Scenario s = default_scenario_for(f);
+      f.set(s, integer ? std::to_string(static_cast<long long>(outside)) : format_number(outside));
+      const std::optional<ValidationError> error = s.field_error();
+      ASSERT_TRUE(error.has_value()) << f.path << " = " << outside << " was accepted";
+      EXPECT_EQ(error->path, f.path) << error->message();
+      EXPECT_EQ(error->allowed, to_string(shown, integer)) << error->message();
+      EXPECT_EQ(error->unit, f.unit) << error->message();
+      EXPECT_TRUE(error->rule.empty()) << error->message();
+      ++ends_checked;
+      if (end.open) continue;
+      Scenario at_end = default_scenario_for(f);
+      f.set(at_end,
+            integer ? std::to_string(static_cast<long long>(end.bound)) : format_number(end.bound));
+      const std::optional<ValidationError> inside = at_end.field_error();
+      // Another field may bound it more tightly (a release time within sim.duration), never
+      // the declaration itself.
+      if (inside && inside->path == f.path) {
+        EXPECT_NE(inside->allowed, to_string(shown, integer)) << inside->message();
+      }
     }
-    EXPECT_EQ(f.allowed.find("validate"), std::string::npos) << f.path << ": " << f.allowed;
-    EXPECT_TRUE(f.allowed.front() == '[' || f.allowed.front() == '(' || f.path == "contact.side")
-        << f.path << ": " << f.allowed;
   }
+  EXPECT_GT(ends_checked, 100u);
   EXPECT_EQ(find_field("plant.spring_stiffness")->allowed, "(0, 1e+06]");
   EXPECT_EQ(find_field("controller.lambda1")->allowed, "(0, 1e+05] or auto");
   EXPECT_EQ(find_field("sim.plant_substeps")->allowed, "[1, 1000]");
 }
 
-// The unit in the table and the unit validate() prints agree, so messages and docs speak alike.
-TEST(FieldTable, UnitsAgreeWithScenarioValidate) {
-  for (const FieldInfo& f : scenario_fields()) {
-    if (f.type != FieldType::kNumber) continue;
-    Scenario s = default_scenario_for(f);
-    f.set(s, "-1e300");
-    const auto problem = s.validate();
-    if (!problem || problem->rfind(f.path + " = ", 0) != 0) continue;
-    const auto close = problem->find_first_of("])", problem->find("allowed ") + 9);
-    if (close == std::string::npos) continue;
-    std::string unit = problem->substr(close + 1);
-    if (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
-    unit = unit.substr(0, unit.find(" ("));  // "s (sim.duration)" -> "s"
-    EXPECT_EQ(unit, f.unit) << f.path << ": " << *problem;
-  }
+// The rules a range cannot state name their field too, structured.
+TEST(FieldTable, CrossFieldRulesNameTheirField) {
+  Scenario s;
+  s.sim.duration = 1.0;
+  s.human.release_time = 1.4;
+  std::optional<ValidationError> error = s.field_error();
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->path, "human.release_time");
+  EXPECT_EQ(error->allowed, "[0, 1]");
+  EXPECT_EQ(error->message(),
+            "human.release_time = 1.4 is out of range: allowed [0, 1] s (sim.duration)");
+
+  Scenario side;
+  side.contact.side = 0.0;
+  error = side.field_error();
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->path, "contact.side");
+  EXPECT_EQ(error->message(), "contact.side = 0 is not allowed: +1 (theta_h > position) or -1");
+
+  Scenario chirp;
+  chirp.reference.kind = ReferenceKind::kChirp;
+  chirp.reference.start_time = chirp.sim.duration;
+  error = chirp.field_error();
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->path, "reference.start_time");
+  EXPECT_EQ(error->message(),
+            "reference.start_time = 3 leaves no time for the chirp: must be < sim.duration = 3 s");
 }
 
 TEST(FieldTable, DefaultScenarioIsValid) { EXPECT_EQ(Scenario{}.validate(), std::nullopt); }

@@ -254,3 +254,30 @@ def test_a_message_quoting_bytes_that_are_not_utf8_still_arrives(tmp_path):
     with pytest.raises(seaforce.ConfigError) as error:
         seaforce.load_config(tmp_path / name)
     assert "caf\\xe9.yaml: cannot read the configuration: No such file or directory" in str(error.value)
+
+
+def test_every_declared_range_is_the_one_an_assignment_meets():
+    # The range Python reads is the declaration's: one step outside an end is refused with a
+    # message naming the field and that range.
+    checked = 0
+    for field in seaforce.scenario_fields():
+        if field.range is None or field.kinds:
+            continue
+        for end, is_open, outward in ((field.range["lo"], field.range["lo_open"], -np.inf),
+                                      (field.range["hi"], field.range["hi_open"], np.inf)):
+            if not np.isfinite(end):
+                continue
+            if field.type == "integer":
+                value = int(end) + (1 if outward > 0 else -1)
+            else:
+                value = end if is_open else float(np.nextafter(end, outward))
+            scenario = seaforce.Scenario()
+            section, name = field.path.rsplit(".", 1)
+            with pytest.raises(seaforce.ConfigError) as error:
+                setattr(getattr(scenario, section), name, value)
+            assert str(error.value).startswith(field.path + " = "), str(error.value)
+            assert "allowed " + field.allowed.replace(" or auto", "") in str(error.value)
+            checked += 1
+    assert checked > 60
+    assert seaforce.scenario_fields()[2].range == {
+        "lo": 0.0, "hi": 1e6, "lo_open": True, "hi_open": False}

@@ -67,7 +67,7 @@ TEST(RealtimeSettings, EveryFieldPrintsAndSetsBackTheSameValue) {
 TEST(RealtimeSettings, AValueOutsideItsDeclaredRangeIsNamedWithTheRangeAndUnit) {
   SupervisorConfig c;
   c.missing_limit = -1;
-  const std::optional<SettingError> e = check_settings(c, "realtime.supervisor");
+  const std::optional<ValidationError> e = check_fields(c, "realtime.supervisor");
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->path, "realtime.supervisor.missing_limit");
   EXPECT_EQ(e->value, "-1");
@@ -85,7 +85,7 @@ TEST(RealtimeSettings, TheRulesBetweenFieldsStayInValidate) {
   SupervisorConfig c;
   c.oscillation_window = 10;
   c.oscillation_reversals = 11;
-  EXPECT_FALSE(check_settings(c, "supervisor").has_value());
+  EXPECT_FALSE(check_fields(c, "supervisor").has_value());
   ASSERT_TRUE(c.validate().has_value());
   EXPECT_NE(c.validate()->find("supervisor.oscillation_reversals"), std::string::npos);
   c = SupervisorConfig{};

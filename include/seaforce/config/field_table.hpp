@@ -3,6 +3,8 @@
 /// `--set dotted.key=value` overrides, error messages, writing the effective configuration back
 /// out, the generated docs/configuration.md and the Python bindings (dict <-> Scenario).
 ///
+/// Every row is derived from the declarations of Scenario::visit() and the sections' visit()
+/// (core/field_spec.hpp): name, type, unit, description and range are written once, there.
 /// Paths are the struct layout with the C++ field names: `plant.spring_stiffness` is
 /// Scenario::plant.spring_stiffness. Under `controller.` they are the names the chosen kind's
 /// law declares in its Parameters::visit() (`controller.switching_gain` is
@@ -20,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "seaforce/core/field_spec.hpp"
 #include "seaforce/sim/scenario.hpp"
 
 namespace seaforce {
@@ -42,9 +45,13 @@ struct FieldInfo {
   FieldType type = FieldType::kNumber;
   std::string unit;         ///< e.g. "Nm/rad"; empty when the field has no unit
   std::string description;  ///< one line, for docs and `--help`
-  /// Allowed range or values as documentation, e.g. "(0, 1e+06]" or "sine, step, square".
-  /// Ranges are enforced by Scenario::validate(); a test keeps this text and validate() in step.
+  /// Allowed range or values as documentation, e.g. "(0, 1e+06]" or "sine, step, square":
+  /// the text of the declared range (or the enum's names).
   std::string allowed;
+  /// The declared range of a number or an integer, as Scenario::field_error() enforces it;
+  /// unbounded for the other types. Bounds a cross-field rule adds (a release time within the
+  /// run) are in the description.
+  Range range;
   std::vector<std::string> choices;  ///< the allowed names of an enum, in declaration order
   /// For a field of a controller law: the controller kinds whose law declares it (the others
   /// refuse it, naming the key and the kind). Empty: every scenario has the field.

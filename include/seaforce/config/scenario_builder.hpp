@@ -82,6 +82,12 @@ class ScenarioBuilder {
   void check_derived_values(const Scenario& resolved) const;
   /// "controller.nominal.motor_inertia = 1e-12 (follows plant.motor_inertia, from --set ...)".
   [[nodiscard]] std::string value_and_origin(const Scenario& resolved, std::string_view path) const;
+  /// "configs/x.yaml:12: ", where the field at path (or the plant field a nominal one
+  /// follows) was set; the last source read when none set it.
+  [[nodiscard]] std::string where_set(const std::string& path) const;
+  /// What the message adds on a field no source set: " (controller.nominal.k follows plant.k)"
+  /// or " (plant.k is not set: it has its default value 1.04)"; empty for a field set.
+  [[nodiscard]] std::string how_set(const Scenario& resolved, const std::string& path) const;
   /// Where the first of these inputs that a source set was set (a nominal field counts as set
   /// where the plant field it follows was), or the last source read.
   [[nodiscard]] std::string input_origin(std::span<const std::string_view> inputs) const;

@@ -1,13 +1,16 @@
 #pragma once
-/// Range validation derived from a struct's visit(): every number it declares must lie in its
-/// declared Range. Cross-field rules stay in the struct's validate(), as code.
+/// Range validation derived from a struct's visit(): every number and integer it declares must
+/// lie in its declared Range, every enum be one of its named values. Cross-field rules stay in
+/// the struct's own check, as code.
 ///
 ///   if (auto error = check_fields(parameters, "controller")) return error->message();
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
+#include "seaforce/core/field_choices.hpp"
 #include "seaforce/core/field_spec.hpp"
 #include "seaforce/core/validation_error.hpp"
 
@@ -19,13 +22,30 @@ void visit_fields(const T& object, V& visitor) {
   const_cast<T&>(object).visit(visitor);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 
-/// The visitor behind check_fields(): records the first declared number out of its range.
+/// An integer member of a declaration (bool is a flag, not an integer).
+template <class T>
+inline constexpr bool kIsIntegerField = std::is_integral_v<T> && !std::is_same_v<T, bool>;
+
+/// The visitor behind check_fields(): records the first declared value out of its range.
 class RangeChecker {
  public:
   explicit RangeChecker(std::string_view prefix) : prefix_(prefix) {}
 
-  void field(std::string_view name, double& value, const FieldSpec& spec);
-  void field(std::string_view, bool&, const FieldSpec&) noexcept {}
+  template <class T>
+  void field(std::string_view name, T& value, const FieldSpec& spec) {
+    if (error_) return;
+    if constexpr (kIsIntegerField<T>) {
+      check_integer(name, static_cast<long double>(value), spec);
+    } else if constexpr (std::is_floating_point_v<T>) {
+      check_number(name, static_cast<double>(value), spec);
+    } else if constexpr (NamedEnum<T>) {
+      if (!choice_name(value)) {
+        error_ = ValidationError{path(name), std::to_string(static_cast<long long>(value)),
+                                 joined_choices(choices_of<T>()), ""};
+      }
+    }
+    // bool, std::string and enums without named values have no range.
+  }
   template <class T>
   void section(std::string_view name, T& nested) {
     const std::string outer = prefix_;
@@ -38,6 +58,8 @@ class RangeChecker {
 
  private:
   [[nodiscard]] std::string path(std::string_view name) const;
+  void check_number(std::string_view name, double value, const FieldSpec& spec);
+  void check_integer(std::string_view name, long double value, const FieldSpec& spec);
 
   std::string prefix_;
   std::optional<ValidationError> error_;

@@ -7,6 +7,7 @@
 
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -15,7 +16,7 @@
 
 namespace seaforce {
 
-/// One declared field: its dotted path, its value and its declaration.
+/// One declared number or flag: its dotted path, its value and its declaration.
 struct FieldValue {
   std::string path;
   std::variant<double, bool> value;
@@ -53,27 +54,45 @@ void walk(T& object, On on) {
   PathWalker<On> walker(on);
   object.visit(walker);
 }
+}  // namespace field_detail
 
+/// Calls on(path, member, spec) for every field object declares, in declaration order, with
+/// its dotted path below object ("resonator.gain"). A const object's walk must only read.
+template <class T, class On>
+void walk_fields(T& object, On on) {
+  using Object = std::remove_const_t<T>;
+  field_detail::walk(const_cast<Object&>(object), on);  // NOLINT: visit() serves setters too
+}
+
+/// The member of type Member declared at path, or nullptr.
 template <class Member, class T>
-Member* find(T& object, std::string_view path) {
+[[nodiscard]] Member* find_member(T& object, std::string_view path) {
   Member* found = nullptr;
-  walk(object, [&](const std::string& p, auto& member, const FieldSpec&) {
+  field_detail::walk(object, [&](const std::string& p, auto& member, const FieldSpec&) {
     if constexpr (std::is_same_v<std::remove_reference_t<decltype(member)>, Member>) {
       if (p == path) found = &member;
     }
   });
   return found;
 }
+
+namespace field_detail {
+template <class Member, class T>
+Member* find(T& object, std::string_view path) {
+  return find_member<Member>(object, path);
+}
 }  // namespace field_detail
 
-/// Every declared field of object, in declaration order.
+/// Every declared number and flag of object, in declaration order.
 template <class T>
 [[nodiscard]] std::vector<FieldValue> field_values(const T& object) {
   std::vector<FieldValue> values;
-  field_detail::walk(const_cast<T&>(object),  // NOLINT: only read
-                     [&](const std::string& path, auto& member, const FieldSpec& spec) {
-                       values.push_back({path, member, spec});
-                     });
+  walk_fields(object, [&](const std::string& path, auto& member, const FieldSpec& spec) {
+    using Member = std::remove_reference_t<decltype(member)>;
+    if constexpr (std::is_same_v<Member, double> || std::is_same_v<Member, bool>) {
+      values.push_back({path, member, spec});
+    }
+  });
   return values;
 }
 
@@ -102,9 +121,11 @@ template <class T>
 void assign_field_values(T& object, const std::vector<FieldValue>& values) {
   field_detail::walk(object, [&](const std::string& path, auto& member, const FieldSpec&) {
     using Member = std::remove_reference_t<decltype(member)>;
-    for (const FieldValue& v : values) {
-      if (v.path != path) continue;
-      if (const Member* value = std::get_if<Member>(&v.value)) member = *value;
+    if constexpr (std::is_same_v<Member, double> || std::is_same_v<Member, bool>) {
+      for (const FieldValue& v : values) {
+        if (v.path != path) continue;
+        if (const Member* value = std::get_if<Member>(&v.value)) member = *value;
+      }
     }
   });
 }

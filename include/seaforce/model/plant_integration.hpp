@@ -4,7 +4,10 @@
 /// sim.plant_substeps and sim.control_rate set (SimulationParameters::plant_integration()), so
 /// that model/ needs nothing of sim/.
 
+#include <array>
 #include <cstdint>
+#include <span>
+#include <string_view>
 
 #include "seaforce/core/assert.hpp"
 
@@ -14,11 +17,19 @@ enum class PlantIntegrator : std::uint8_t {
   kRk4,    ///< classical Runge-Kutta on each sub-step, friction applied as a velocity impulse
   kExact,  ///< zero-order-hold exact discretisation of the linear part, friction as for RK4
 };
+inline constexpr std::array<std::string_view, 2> kPlantIntegratorNames = {"rk4", "exact"};
+[[nodiscard]] constexpr std::span<const std::string_view> field_choices(PlantIntegrator) noexcept {
+  return kPlantIntegratorNames;
+}
 
 enum class PlantEngineKind : std::uint8_t {
   kBuiltin,  ///< seaforce's own plant (model/)
   kMujoco,   ///< a MuJoCo model (models/), when built with SEAFORCE_WITH_MUJOCO
 };
+inline constexpr std::array<std::string_view, 2> kPlantEngineNames = {"builtin", "mujoco"};
+[[nodiscard]] constexpr std::span<const std::string_view> field_choices(PlantEngineKind) noexcept {
+  return kPlantEngineNames;
+}
 
 struct PlantIntegration {
   /// The most sub-steps per control period allowed [-].

@@ -11,6 +11,10 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include "seaforce/core/field_spec.hpp"
+#include "seaforce/core/validation_error.hpp"
 
 namespace seaforce {
 
@@ -31,7 +35,34 @@ struct SeaParameters {
   double link_viscous_friction = 1.0e-3;   ///< bearing friction of the arm support [Nm s/rad]
   double motor_torque_limit = 2.5;         ///< drive saturation of the delivered torque [Nm]
 
-  /// The first violated constraint, naming "<prefix>.<field>", or nullopt.
+  // Ranges cover bench-top to large actuators with margin; they reject zero or negative values
+  // where Eq. (8) would divide by zero or create energy.
+  template <class V>
+  void visit(V& v) {
+    v.field("spring_stiffness", spring_stiffness,
+            {"Nm/rad", positive(1.0e6), "spring stiffness k (Table 1)"});
+    v.field("spring_damping", spring_damping,
+            {"Nm s/rad", closed(0.0, 1.0e3), "internal damping d_s of the spring"});
+    v.field("torque_constant", torque_constant,
+            {"Nm/A", positive(100.0), "motor torque constant k_t (Table 1)"});
+    v.field("motor_inertia", motor_inertia,
+            {"kg m^2", positive(10.0), "motor inertia J_m (Table 1)"});
+    v.field("link_inertia", link_inertia,
+            {"kg m^2", positive(10.0),
+             "link inertia J_l: 0.00025 wood frame, 0.0039 metal support (Table 1)"});
+    v.field("motor_friction", motor_friction,
+            {"Nm", closed(0.0, 100.0), "motor Coulomb friction (not in Table 1; ERRATA 12)"});
+    v.field("motor_viscous_friction", motor_viscous_friction,
+            {"Nm s/rad", closed(0.0, 100.0), "motor viscous friction"});
+    v.field("link_viscous_friction", link_viscous_friction,
+            {"Nm s/rad", closed(0.0, 100.0), "viscous friction of the link bearing"});
+    v.field("motor_torque_limit", motor_torque_limit,
+            {"Nm", positive(1.0e4), "saturation of the torque the drive delivers"});
+  }
+
+  /// The first field outside its declared range, named "<prefix>.<field>", or nullopt.
+  [[nodiscard]] std::optional<ValidationError> check(std::string_view prefix = "plant") const;
+  /// check()'s message.
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "plant") const;
 };
 

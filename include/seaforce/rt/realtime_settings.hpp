@@ -1,6 +1,6 @@
 #pragma once
 /// The settings of the real-time commands beside the supervisor's (SupervisorConfig), each
-/// declared once in its visit() (rt/setting_spec.hpp). They are the sections of the scenario
+/// declared once in its visit() (core/field_spec.hpp). They are the sections of the scenario
 /// file's `realtime:` map, and each field with a flag is also a command-line override:
 ///
 ///   realtime:
@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "seaforce/core/field_spec.hpp"
 #include "seaforce/rt/drive_protocol.hpp"
-#include "seaforce/rt/setting_spec.hpp"
 
 namespace seaforce::rt {
 

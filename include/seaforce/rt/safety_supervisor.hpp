@@ -35,11 +35,11 @@
 #include <string_view>
 
 #include "seaforce/control/controller.hpp"
+#include "seaforce/core/field_spec.hpp"
 #include "seaforce/rt/actuator_interface.hpp"
 #include "seaforce/rt/oscillation_detector.hpp"
 #include "seaforce/rt/safety_fault.hpp"
 #include "seaforce/rt/sequence_tracker.hpp"
-#include "seaforce/rt/setting_spec.hpp"
 #include "seaforce/rt/wrapping_counter.hpp"
 
 namespace seaforce {
@@ -120,7 +120,7 @@ struct SupervisorConfig {
   template <class V>
   void visit(V& v) {
     constexpr double kMaxSamples = 1e8;
-    const SettingRange samples = closed(0, kMaxSamples);
+    const Range samples = closed(0, kMaxSamples);
     v.field("encoders.counts_per_revolution", encoders.counts_per_revolution,
             {.unit = "counts/rev", .range = positive(1e12), .doc = "encoder resolution"});
     v.field("encoders.counter_bits", encoders.counter_bits,

@@ -1,13 +1,15 @@
 #pragma once
-/// Everything derived from a settings struct's visit() (rt/setting_spec.hpp): set one field from
-/// text, list every field with its value and declaration, and check every number against its
-/// declared range. Member types: double, int, std::uint32_t, std::uint16_t, bool, and enums
-/// that provide, found by argument-dependent lookup, `to_string(E)`,
-/// `bool parse_setting(std::string_view, E&)` and `std::string_view setting_choices(E)`.
+/// The text side of a real-time settings struct, derived from its visit() with the same
+/// declarations (core/field_spec.hpp: unit, range, doc, CLI flag) and the same walk as every
+/// parameter struct of the library: set one field from text, and list every field with its
+/// value and declaration. Ranges are checked by core's check_fields(). Member types: double,
+/// int, std::uint32_t, std::uint16_t, bool, and enums that provide, found by argument-dependent
+/// lookup, `to_string(E)`, `bool parse_setting(std::string_view, E&)` (which may accept
+/// aliases) and `std::string_view setting_choices(E)`.
 ///
 ///   set_setting(config, "supervisor", "missing_limit", "7");   // throws ConfigError
 ///   for (const SettingValue& s : setting_values(config)) std::cout << s.path << " = " << s.text;
-///   if (auto e = check_settings(config, "supervisor")) throw ConfigError(e->message());
+///   if (auto e = check_fields(config, "supervisor")) throw ConfigError(e->message());
 
 #include <cstdint>
 #include <limits>
@@ -17,7 +19,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "seaforce/rt/setting_spec.hpp"
+#include "seaforce/core/field_checks.hpp"
+#include "seaforce/core/field_spec.hpp"
+#include "seaforce/core/field_values.hpp"
 
 namespace seaforce::rt {
 
@@ -25,7 +29,7 @@ namespace seaforce::rt {
 struct SettingValue {
   std::string path;
   std::string text;
-  SettingSpec spec;
+  FieldSpec spec;
   std::string type;  ///< "number", "integer", "boolean" or "one of a, b"
 };
 
@@ -42,13 +46,10 @@ bool parse_boolean(std::string_view path, std::string_view text);
 [[noreturn]] void unknown_key(std::string_view path, const std::vector<std::string>& known);
 
 template <class T>
-constexpr bool kIsInteger = std::is_integral_v<T> && !std::is_same_v<T, bool>;
-
-template <class T>
 std::string to_text(const T& member) {
   if constexpr (std::is_same_v<T, bool>) {
     return member ? "true" : "false";
-  } else if constexpr (kIsInteger<T>) {
+  } else if constexpr (kIsIntegerField<T>) {
     return format(static_cast<long long>(member));
   } else if constexpr (std::is_enum_v<T>) {
     return std::string(to_string(member));
@@ -61,7 +62,7 @@ template <class T>
 void from_text(std::string_view path, std::string_view text, T& member) {
   if constexpr (std::is_same_v<T, bool>) {
     member = parse_boolean(path, text);
-  } else if constexpr (kIsInteger<T>) {
+  } else if constexpr (kIsIntegerField<T>) {
     member = static_cast<T>(
         parse_integer(path, text, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()));
   } else if constexpr (std::is_enum_v<T>) {
@@ -75,45 +76,13 @@ template <class T>
 std::string type_name(const T& member) {
   if constexpr (std::is_same_v<T, bool>) {
     return "boolean";
-  } else if constexpr (kIsInteger<T>) {
+  } else if constexpr (kIsIntegerField<T>) {
     return "integer";
   } else if constexpr (std::is_enum_v<T>) {
     return "one of " + std::string(setting_choices(member));
   } else {
     return "number";
   }
-}
-
-/// Walks the declared fields with their dotted paths and calls on(path, member, spec).
-template <class On>
-class Walker {
- public:
-  explicit Walker(On& on) : on_(on) {}
-  template <class T>
-  void field(std::string_view name, T& member, const SettingSpec& spec) {
-    on_(path(name), member, spec);
-  }
-  template <class T>
-  void section(std::string_view name, T& nested) {
-    const std::string outer = prefix_;
-    prefix_ = path(name);
-    nested.visit(*this);
-    prefix_ = outer;
-  }
-
- private:
-  [[nodiscard]] std::string path(std::string_view name) const {
-    return prefix_.empty() ? std::string(name) : prefix_ + "." + std::string(name);
-  }
-  On& on_;
-  std::string prefix_;
-};
-
-template <class T, class On>
-void walk(const T& object, On on) {
-  Walker<On> walker(on);
-  // visit() takes members by reference to serve setters too; the walks through here only read.
-  const_cast<T&>(object).visit(walker);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 
 inline std::string joined(std::string_view prefix, std::string_view key) {
@@ -126,7 +95,7 @@ inline std::string joined(std::string_view prefix, std::string_view key) {
 template <class T>
 [[nodiscard]] std::vector<SettingValue> setting_values(const T& object) {
   std::vector<SettingValue> values;
-  settings_detail::walk(object, [&](const std::string& path, auto& member, const SettingSpec& s) {
+  walk_fields(object, [&](const std::string& path, auto& member, const FieldSpec& s) {
     values.push_back(
         {path, settings_detail::to_text(member), s, settings_detail::type_name(member)});
   });
@@ -135,36 +104,18 @@ template <class T>
 
 /// Sets the field at key (its path below object) from text. Throws ConfigError naming
 /// "<prefix>.<key>": an unknown key (listing the known ones) or text of the wrong type. Ranges
-/// are check_settings()'s.
+/// are check_fields()'s.
 template <class T>
 void set_setting(T& object, std::string_view prefix, std::string_view key, std::string_view text) {
   bool found = false;
   std::vector<std::string> known;
-  settings_detail::walk(object, [&](const std::string& path, auto& member, const SettingSpec&) {
+  walk_fields(object, [&](const std::string& path, auto& member, const FieldSpec&) {
     known.push_back(path);
     if (path != key) return;
     found = true;
-    using Member = std::remove_cvref_t<decltype(member)>;
-    settings_detail::from_text(settings_detail::joined(prefix, key), text,
-                               const_cast<Member&>(member));  // NOLINT: object is not const
+    settings_detail::from_text(settings_detail::joined(prefix, key), text, member);
   });
   if (!found) settings_detail::unknown_key(settings_detail::joined(prefix, key), known);
-}
-
-/// The first number of object outside its declared range, named "<prefix>.<path>".
-template <class T>
-[[nodiscard]] std::optional<SettingError> check_settings(const T& object, std::string_view prefix) {
-  std::optional<SettingError> error;
-  settings_detail::walk(object, [&](const std::string& path, auto& member, const SettingSpec& s) {
-    using Member = std::remove_cvref_t<decltype(member)>;
-    if constexpr (!std::is_same_v<Member, bool> && !std::is_enum_v<Member>) {
-      if (error || s.range.contains(static_cast<double>(member))) return;
-      error = SettingError{settings_detail::joined(prefix, path), settings_detail::to_text(member),
-                           to_string(s.range, settings_detail::kIsInteger<Member>),
-                           std::string(s.unit)};
-    }
-  });
-  return error;
 }
 
 }  // namespace seaforce::rt

@@ -3,7 +3,10 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
+#include "seaforce/core/field_spec.hpp"
+#include "seaforce/core/validation_error.hpp"
 #include "seaforce/model/plant_integration.hpp"
 
 namespace seaforce {
@@ -42,6 +45,40 @@ struct SimulationParameters {
   [[nodiscard]] PlantIntegration plant_integration() const noexcept {
     return {engine, integrator, control_period(), plant_substeps};
   }
+
+  template <class V>
+  void visit(V& v) {
+    v.field("duration", duration, {"s", positive(3600.0), "length of the run"});
+    v.field("control_rate", control_rate,
+            {"Hz", closed(100.0, 1.0e5), "controller frequency (zero-order hold)"});
+    v.field("plant_substeps", plant_substeps,
+            {"", closed(1, kMaxPlantSubsteps), "plant integration steps per control period"});
+    v.field("integrator", integrator,
+            {.doc = "rk4: classical Runge-Kutta; exact: zero-order-hold exact discretisation of "
+                    "the linear part"});
+    v.field("engine", engine,
+            {.doc = "builtin: seaforce's plant; mujoco: a MuJoCo model (when built with it)"});
+    v.field("mujoco_model", mujoco_model,
+            {.doc = "MJCF file for the mujoco engine; empty = the shipped one"});
+    v.field("mujoco_motor_joint", mujoco_motor_joint,
+            {.doc = "MJCF hinge of the rotor (theta_m, takes the motor torque)"});
+    v.field("mujoco_link_joint", mujoco_link_joint,
+            {.doc = "MJCF hinge whose body is the link (theta_h)"});
+    v.field("mujoco_spring", mujoco_spring,
+            {.doc = "MJCF fixed tendon or hinge whose stiffness is the spring k"});
+    v.field("mujoco_human_body", mujoco_human_body,
+            {.doc = "MJCF body carrying the human inertia; empty = the link body"});
+    v.field("mujoco_obstacle_geom", mujoco_obstacle_geom,
+            {.doc = "MJCF geom of the impact test's obstacle; empty = none"});
+    v.field("mujoco_use_model_parameters", mujoco_use_model_parameters,
+            {.doc = "true: the MJCF is the truth; false: plant and contact overwrite its "
+                    "stiffness, inertias, frictions and contact"});
+    v.field("seed", seed, {.doc = "seeds every random source of the run"});
+  }
+
+  /// The first field outside its declared range, or a run shorter than one control period.
+  [[nodiscard]] std::optional<ValidationError> check(std::string_view prefix = "sim") const;
+  /// check()'s message.
   [[nodiscard]] std::optional<std::string> validate(const std::string& prefix = "sim") const;
 };
 
