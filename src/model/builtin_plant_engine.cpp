@@ -12,11 +12,4 @@ void BuiltinPlantEngine::reset(const SeaState& state, const LinkLoad& initial_lo
                contact_.enabled() ? combine(initial_load, contact_.load(state)) : initial_load);
 }
 
-// tau_human = tau_load of the human's part, with its inertia's reaction J theta_h''.
-double BuiltinPlantEngine::human_torque() const noexcept {
-  const SeaState& s = plant_.state();
-  return human_load_.torque_at(s.theta_h, s.omega_h) +
-         human_load_.inertia * plant_.link_acceleration();
-}
-
 }  // namespace seaforce

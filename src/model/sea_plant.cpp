@@ -86,9 +86,9 @@ void SeaPlant::compute_map(const LinkLoad& load, double h, bool motor_stuck,
     gm = s * b;
   }
   for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) out.d[i][j] = dm(i, j);
-    out.g[i][0] = gm(i, 0);
-    out.g[i][1] = gm(i, 1);
+    for (int j = 0; j < 4; ++j) out.columns[j][i] = dm(i, j);
+    out.columns[4][i] = gm(i, 0);
+    out.columns[5][i] = gm(i, 1);
   }
   out.stiffness = load.stiffness;
   out.damping = load.damping;

@@ -65,12 +65,15 @@ void PulseTimingVelocityEstimator::process_pending() noexcept {
     const std::int64_t n = quantizer_.counts(angles_[i]);
     counts[i] = n;
     const std::int64_t previous = counts[i - 1];
-    const int direction = n > previous ? 1 : -1;
-    if (n != previous && direction != direction_) {
-      // Rare (a reversal or the first edge): a well-predicted branch.
+    // The sign of the count's change (0: no edge). An edge against direction_ (a reversal, or
+    // the first edge) is the one case with direction (direction - direction_) != 0, tested as
+    // one product so that the compiler does not branch on "was there an edge" (at speed a coin
+    // toss for the branch predictor); only the rare reversal branches.
+    const int direction = static_cast<int>(n > previous) - static_cast<int>(n < previous);
+    if (direction * (direction - direction_) != 0) {
       start_direction(previous, direction, times_[i - 1], angles_[i - 1], times_[i], angles_[i]);
     }
-    last = n != previous ? i : last;
+    last = direction != 0 ? i : last;
   }
   if (last > 0) {
     last_edge_ = {counts[last], times_[last - 1], angles_[last - 1], times_[last], angles_[last]};

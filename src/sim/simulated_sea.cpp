@@ -101,7 +101,7 @@ void SimulatedSea::step(double tau_command) noexcept {
 }
 
 void SimulatedSea::sample_sensors() noexcept {
-  const SeaState& s = engine_->state();
+  const SeaState& s = true_state();
   const double theta_m = quantizer_.quantize(s.theta_m + noise_.sample());
   const double theta_h = quantizer_.quantize(s.theta_h + noise_.sample());
   double omega_m;

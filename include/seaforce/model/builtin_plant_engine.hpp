@@ -47,7 +47,12 @@ class BuiltinPlantEngine final : public PlantEngine {
   [[nodiscard]] double contact_torque() const noexcept override {
     return contact_.torque(plant_.state());
   }
-  [[nodiscard]] double human_torque() const noexcept override;
+  /// tau_human = tau_load of the human's part, with its inertia's reaction J theta_h''.
+  [[nodiscard]] double human_torque() const noexcept override {
+    const SeaState& s = plant_.state();
+    return human_load_.torque_at(s.theta_h, s.omega_h) +
+           human_load_.inertia * plant_.link_acceleration();
+  }
   [[nodiscard]] double link_acceleration() const noexcept override {
     return plant_.link_acceleration();
   }

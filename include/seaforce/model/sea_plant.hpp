@@ -100,11 +100,12 @@ class SeaPlant {
   [[nodiscard]] double mechanical_energy(const LinkLoad& load) const noexcept;
 
  private:
-  /// The affine map of one sub-step: x+ = x + D x + G u, u = [tau_motor, K r - T].
+  /// The affine map of one sub-step: x+ = x + D x + G u, u = [tau_motor, K r - T], stored by
+  /// column (columns[j][i] = D_ij for j < 4, G_i(j-4) for j >= 4) so that the rows pair up in
+  /// vector registers without shuffles.
   struct LinearMap {
     double stiffness = kNaN, damping = kNaN, inertia = kNaN, h = kNaN;  // the key
-    double d[4][4] = {};
-    double g[4][2] = {};
+    alignas(16) double columns[6][4] = {};
   };
 
   [[nodiscard]] double spring_torque(const SeaState& x) const noexcept {
@@ -132,17 +133,19 @@ class SeaPlant {
 
   void step_linear(double tau, const LinkLoad& load, double h) noexcept {
     const LinearMap& m = cache_.find(*this, load, h, false);
-    const double u0 = tau;
     const double u1 = load.stiffness * load.rest_angle - load.torque;
-    const double x0 = x_.theta_m, x1 = x_.omega_m, x2 = x_.theta_h, x3 = x_.omega_h;
-    const auto increment = [&](int i) {
-      return m.d[i][0] * x0 + m.d[i][1] * x1 + m.d[i][2] * x2 + m.d[i][3] * x3 + m.g[i][0] * u0 +
-             m.g[i][1] * u1;
-    };
-    x_.theta_m = x0 + increment(0);
-    x_.omega_m = x1 + increment(1);
-    x_.theta_h = x2 + increment(2);
-    x_.omega_h = x3 + increment(3);
+    const double in[6] = {x_.theta_m, x_.omega_m, x_.theta_h, x_.omega_h, tau, u1};
+    // Row i sums its six terms left to right, as x_i + (D_i0 x_0 + ... + G_i1 u_1).
+    double out[4];
+    for (int i = 0; i < 4; ++i) {
+      double increment = m.columns[0][i] * in[0];
+      for (int j = 1; j < 6; ++j) increment += m.columns[j][i] * in[j];
+      out[i] = in[i] + increment;
+    }
+    x_.theta_m = out[0];
+    x_.omega_m = out[1];
+    x_.theta_h = out[2];
+    x_.omega_h = out[3];
   }
 
   /// The motor is stuck: only the link moves, by the integrator's map of the stuck system.
@@ -151,7 +154,8 @@ class SeaPlant {
     const double u1 = load.stiffness * load.rest_angle - load.torque;
     const double x0 = x_.theta_m, x2 = x_.theta_h, x3 = x_.omega_h;
     const auto increment = [&](int i) {
-      return m.d[i][0] * x0 + m.d[i][2] * x2 + m.d[i][3] * x3 + m.g[i][1] * u1;
+      return m.columns[0][i] * x0 + m.columns[2][i] * x2 + m.columns[3][i] * x3 +
+             m.columns[5][i] * u1;
     };
     x_.theta_h = x2 + increment(2);
     x_.omega_h = x3 + increment(3);

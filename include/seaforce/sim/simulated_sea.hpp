@@ -71,15 +71,25 @@ class SimulatedSea final : private LinkLoadSource {
   [[nodiscard]] std::size_t steps() const noexcept { return steps_; }
   [[nodiscard]] double period() const noexcept { return period_; }
 
-  [[nodiscard]] const SeaState& true_state() const noexcept { return engine_->state(); }
+  // The builtin engine's accessors are called directly (it is final): they inline into the
+  // closed loop, which reads them every period.
+  [[nodiscard]] const SeaState& true_state() const noexcept {
+    return builtin_ != nullptr ? builtin_->state() : engine_->state();
+  }
   /// True spring torque [Nm].
-  [[nodiscard]] double spring_torque() const noexcept { return engine_->spring_torque(); }
+  [[nodiscard]] double spring_torque() const noexcept {
+    return builtin_ != nullptr ? builtin_->spring_torque() : engine_->spring_torque();
+  }
   /// k_nominal (theta_m_meas - theta_h_meas) [Nm]: what the controller can compute.
   [[nodiscard]] double measured_spring_torque() const noexcept {
     return nominal_stiffness_ * (measurement_.theta_m - measurement_.theta_h);
   }
-  [[nodiscard]] double contact_torque() const noexcept { return engine_->contact_torque(); }
-  [[nodiscard]] double human_torque() const noexcept { return engine_->human_torque(); }
+  [[nodiscard]] double contact_torque() const noexcept {
+    return builtin_ != nullptr ? builtin_->contact_torque() : engine_->contact_torque();
+  }
+  [[nodiscard]] double human_torque() const noexcept {
+    return builtin_ != nullptr ? builtin_->human_torque() : engine_->human_torque();
+  }
   [[nodiscard]] double link_acceleration() const noexcept { return engine_->link_acceleration(); }
   /// Torque the motor delivered over the last period [Nm].
   [[nodiscard]] double delivered_motor_torque() const noexcept { return delivered_; }

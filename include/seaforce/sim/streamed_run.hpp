@@ -16,6 +16,7 @@
 ///   r.metrics.error[0].rms;
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -44,7 +45,10 @@ class StreamingTraceSink {
  public:
   StreamingTraceSink(RunMetricsStream& stream, std::array<bool, Trace::kDoubleColumns> defined,
                      double boundary_layer) noexcept
-      : stream_(stream), defined_(defined), boundary_layer_(boundary_layer) {}
+      : stream_(stream),
+        defined_(defined),
+        defined_mask_(masks(defined)),
+        boundary_layer_(boundary_layer) {}
 
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
   [[nodiscard]] std::size_t capacity() const noexcept { return stream_.settings().samples; }
@@ -70,9 +74,13 @@ class StreamingTraceSink {
  private:
   void check_finite(const TraceRow& row) noexcept {
     const std::array<double, Trace::kDoubleColumns> values = Trace::double_values(row);
-    bool finite = true;
-    for (std::size_t c = 0; c < values.size(); ++c) finite &= !defined_[c] || is_finite(values[c]);
-    if (finite) return;
+    // v - v is +0 (all bits clear) exactly when v is finite, NaN otherwise: one OR of the
+    // masked bit patterns tests every defined column at once, without a branch per column.
+    std::uint64_t non_finite = 0;
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      non_finite |= std::bit_cast<std::uint64_t>(values[c] - values[c]) & defined_mask_[c];
+    }
+    if (non_finite == 0) return;
     for (std::size_t c = 0; c < values.size(); ++c) {
       if (defined_[c] && !is_finite(values[c])) {
         first_non_finite_ = Trace::NonFiniteValue{c, size_, values[c]};
@@ -81,8 +89,16 @@ class StreamingTraceSink {
     }
   }
 
+  static std::array<std::uint64_t, Trace::kDoubleColumns> masks(
+      const std::array<bool, Trace::kDoubleColumns>& defined) noexcept {
+    std::array<std::uint64_t, Trace::kDoubleColumns> out{};
+    for (std::size_t c = 0; c < out.size(); ++c) out[c] = defined[c] ? ~std::uint64_t{0} : 0;
+    return out;
+  }
+
   RunMetricsStream& stream_;
   std::array<bool, Trace::kDoubleColumns> defined_;
+  std::array<std::uint64_t, Trace::kDoubleColumns> defined_mask_;  // all ones for a defined column
   double boundary_layer_;
   std::size_t size_ = 0;
   std::size_t saturated_ = 0;
