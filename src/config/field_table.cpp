@@ -46,7 +46,7 @@ const std::vector<std::string> kScheduleNames = {"hold_release", "held", "free"}
 const std::vector<std::string> kVoluntaryNames = {"none", "sine", "random"};
 const std::vector<std::string> kVelocityEstimatorNames = {"pulse_timing", "finite_difference"};
 const std::vector<std::string> kReferenceNames = {"sine", "step", "square", "chirp", "zero"};
-const std::vector<std::string> kIntegratorNames = {"rk4", "exact"};
+const std::vector<std::string> kIntegratorNames = {"rk4", "exact", "exact_events"};
 const std::vector<std::string> kEngineNames = {"builtin", "mujoco"};
 
 std::string join(const std::vector<std::string>& names) {
@@ -287,7 +287,8 @@ std::vector<Entry> make_entries() {
                       kFromValidate));
   t.push_back(enumeration(F(sim.integrator), kIntegratorNames,
                           "rk4: classical Runge-Kutta; exact: zero-order-hold exact "
-                          "discretisation of the linear part"));
+                          "discretisation of the linear part; exact_events: the same with the "
+                          "motor's Coulomb friction stops and breakaways located exactly"));
   t.push_back(
       enumeration(F(sim.engine), kEngineNames,
                   "builtin: seaforce's plant; mujoco: a MuJoCo model (when built with it)"));

@@ -11,7 +11,8 @@ namespace seaforce {
 SeaPlant::SeaPlant(const SeaParameters& parameters, PlantIntegrator integrator)
     : p_(parameters), integrator_(integrator), inv_motor_inertia_(0.0) {
   if (const auto error = parameters.validate()) throw ConfigError(*error);
-  SEAFORCE_DEMAND(integrator == PlantIntegrator::kRk4 || integrator == PlantIntegrator::kExact,
+  SEAFORCE_DEMAND(integrator == PlantIntegrator::kRk4 || integrator == PlantIntegrator::kExact ||
+                      integrator == PlantIntegrator::kExactEvents,
                   "SeaPlant: unknown plant integrator");
   inv_motor_inertia_ = 1.0 / p_.motor_inertia;
   reset({});
@@ -21,6 +22,7 @@ void SeaPlant::reset(const SeaState& state, const LinkLoad& load) noexcept {
   x_ = state;
   last_torque_ = 0.0;
   last_load_ = load;
+  friction_work_ = 0.0;
 }
 
 double SeaPlant::mechanical_energy(const LinkLoad& load) const noexcept {
@@ -70,7 +72,7 @@ void SeaPlant::compute_map(const LinkLoad& load, double h, bool motor_stuck,
 
   Eigen::Matrix4d dm;
   Eigen::Matrix<double, 4, 2> gm;
-  if (integrator_ == PlantIntegrator::kExact) {
+  if (integrator_ != PlantIntegrator::kRk4) {
     Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
     m.topLeftCorner<4, 4>() = a * h;
     m.topRightCorner<4, 2>() = b * h;

@@ -9,8 +9,9 @@ std::optional<std::string> SimulationParameters::validate(const std::string& pre
   v.positive("duration", duration, 3600.0, "s")
       .in_range("control_rate", control_rate, 100.0, 1.0e5, "Hz")
       .in_range_int("plant_substeps", plant_substeps, 1, kMaxPlantSubsteps)
-      .require(integrator == PlantIntegrator::kRk4 || integrator == PlantIntegrator::kExact,
-               "integrator", "unknown value: allowed rk4, exact")
+      .require(integrator == PlantIntegrator::kRk4 || integrator == PlantIntegrator::kExact ||
+                   integrator == PlantIntegrator::kExactEvents,
+               "integrator", "unknown value: allowed rk4, exact, exact_events")
       .require(engine == PlantEngineKind::kBuiltin || engine == PlantEngineKind::kMujoco, "engine",
                "unknown value: allowed builtin, mujoco");
   if (v.ok()) {

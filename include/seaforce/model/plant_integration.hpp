@@ -13,6 +13,10 @@ namespace seaforce {
 enum class PlantIntegrator : std::uint8_t {
   kRk4,    ///< classical Runge-Kutta on each sub-step, friction applied as a velocity impulse
   kExact,  ///< zero-order-hold exact discretisation of the linear part, friction as for RK4
+  /// Zero-order hold of the linear part with Coulomb friction as a torque: each sub-step is split
+  /// at the instants the motor stops and breaks away, located on the exact solution
+  /// (model/sea_plant.hpp).
+  kExactEvents,
 };
 
 enum class PlantEngineKind : std::uint8_t {

@@ -25,6 +25,21 @@
 ///     motor does not creep. A motor at rest whose net torque |tau_motor - tau_s| is within F_c
 ///     stays stuck for the whole sub-step: only the link is integrated, by the same integrator
 ///     with the motor rows of A and B zeroed (a second cache of maps).
+/// kExactEvents treats Coulomb friction as the torque -F_c sign(theta_m') it is, exactly: while
+/// the motor slides with sign s, F_c enters the zero-order hold as an input (tau_motor - s F_c),
+/// and a sub-step is cut at its events, located on the exact solution of the current phase:
+///  - a stop, omega_m(t) = 0: from there the motor sticks if |tau_motor - tau_s| <= F_c, else it
+///    slides in the direction of that net torque;
+///  - a breakaway of a stuck motor, |tau_motor - tau_s(t)| = F_c (the link moves on while the
+///    motor is held, so tau_s changes within the sub-step).
+/// An event's instant is the root of a scalar component of z(t) = exp(M t) z0 (M the augmented
+/// matrix [[A, B], [0, 0]], z0 = [x, u]), evaluated as the Taylor series of exp(M t) z0 summed to
+/// rounding (sub-steps have |M| t well below 1), found by Newton's method kept inside the bracket
+/// the phase's end point gives. A phase that does not end in an event uses the cached map. The
+/// friction work F_c |delta theta_m| of every sliding phase is counted (friction_work()), so
+/// the energy balance closes to rounding. Assumed: at most one event of each kind between the
+/// start and the end of a phase (a stop and a restart inside one phase, 83 us, would need a
+/// mode far faster than the plant's).
 /// Why not a smooth friction law such as F_c tanh(theta_m' / v_s): with Jm = 4.1e-4 kg m^2 and a
 /// realistic v_s of 1e-3 rad/s, the term's slope F_c / (v_s Jm) is ~2.4e5 1/s, far beyond RK4's
 /// stability limit (about 2.8 / h) at h = 83 us, and softening v_s enough to be stable turns the
@@ -73,6 +88,10 @@ class SeaPlant {
     const double tau = clamp_symmetric(motor_torque_delivered, p_.motor_torque_limit);
     last_torque_ = tau;
     remember_load(load);
+    if (integrator_ == PlantIntegrator::kExactEvents) {
+      step_with_events(tau, load, h);
+      return;
+    }
     const double theta_m0 = x_.theta_m;
     const double omega_m0 = x_.omega_m;
     if (omega_m0 == 0.0 && p_.motor_friction > 0.0 &&
@@ -95,6 +114,9 @@ class SeaPlant {
     return link_acceleration(x_, last_torque_, last_load_,
                              1.0 / (p_.link_inertia + last_load_.inertia));
   }
+  /// Energy Coulomb friction has dissipated since reset() [J]: counted by kExactEvents, whose
+  /// sliding phases are exact; 0 for the other integrators.
+  [[nodiscard]] double friction_work() const noexcept { return friction_work_; }
   /// Kinetic energy of motor and link (with the load inertia), spring energy and the energy of
   /// the load's stiffness [J]. Conserved without friction, damping and input.
   [[nodiscard]] double mechanical_energy(const LinkLoad& load) const noexcept;
@@ -130,6 +152,9 @@ class SeaPlant {
     last_load_.rest_angle = load.rest_angle;
     last_load_.torque = load.torque;
   }
+
+  /// kExactEvents: one sub-step cut at its friction events (src/model/sea_plant_events.cpp).
+  void step_with_events(double tau, const LinkLoad& load, double h) noexcept;
 
   void step_linear(double tau, const LinkLoad& load, double h) noexcept {
     const LinearMap& m = cache_.find(*this, load, h, false);
@@ -215,6 +240,7 @@ class SeaPlant {
   SeaState x_;
   double last_torque_ = 0.0;
   LinkLoad last_load_;
+  double friction_work_ = 0.0;
   MapCache cache_;        // the motor moves
   MapCache stuck_cache_;  // the motor is held by friction
 };
