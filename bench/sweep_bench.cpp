@@ -7,6 +7,9 @@
 //   LoopOnly:    the closed loop alone into a trace allocated once, no metrics: the bound.
 //   Streamed:    sim/streamed_run.hpp: the metrics computed while the run goes, one runner
 //                (its stream and buffers) reused from run to run.
+//   StreamedExactEvents[OneSubstep]: Streamed with sim.integrator = exact_events [and 1 plant
+//                sub-step per period instead of 4].
+// A period is one control period (1/3000 s): 15000 per run, each with 4 plant sub-steps.
 
 #include <benchmark/benchmark.h>
 
@@ -30,8 +33,9 @@ constexpr std::size_t kPlants = 16;
 // (run_metrics.hpp): 4 Hz reference from t = 0, release at 1.4 s.
 const std::vector<seaforce::TimeWindow> kWindows = {{0.0, 5.0}, {0.25, 1.4}, {1.75, 5.0}};
 
-std::vector<Scenario> perturbed_plants() {
-  const std::vector<std::string> overrides = {"controller.kind=ism", "sim.duration=5"};
+std::vector<Scenario> perturbed_plants(const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> overrides = {"controller.kind=ism", "sim.duration=5"};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
   const Scenario base =
       seaforce::load_scenario(SEAFORCE_SOURCE_DIR "/configs/sine_hold_release.yaml", overrides);
   std::vector<Scenario> plants;
@@ -72,8 +76,7 @@ void BM_SweepRunStoredTrace(benchmark::State& state) {
   report(state, plants.front());
 }
 
-void BM_SweepRunStreamed(benchmark::State& state) {
-  const std::vector<Scenario> plants = perturbed_plants();
+void streamed(benchmark::State& state, const std::vector<Scenario>& plants) {
   seaforce::RunMetricsStreamSettings settings;
   settings.sample_period = plants.front().sim.control_period();
   settings.samples = plants.front().sim.control_steps();
@@ -87,6 +90,18 @@ void BM_SweepRunStreamed(benchmark::State& state) {
     benchmark::DoNotOptimize(&runner.run(plants[i++ % kPlants], settings));
   }
   report(state, plants.front());
+}
+
+void BM_SweepRunStreamed(benchmark::State& state) { streamed(state, perturbed_plants()); }
+
+// The same with sim.integrator = exact_events (friction stops and breakaways located exactly),
+// at the scenario's 4 sub-steps and at 1 (the exact integrator's result does not depend on the
+// sub-step; the pulse-timing encoders then interpolate their edges over a whole period).
+void BM_SweepRunStreamedExactEvents(benchmark::State& state) {
+  streamed(state, perturbed_plants({"sim.integrator=exact_events"}));
+}
+void BM_SweepRunStreamedExactEventsOneSubstep(benchmark::State& state) {
+  streamed(state, perturbed_plants({"sim.integrator=exact_events", "sim.plant_substeps=1"}));
 }
 
 // The lower bound: the same runs' closed loop alone, into a trace allocated once, no metrics.
@@ -122,6 +137,16 @@ BENCHMARK(BM_SweepRunStoredTrace)
     ->ComputeStatistics("max", seaforce::bench::max_of)
     ->ComputeStatistics("min", seaforce::bench::min_of);
 BENCHMARK(BM_SweepRunStreamed)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ComputeStatistics("max", seaforce::bench::max_of)
+    ->ComputeStatistics("min", seaforce::bench::min_of);
+BENCHMARK(BM_SweepRunStreamedExactEvents)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ComputeStatistics("max", seaforce::bench::max_of)
+    ->ComputeStatistics("min", seaforce::bench::min_of);
+BENCHMARK(BM_SweepRunStreamedExactEventsOneSubstep)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ComputeStatistics("max", seaforce::bench::max_of)
