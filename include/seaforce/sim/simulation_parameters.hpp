@@ -55,7 +55,8 @@ struct SimulationParameters {
             {"", closed(1, kMaxPlantSubsteps), "plant integration steps per control period"});
     v.field("integrator", integrator,
             {.doc = "rk4: classical Runge-Kutta; exact: zero-order-hold exact discretisation of "
-                    "the linear part"});
+                    "the linear part; exact_events: the same with the motor's Coulomb friction "
+                    "stops and breakaways located exactly"});
     v.field("engine", engine,
             {.doc = "builtin: seaforce's plant; mujoco: a MuJoCo model (when built with it)"});
     v.field("mujoco_model", mujoco_model,
