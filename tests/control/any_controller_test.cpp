@@ -38,7 +38,7 @@ TEST(ControllerKind, NamesRoundTripAndDescriptionsAreDistinct) {
     EXPECT_EQ(d.find('\n'), std::string_view::npos);
     descriptions.insert(std::string(d));
   }
-  EXPECT_EQ(descriptions.size(), 8u);
+  EXPECT_EQ(descriptions.size(), kControllerRegistry.size());
   EXPECT_EQ(to_string(ControllerKind::kIlar), "ilar");
   EXPECT_EQ(parse_controller_kind("adaptive"), ControllerKind::kAdaptive);
   EXPECT_FALSE(parse_controller_kind("ILA").has_value());
