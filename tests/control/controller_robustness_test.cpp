@@ -34,6 +34,10 @@ bool finite_state(const PassivePidController::State& s) {
 bool finite_state(const AdaptiveController::State& s) {
   return all_finite(s.reference.tau_r, s.reference.tau_r_dot, s.b_hat, s.c_hat, s.s);
 }
+// A law whose State says whether it is finite (law_controller.hpp's optional finite()).
+template <class S>
+requires requires(const S& s) { s.finite(); }
+bool finite_state(const S& s) { return s.finite(); }
 bool finite_state(const AnyController::State& s) {
   return std::visit([](const auto& x) { return finite_state(x); }, s);
 }
