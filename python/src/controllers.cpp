@@ -1,6 +1,7 @@
-/// Every controller of the paper, steppable from Python: the run-time choice
-/// (make_controller / AnyController, configured from a scenario's controller section) and the
-/// five law classes with their Parameters and State.
+/// Every controller, steppable from Python: the run-time choice (make_controller /
+/// AnyController, configured from a scenario's controller section) and one class per law of
+/// ControllerLaws (controller_registry.hpp) with its Parameters and State, all derived from the
+/// registry and the laws' visit(): a law added there is here with nothing written for it.
 ///
 ///   c = seaforce.make_controller(s.controller, 1 / 3000)
 ///   out = c.update(seaforce.ControllerInput(tau_d=0.2, theta_m=0.1))
@@ -11,11 +12,16 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include "bindings.hpp"
 #include "declared_fields.hpp"
+#include "declared_state.hpp"
 #include "scenario_access.hpp"
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/control/any_controller.hpp"
@@ -67,6 +73,14 @@ void bind_law_methods(py::class_<C>& cls) {
           "dt", [](const C& c) { return c.dt(); }, "control period [s]");
 }
 
+/// A building block's state, its attributes from its visit().
+template <class S>
+void bind_state(py::handle scope, const char* name, const char* doc) {
+  StructBinder<S> binder(scope, name, doc);
+  bind_declared_state(binder);
+  binder.finish();
+}
+
 void bind_building_blocks(py::module_& m) {
   StructBinder<NominalModel> nominal(m, "NominalModel",
                                      "What a controller believes about the actuator.");
@@ -84,120 +98,56 @@ void bind_building_blocks(py::module_& m) {
   bind_declared_fields(resonator, {ResonatorConfig{}});
   resonator.finish();
 
-  StructBinder<IntegralSlidingSurface::State>(m, "SurfaceState", "The integral of Eq. (18).")
-      .readonly("integral", &IntegralSlidingSurface::State::integral, "[Nm s]")
-      .readonly("initialized", &IntegralSlidingSurface::State::initialized, "")
-      .finish();
-  StructBinder<Resonator::State>(m, "ResonatorState", "The resonator's two states.")
-      .readonly("z1", &Resonator::State::z1, "")
-      .readonly("z2", &Resonator::State::z2, "")
-      .finish();
-  StructBinder<ReferenceModel::State>(m, "ReferenceModelState", "Eq. (26)'s state.")
-      .readonly("tau_r", &ReferenceModel::State::tau_r, "[Nm]")
-      .readonly("tau_r_dot", &ReferenceModel::State::tau_r_dot, "[Nm/s]")
-      .finish();
+  bind_state<IntegralSlidingSurface::State>(m, "SurfaceState", "The integral of Eq. (18).");
+  bind_state<Resonator::State>(m, "ResonatorState", "The resonator's two states.");
+  bind_state<ReferenceModel::State>(m, "ReferenceModelState", "Eq. (26)'s state.");
   StructBinder<EquivalentControlGains>(m, "EquivalentControlGains", "The PD of Eq. (19).")
       .readonly("k_p", &EquivalentControlGains::k_p, "[-]")
       .readonly("k_d", &EquivalentControlGains::k_d, "[s]")
       .finish();
 }
 
-void bind_sliding_mode(py::module_& m) {
-  using C = SlidingModeController;
-  py::class_<C> cls(m, "SlidingModeController",
-                    "SM: standard surface (12), equivalent control (14), tau_m = tau_eq - g "
-                    "sign(w).");
+/// The Python class of one law of ControllerLaws: its name and summary from the law, its
+/// Parameters' attributes from Parameters::visit() (over every registry preset of the law, and
+/// the fields a preset sets, visit_preset()), its State's from State::visit().
+template <class C>
+void bind_law(py::module_& m) {
+  using Law = typename C::LawType;
+  using P = typename C::Parameters;
+  py::class_<C> cls(m, Law::kClassName, Law::kSummary);
   {
-    StructBinder<C::Parameters> parameters(cls, "Parameters", "SM parameters.");
-    bind_declared_fields(parameters, law_presets<C>());
-    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
+    const std::string doc = std::string(Law::kClassName) + "'s parameters.";
+    StructBinder<P> parameters(cls, "Parameters", doc.c_str());
+    std::vector<P> presets = law_presets<C>();
+    if constexpr (requires(P & p, declared_detail::OffsetBinder<P> & v) { p.visit_preset(v); }) {
+      std::vector<std::string> seen;
+      declared_detail::OffsetBinder<P> visitor(parameters, presets.front(), seen);
+      presets.front().visit_preset(visitor);
+    }
+    bind_declared_fields(parameters, presets);
+    parameters.finish().def("validate", &P::validate, py::arg("prefix") = "controller");
   }
-  StructBinder<C::State>(cls, "State", "The last update's values.")
-      .readonly("w", &C::State::w, "[Nm/s]")
-      .readonly("tau_eq", &C::State::tau_eq, "[Nm]")
-      .finish();
+  bind_state<typename C::State>(cls, "State", "The law's state after the last update.");
   bind_law_methods(cls);
+  if constexpr (requires(const C& c) { c.equivalent_control_gains(); }) {
+    cls.def_property_readonly("equivalent_control_gains",
+                              [](const C& c) { return c.equivalent_control_gains(); });
+  }
 }
 
-void bind_integral_sliding_mode(py::module_& m) {
-  using C = IntegralSlidingModeController;
-  py::class_<C> cls(m, "IntegralSlidingModeController",
-                    "ISM, ILA and ILAR: integral surface (18), equivalent control (19), "
-                    "tau_m = tau_eq - g h(w), re-initialisation (20).");
-  {
-    StructBinder<C::Parameters> parameters(cls, "Parameters", "ISM/ILA/ILAR parameters.");
-    parameters.field("boundary", &C::Parameters::boundary,
-                     "SIGN (ism), LINEAR (ila), LINEAR_RESONATOR (ilar): set by the kind");
-    bind_declared_fields(parameters, law_presets<C>());
-    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
-  }
-  StructBinder<C::State>(cls, "State", "Surface integral, resonator, last values.")
-      .readonly("surface", &C::State::surface, "")
-      .readonly("resonator", &C::State::resonator, "")
-      .readonly("resonator_output", &C::State::resonator_output, "r [Nm/s]")
-      .readonly("w", &C::State::w, "[Nm/s]")
-      .readonly("tau_eq", &C::State::tau_eq, "[Nm]")
-      .finish();
-  bind_law_methods(cls);
-  cls.def_property_readonly("equivalent_control_gains",
-                            [](const C& c) { return c.equivalent_control_gains(); });
+template <std::size_t... I>
+void bind_laws(py::module_& m, std::index_sequence<I...>) {
+  (bind_law<std::variant_alternative_t<I, ControllerLaws::Variant>>(m), ...);
 }
 
-void bind_super_twisting(py::module_& m) {
-  using C = SuperTwistingController;
-  py::class_<C> cls(m, "SuperTwistingController",
-                    "STW on the integral surface: tau_m = tau_eq - alpha |w|^(1/2) sign(w) + z, "
-                    "z' = -beta sign(w), |z| <= z_max.");
-  {
-    StructBinder<C::Parameters> parameters(cls, "Parameters", "STW parameters.");
-    bind_declared_fields(parameters, law_presets<C>());
-    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
-  }
-  StructBinder<C::State>(cls, "State", "Surface integral, z, last values.")
-      .readonly("surface", &C::State::surface, "")
-      .readonly("z", &C::State::z, "[Nm]")
-      .readonly("w", &C::State::w, "[Nm/s]")
-      .readonly("tau_eq", &C::State::tau_eq, "[Nm]")
-      .finish();
-  bind_law_methods(cls);
-  cls.def_property_readonly("equivalent_control_gains",
-                            [](const C& c) { return c.equivalent_control_gains(); });
-}
-
-void bind_passive_pid(py::module_& m) {
-  using C = PassivePidController;
-  py::class_<C> cls(m, "PassivePidController",
-                    "Passive PID/PD: tau_m = f tau_d + P e + D LP(s) e' + I / (s + 2 pi f_ro) e.");
-  {
-    StructBinder<C::Parameters> parameters(cls, "Parameters", "PID/PD parameters.");
-    bind_declared_fields(parameters, law_presets<C>());
-    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
-  }
-  StructBinder<C::State>(cls, "State", "Integrator and derivative filter.")
-      .readonly("integral", &C::State::integral, "[Nm s]")
-      .readonly("derivative", &C::State::derivative, "[Nm/s]")
-      .readonly("initialized", &C::State::initialized, "")
-      .finish();
-  bind_law_methods(cls);
-}
-
-void bind_adaptive(py::module_& m) {
-  using C = AdaptiveController;
-  py::class_<C> cls(m, "AdaptiveController",
-                    "Appendix B: reference model (26), control (27), adaptation (28).");
-  {
-    StructBinder<C::Parameters> parameters(cls, "Parameters", "Adaptive controller parameters.");
-    bind_declared_fields(parameters, law_presets<C>());
-    parameters.finish().def("validate", &C::Parameters::validate, py::arg("prefix") = "controller");
-  }
-  StructBinder<C::State>(cls, "State", "Reference model and estimates.")
-      .readonly("reference", &C::State::reference, "")
-      .readonly("b_hat", &C::State::b_hat, "[s]")
-      .readonly("c_hat", &C::State::c_hat, "[-]")
-      .readonly("s", &C::State::s, "[Nm/s]")
-      .readonly("initialized", &C::State::initialized, "")
-      .finish();
-  bind_law_methods(cls);
+/// The Python class of the law with this index in ControllerLaws.
+template <std::size_t... I>
+py::object law_class(std::size_t law, std::index_sequence<I...>) {
+  py::object cls = py::none();
+  ((law == I ? (cls = py::type::of<std::variant_alternative_t<I, ControllerLaws::Variant>>(), true)
+             : false) ||
+   ...);
+  return cls;
 }
 
 /// The controller section of a default scenario holding config: its fields as a dict, named as
@@ -250,17 +200,25 @@ void bind_any_controller(py::module_& m) {
       py::arg("config"), py::arg("dt"),
       "The controller of a scenario's controller section (or a Scenario, or a dict of "
       "controller fields), configured for the control period dt [s]. Raises ConfigError.");
+
+  m.def(
+      "controller_class",
+      [](const std::string& kind) {
+        const std::optional<ControllerKind> parsed = parse_controller_kind(kind);
+        if (!parsed) throw py::value_error("unknown controller kind '" + kind + "'");
+        return law_class(controller_row(*parsed).law,
+                         std::make_index_sequence<ControllerLaws::size>{});
+      },
+      py::arg("kind"),
+      "The class of the law a controller kind runs: controller_class('ila') is "
+      "IntegralSlidingModeController.");
 }
 
 }  // namespace
 
 void bind_controllers(py::module_& m) {
   bind_building_blocks(m);
-  bind_sliding_mode(m);
-  bind_integral_sliding_mode(m);
-  bind_super_twisting(m);
-  bind_passive_pid(m);
-  bind_adaptive(m);
+  bind_laws(m, std::make_index_sequence<ControllerLaws::size>{});
   bind_any_controller(m);
 }
 

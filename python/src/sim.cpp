@@ -17,6 +17,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "bindings.hpp"
@@ -26,6 +28,7 @@
 #include "seaforce/analysis/metrics.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
+#include "seaforce/control/controller_registry.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
 #include "seaforce/sim/closed_loop.hpp"
@@ -177,19 +180,27 @@ std::optional<SimulationResult> try_native(const Scenario& scenario, py::handle 
   return run_with(scenario, copy);
 }
 
+/// try_native for the law classes of ControllerLaws, in order.
+template <std::size_t... I>
+std::optional<SimulationResult> try_native_law(const Scenario& scenario, py::handle controller,
+                                               std::index_sequence<I...>) {
+  std::optional<SimulationResult> r;
+  ((r = try_native<std::variant_alternative_t<I, ControllerLaws::Variant>>(scenario, controller))
+       .has_value() ||
+   ...);
+  return r;
+}
+
 SimulationResult simulate_with(const Scenario& scenario, py::handle controller) {
   if (controller.is_none()) {
     py::gil_scoped_release release;
     return simulate(scenario);
   }
   if (auto r = try_native<AnyController>(scenario, controller)) return std::move(*r);
-  if (auto r = try_native<SlidingModeController>(scenario, controller)) return std::move(*r);
-  if (auto r = try_native<IntegralSlidingModeController>(scenario, controller)) {
+  if (auto r =
+          try_native_law(scenario, controller, std::make_index_sequence<ControllerLaws::size>{})) {
     return std::move(*r);
   }
-  if (auto r = try_native<SuperTwistingController>(scenario, controller)) return std::move(*r);
-  if (auto r = try_native<PassivePidController>(scenario, controller)) return std::move(*r);
-  if (auto r = try_native<AdaptiveController>(scenario, controller)) return std::move(*r);
   if (!py::hasattr(controller, "update")) {
     throw py::type_error(
         "controller must have update(ControllerInput) returning a "

@@ -50,8 +50,8 @@ class StructBinder {
 
   /// A read-only computed attribute (e.g. a std::vector member returned as a numpy array).
   template <class Getter>
-  StructBinder& computed(const char* name, Getter getter, const char* doc) {
-    cls_.def_property_readonly(name, getter, doc);
+  StructBinder& computed(const std::string& name, Getter getter, const std::string& doc) {
+    cls_.def_property_readonly(name.c_str(), getter, doc.c_str());
     names_->push_back(name);
     return *this;
   }

@@ -8,8 +8,9 @@ find_package(nlohmann_json 3 REQUIRED)
 file(GLOB SEAFORCE_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/tools_*_test.cpp)
 add_executable(seaforce_cli_tests ${SEAFORCE_CLI_TEST_SOURCES})
+# seaforce::seaforce for the controller registry: the kinds the CLI must list.
 target_link_libraries(seaforce_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main
-                                                 seaforce_warnings)
+                                                 seaforce::seaforce seaforce_warnings)
 target_compile_definitions(seaforce_cli_tests PRIVATE
                            SEAFORCE_CLI_PATH="$<TARGET_FILE:seaforce_cli>"
                            SEAFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_support_test.hpp"
+#include "seaforce/control/controller_registry.hpp"
 
 namespace seaforce::testing {
 namespace {
@@ -63,8 +64,10 @@ TEST(CliVerbs, ControllersListsEveryKindWithItsLaw) {
   for (std::string line; std::getline(lines, line);) {
     first_words.push_back(line.substr(0, line.find(' ')));
   }
-  const std::vector<std::string> expected = {"sm",  "ism", "ila", "ilar",
-                                             "stw", "pid", "pd",  "adaptive"};
+  std::vector<std::string> expected;
+  for (const seaforce::ControllerRow& row : seaforce::kControllerRegistry) {
+    expected.emplace_back(row.name);
+  }
   EXPECT_EQ(first_words, expected);
   EXPECT_NE(r.out.find("Eq. (7)"), std::string::npos);
 }

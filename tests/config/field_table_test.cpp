@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "seaforce/control/controller_config.hpp"
 #include "seaforce/core/config_error.hpp"
@@ -44,32 +45,48 @@ TEST(FieldTable, CoversEveryMemberOfEveryScenarioStruct) {
   EXPECT_EQ(keys_in("sim"), count_members<SimulationParameters>());
 }
 
-// The top-level names the presets of a law declare (sections once).
+// The top-level names a visit() declares (sections once).
+struct DeclaredNames {
+  template <class M>
+  void field(std::string_view name, M&, const FieldSpec&) {
+    names.emplace(name);
+  }
+  template <class S>
+  void section(std::string_view name, S&) {
+    names.emplace(name);
+  }
+  std::set<std::string> names;
+};
+
+// What the presets of a law declare: the fields a file sets (visit()) and those its kinds set
+// (visit_preset(), e.g. ISM's boundary).
 template <class Law>
 std::size_t declared_members() {
-  std::set<std::string> names;
+  using Parameters = typename Law::Parameters;
+  DeclaredNames declared;
   for (const ControllerRow& row : kControllerRegistry) {
     if (row.law != kLawIndex<Law>) continue;
-    for (const FieldValue& f : field_values(std::get<typename Law::Parameters>(row.preset()))) {
-      names.insert(f.path.substr(0, f.path.find('.')));
-    }
+    Parameters p = std::get<Parameters>(row.preset());
+    p.visit(declared);
+    if constexpr (requires { p.visit_preset(declared); }) p.visit_preset(declared);
   }
-  return names.size();
+  return declared.names.size();
+}
+
+template <class Law>
+void expect_every_member_declared() {
+  EXPECT_EQ(declared_members<Law>(), count_members<typename Law::Parameters>())
+      << Law::LawType::kClassName;
+}
+template <class... Laws>
+void expect_every_member_declared(LawList<Laws...>) {
+  (expect_every_member_declared<Laws>(), ...);
 }
 
 TEST(FieldTable, EveryMemberOfEveryLawIsDeclared) {
   // A member added to a law's Parameters but not to its visit() is neither validated nor
-  // settable from a file. ISM's boundary is the only exception: the kind chooses it.
-  EXPECT_EQ(declared_members<SlidingModeController>(),
-            count_members<SlidingModeController::Parameters>());
-  EXPECT_EQ(declared_members<IntegralSlidingModeController>() + 1,
-            count_members<IntegralSlidingModeController::Parameters>());
-  EXPECT_EQ(declared_members<SuperTwistingController>(),
-            count_members<SuperTwistingController::Parameters>());
-  EXPECT_EQ(declared_members<PassivePidController>(),
-            count_members<PassivePidController::Parameters>());
-  EXPECT_EQ(declared_members<AdaptiveController>(),
-            count_members<AdaptiveController::Parameters>());
+  // settable from a file (nor an attribute in Python).
+  expect_every_member_declared(ControllerLaws{});
 }
 
 TEST(FieldTable, TopLevelSectionsAreTheScenarioLayout) {

@@ -16,12 +16,12 @@ namespace {
 using testing::config_of;
 using testing::kDt;
 
+template <class... Laws>
+constexpr bool all_are_controllers(LawList<Laws...>) {
+  return (Controller<Laws> && ...);
+}
 static_assert(Controller<AnyController>);
-static_assert(Controller<SlidingModeController>);
-static_assert(Controller<IntegralSlidingModeController>);
-static_assert(Controller<SuperTwistingController>);
-static_assert(Controller<PassivePidController>);
-static_assert(Controller<AdaptiveController>);
+static_assert(all_are_controllers(ControllerLaws{}));
 
 std::string error_of(const ControllerConfig& c) {
   const auto e = c.validate();

@@ -8,9 +8,12 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <string_view>
+#include <type_traits>
 
 #include "control_test_support.hpp"
 #include "seaforce/control/any_controller.hpp"
+#include "seaforce/core/field_spec.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace seaforce {
@@ -20,24 +23,25 @@ using testing::config_of;
 using testing::kDt;
 using testing::PlausibleInputs;
 
-bool finite_state(const SlidingModeController::State& s) { return all_finite(s.w, s.tau_eq); }
-bool finite_state(const IntegralSlidingModeController::State& s) {
-  return all_finite(s.surface.integral, s.resonator.z1, s.resonator.z2, s.resonator_output, s.w,
-                    s.tau_eq);
-}
-bool finite_state(const SuperTwistingController::State& s) {
-  return all_finite(s.surface.integral, s.z, s.w, s.tau_eq);
-}
-bool finite_state(const PassivePidController::State& s) {
-  return all_finite(s.integral, s.derivative);
-}
-bool finite_state(const AdaptiveController::State& s) {
-  return all_finite(s.reference.tau_r, s.reference.tau_r_dot, s.b_hat, s.c_hat, s.s);
-}
-// A law whose State says whether it is finite (law_controller.hpp's optional finite()).
+/// Whether every number a State declares in its visit() is finite (nested states too).
+class FiniteFields {
+ public:
+  template <class M>
+  void field(std::string_view, const M& value, const FieldSpec&) {
+    if constexpr (std::is_floating_point_v<M>) finite = finite && std::isfinite(value);
+  }
+  template <class S>
+  void section(std::string_view, S& nested) {
+    nested.visit(*this);
+  }
+  bool finite = true;
+};
 template <class S>
-requires requires(const S& s) { s.finite(); }
-bool finite_state(const S& s) { return s.finite(); }
+bool finite_state(S s) {
+  FiniteFields fields;
+  s.visit(fields);
+  return fields.finite;
+}
 bool finite_state(const AnyController::State& s) {
   return std::visit([](const auto& x) { return finite_state(x); }, s);
 }

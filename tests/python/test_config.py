@@ -181,7 +181,7 @@ def test_field_table_is_exposed_with_units_and_defaults():
     fields = {f.path: f for f in seaforce.scenario_fields()}
     k = fields["plant.spring_stiffness"]
     assert (k.type, k.unit, k.default) == ("number", "Nm/rad", 1.04)
-    assert fields["controller.kind"].choices == ["sm", "ism", "ila", "ilar", "stw", "pid", "pd", "adaptive"]
+    assert fields["controller.kind"].choices == list(seaforce.controller_kinds())
     assert "controller.resonator" in seaforce.scenario_sections()
 
 

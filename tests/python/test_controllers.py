@@ -9,16 +9,7 @@ import seaforce
 
 DT = 1.0 / 3000.0
 KINDS = list(seaforce.controller_kinds())
-LAW_OF = {
-    "sm": seaforce.SlidingModeController,
-    "ism": seaforce.IntegralSlidingModeController,
-    "ila": seaforce.IntegralSlidingModeController,
-    "ilar": seaforce.IntegralSlidingModeController,
-    "stw": seaforce.SuperTwistingController,
-    "pid": seaforce.PassivePidController,
-    "pd": seaforce.PassivePidController,
-    "adaptive": seaforce.AdaptiveController,
-}
+LAW_OF = {kind: seaforce.controller_class(kind) for kind in KINDS}
 
 
 def inputs(n, seed=3):
@@ -36,6 +27,49 @@ def inputs(n, seed=3):
 
 def test_controller_kinds_lists_every_law():
     assert list(seaforce.controller_kinds()) == KINDS
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_each_law_class_has_the_fields_its_kinds_declare(kind):
+    # Derived from the registry and the laws' visit(): every controller.* field of the kind is
+    # an attribute of its law's Parameters with the declared unit in its doc, and from_config
+    # gives a law configured with the scenario's values.
+    cls = LAW_OF[kind]
+    s = seaforce.Scenario()
+    s.controller.kind = kind
+    s.controller.torque_limit = 1.5
+    names = [f.path.split(".", 1)[1] for f in seaforce.scenario_fields()
+             if f.path.startswith("controller.") and kind in f.kinds and f.path.count(".") == 1]
+    assert "torque_limit" in names and "nominal" not in names
+    units = {f.path.split(".", 1)[1]: f.unit for f in seaforce.scenario_fields()
+             if f.path.startswith("controller.") and kind in f.kinds}
+    for name in names:
+        doc = getattr(cls.Parameters, name).__doc__
+        assert not units[name] or f"[{units[name]}]" in doc, (kind, name, doc)
+    law = cls.from_config(s.controller, DT)
+    assert set(names) <= set(law.parameters.to_dict())
+    assert law.parameters.torque_limit == 1.5
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_each_law_state_shows_every_declared_field_finite_after_stepping(kind):
+    c = LAW_OF[kind].from_config({"kind": kind}, DT)
+    for inp in inputs(100):
+        c.update(inp)
+    state = c.state.to_dict()
+    assert state, kind
+
+    def finite(value):
+        if isinstance(value, dict):
+            return all(finite(v) for v in value.values())
+        return isinstance(value, bool) or math.isfinite(value)
+
+    assert finite(state), (kind, state)
+
+
+def test_controller_class_rejects_an_unknown_kind():
+    with pytest.raises(ValueError, match="unknown controller kind 'pdd'"):
+        seaforce.controller_class("pdd")
 
 
 @pytest.mark.parametrize("kind", KINDS)

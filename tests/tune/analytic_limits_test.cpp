@@ -11,6 +11,7 @@
 
 #include "seaforce/analysis/boundary_dynamics.hpp"
 #include "seaforce/config/field_table.hpp"
+#include "seaforce/control/controller_registry.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -28,8 +29,9 @@ void set(Scenario& s, const std::string& path, double value) {
 double number(const Scenario& s, const std::string& path) { return std::stod(get_field(s, path)); }
 
 TEST(AnalyticLimits, ShippedGainsOfEverySlidingModeLawPass) {
-  for (const char* kind : {"sm", "ism", "ila", "ilar", "stw"}) {
-    const Scenario s = with_controller(kind);
+  for (const ControllerRow& row : kControllerRegistry) {
+    if (!outputs_sliding_variable(row.kind)) continue;
+    const Scenario s = with_controller(std::string(row.name));
     ASSERT_FALSE(s.validate().has_value());
     EXPECT_FALSE(analytic_rejection(s).has_value()) << *analytic_rejection(s);
   }
@@ -75,8 +77,10 @@ TEST(AnalyticLimits, DerivativeGainTooHighForTheSampledLoopIsRejected) {
 }
 
 TEST(AnalyticLimits, ControllersWithoutAnAnalysisPass) {
-  for (const char* kind : {"pd", "pid", "adaptive"}) {
-    EXPECT_FALSE(analytic_rejection(with_controller(kind)).has_value());
+  for (const ControllerRow& row : kControllerRegistry) {
+    if (outputs_sliding_variable(row.kind)) continue;
+    EXPECT_FALSE(analytic_rejection(with_controller(std::string(row.name))).has_value())
+        << row.name;
   }
 }
 

@@ -58,6 +58,10 @@ inline constexpr double kMinTrackingBandwidthRatio = 0.9;
 struct AdaptiveLaw {
   static constexpr bool kOutputsSlidingVariable = false;
   static constexpr bool kOutputsReferenceModelTorque = true;
+  /// The controller class's name and one line about it (Python, docs).
+  static constexpr const char* kClassName = "AdaptiveController";
+  static constexpr const char* kSummary =
+      "Appendix B: reference model (26), control (27), adaptation (28).";
 
   /// |r| entering the reference model is clipped to this times torque_limit [-].
   static constexpr double kReferenceEnvelope = 2.0;
@@ -81,8 +85,7 @@ struct AdaptiveLaw {
     /// (initial estimates within estimate_limit, the law's scale) are in validate().
     template <class V>
     void visit(V& v) {
-      v.section("nominal", nominal);
-      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      law_fields::visit_nominal_and_limit(v, *this);
       v.field("reference_bandwidth", reference_bandwidth,
               {"Hz", positive(law_fields::kMaxFrequency),
                "critically damped reference model of Eq. (26)"});
@@ -117,6 +120,15 @@ struct AdaptiveLaw {
     double s = 0.0;                   ///< last tracking measure s = e' + lambda e [Nm/s]
     bool initialized = false;         ///< false until the first update after reset
     [[nodiscard]] bool finite() const noexcept { return is_finite(s); }
+
+    template <class V>
+    void visit(V& v) {
+      v.section("reference", reference);
+      v.field("b_hat", b_hat, {"s", {}, "estimate b-hat of Eq. (28)"});
+      v.field("c_hat", c_hat, {"", {}, "estimate c-hat of Eq. (28)"});
+      v.field("s", s, {"Nm/s", {}, "last tracking measure s = e' + lambda e"});
+      v.field("initialized", initialized, {"", {}, "false until the first update after reset"});
+    }
   };
 
   Parameters configure(const Parameters& parameters, double dt);

@@ -50,6 +50,11 @@ namespace seaforce {
 struct IntegralSlidingModeLaw {
   static constexpr bool kOutputsSlidingVariable = true;
   static constexpr bool kOutputsReferenceModelTorque = false;
+  /// The controller class's name and one line about it (Python, docs).
+  static constexpr const char* kClassName = "IntegralSlidingModeController";
+  static constexpr const char* kSummary =
+      "ISM, ILA and ILAR: integral surface (18), equivalent control (19), tau_m = tau_eq - g h(w), "
+      "re-initialisation (20).";
 
   struct Parameters {
     NominalModel nominal;
@@ -64,23 +69,24 @@ struct IntegralSlidingModeLaw {
     double torque_limit = 2.0;             ///< |tau_m| <= torque_limit [Nm]
     ResonatorConfig resonator;             ///< omega_r, psi, k_r (ILAR only)
 
+    /// The field a kind's preset sets and a scenario file does not.
+    template <class V>
+    void visit_preset(V& v) {
+      v.field("boundary", boundary,
+              {"", {}, "SIGN (ism), LINEAR (ila), LINEAR_RESONATOR (ilar): set by the kind"});
+    }
+
     /// The fields a scenario file sets. The boundary is the controller kind's (ism, ila, ilar),
     /// not a field; a field the boundary does not use is not declared, so that setting it is an
     /// error: Phi for sign(w) (ISM), the resonator for all but ILAR.
     template <class V>
     void visit(V& v) {
-      v.section("nominal", nominal);
-      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
-      v.field("lambda1", lambda1, law_fields::kLambda1);
-      v.field("lambda2", lambda2, law_fields::kLambda2);
+      law_fields::visit_integral_surface(v, *this);
       v.field("switching_gain", switching_gain, law_fields::kSwitchingGain);
       if (boundary != BoundaryKind::kSign) {
         v.field("boundary_layer", boundary_layer, law_fields::kBoundaryLayer);
       }
-      v.field("reset_threshold", reset_threshold, law_fields::kResetThreshold);
-      v.field("reinitialize", reinitialize, law_fields::kReinitialize);
-      v.field("acceleration_feedforward", acceleration_feedforward,
-              law_fields::kAccelerationFeedforward);
+      law_fields::visit_surface_reset(v, *this);
       if (boundary == BoundaryKind::kLinearResonator) v.section("resonator", resonator);
     }
 
@@ -95,6 +101,16 @@ struct IntegralSlidingModeLaw {
     double tau_eq = 0.0;                    ///< last equivalent control [Nm]
     [[nodiscard]] bool finite() const noexcept {
       return is_finite(w) && is_finite(resonator_output);
+    }
+
+    template <class V>
+    void visit(V& v) {
+      v.section("surface", surface);
+      v.section("resonator", resonator);
+      v.field("resonator_output", resonator_output,
+              {"Nm/s", {}, "resonator output r of Eq. (21) (ILAR only)"});
+      v.field("w", w, law_fields::kSlidingVariable);
+      v.field("tau_eq", tau_eq, law_fields::kEquivalentControl);
     }
   };
 

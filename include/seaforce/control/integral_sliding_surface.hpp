@@ -20,6 +20,7 @@
 #include "seaforce/control/bounded_state.hpp"
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/surface_gains.hpp"
+#include "seaforce/core/field_spec.hpp"
 
 namespace seaforce {
 
@@ -31,6 +32,12 @@ class IntegralSlidingSurface {
   struct State {
     double integral = 0.0;     ///< I [Nm s]
     bool initialized = false;  ///< false until the first update after a reset
+
+    template <class V>
+    void visit(V& v) {
+      v.field("integral", integral, {"Nm s", {}, "the integral I of Eq. (18)"});
+      v.field("initialized", initialized, {"", {}, "false until the first update after a reset"});
+    }
   };
   struct Result {
     double w = 0.0;              ///< the surface after any re-initialisation [Nm/s]

@@ -14,14 +14,20 @@
 /// A law is a small type that the controller holds by value:
 ///
 ///   struct MyLaw {
-///     struct Parameters {                    // with `nominal` and `torque_limit`
+///     static constexpr bool kOutputsSlidingVariable = false;       // fills ControllerOutput::w
+///     static constexpr bool kOutputsReferenceModelTorque = false;  // fills
+///     ControllerOutput::tau_r static constexpr const char* kClassName = "MyController";   //
+///     Python's class name static constexpr const char* kSummary = "one line"; struct Parameters {
+///     // with `nominal` and `torque_limit`
 ///       NominalModel nominal;
 ///       double torque_limit = 2.0;           ///< [Nm]
 ///       double gain = 1.0;
+///       template <class V> void visit(V& v); // every field once: name, unit, range, doc
 ///       std::optional<std::string> validate(const std::string& prefix = "controller") const;
 ///     };
 ///     struct State {
 ///       double memory = 0.0;
+///       template <class V> void visit(V& v); // every field once, for Python and the tests
 ///       bool finite() const noexcept;        // optional: part of the commit test
 ///     };
 ///     // Not real-time: sets up the law's building blocks for validated parameters and returns
@@ -72,6 +78,7 @@ struct LawStep {
 template <class Law>
 class LawController {
  public:
+  using LawType = Law;
   using Parameters = typename Law::Parameters;
   using State = typename Law::State;
   /// Which ControllerOutput fields the law fills (controller_registry.hpp reads them).

@@ -24,6 +24,35 @@ inline constexpr FieldSpec kReinitialize{
 inline constexpr FieldSpec kAccelerationFeedforward{
     "", {}, "include the + J_m theta_h'' estimate of Eqs. (14), (19)"};
 
+/// The fields every law declares first: its nominal model and its torque limit.
+template <class V, class P>
+void visit_nominal_and_limit(V& v, P& p) {
+  v.section("nominal", p.nominal);
+  v.field("torque_limit", p.torque_limit, kTorqueLimit);
+}
+
+/// The first fields of the laws on the integral surface (18), ISM and STW: the common ones and
+/// the surface gains.
+template <class V, class P>
+void visit_integral_surface(V& v, P& p) {
+  visit_nominal_and_limit(v, p);
+  v.field("lambda1", p.lambda1, kLambda1);
+  v.field("lambda2", p.lambda2, kLambda2);
+}
+
+/// The last fields of the laws on the integral surface: the re-initialisation (20) and the
+/// acceleration feed-forward of (19).
+template <class V, class P>
+void visit_surface_reset(V& v, P& p) {
+  v.field("reset_threshold", p.reset_threshold, kResetThreshold);
+  v.field("reinitialize", p.reinitialize, kReinitialize);
+  v.field("acceleration_feedforward", p.acceleration_feedforward, kAccelerationFeedforward);
+}
+
+/// State fields the sliding-mode laws share (a State declares no range).
+inline constexpr FieldSpec kSlidingVariable{"Nm/s", {}, "last sliding variable w"};
+inline constexpr FieldSpec kEquivalentControl{"Nm", {}, "last equivalent control tau_eq"};
+
 }  // namespace seaforce::law_fields
 
 namespace seaforce::law_fields {

@@ -31,6 +31,10 @@ namespace seaforce {
 struct PassivePidLaw {
   static constexpr bool kOutputsSlidingVariable = false;
   static constexpr bool kOutputsReferenceModelTorque = false;
+  /// The controller class's name and one line about it (Python, docs).
+  static constexpr const char* kClassName = "PassivePidController";
+  static constexpr const char* kSummary =
+      "Passive PID/PD: tau_m = f tau_d + P e + D LP(s) e' + I / (s + 2 pi f_ro) e.";
 
   struct Parameters {
     NominalModel nominal;              ///< only k is used, to measure tau_s
@@ -45,8 +49,7 @@ struct PassivePidLaw {
     /// The fields a scenario file sets (controller.p_gain, ...).
     template <class V>
     void visit(V& v) {
-      v.section("nominal", nominal);
-      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      law_fields::visit_nominal_and_limit(v, *this);
       v.field("p_gain", p_gain,
               {"", closed(0.0, 1.0e3), "proportional gain P on the torque error"});
       v.field("i_gain", i_gain,
@@ -70,6 +73,15 @@ struct PassivePidLaw {
     double integral = 0.0;     ///< x of I / (s + 2 pi f_ro): I x is the integral action [Nm s]
     double derivative = 0.0;   ///< filtered e_p' [Nm/s]
     bool initialized = false;  ///< the derivative filter starts on the first sample's value
+
+    template <class V>
+    void visit(V& v) {
+      v.field("integral", integral,
+              {"Nm s", {}, "state x of I / (s + 2 pi f_ro): I x is the integral action"});
+      v.field("derivative", derivative, {"Nm/s", {}, "the filtered torque-error rate e_p'"});
+      v.field("initialized", initialized,
+              {"", {}, "the derivative filter has started on a sample"});
+    }
   };
 
   Parameters configure(const Parameters& parameters, double dt);

@@ -12,6 +12,8 @@
 
 #include <string>
 
+#include "seaforce/core/field_spec.hpp"
+
 namespace seaforce {
 
 class ReferenceModel {
@@ -19,6 +21,12 @@ class ReferenceModel {
   struct State {
     double tau_r = 0.0;      ///< [Nm]
     double tau_r_dot = 0.0;  ///< [Nm/s]
+
+    template <class V>
+    void visit(V& v) {
+      v.field("tau_r", tau_r, {"Nm", {}, "reference-model torque tau_r of Eq. (26)"});
+      v.field("tau_r_dot", tau_r_dot, {"Nm/s", {}, "its rate tau_r'"});
+    }
   };
   struct Sample {
     double tau_r = 0.0;       ///< [Nm]

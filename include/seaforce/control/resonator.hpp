@@ -53,6 +53,12 @@ class Resonator {
   struct State {
     double z1 = 0.0;
     double z2 = 0.0;
+
+    template <class V>
+    void visit(V& v) {
+      v.field("z1", z1, {"", {}, "first delay element of the biquad"});
+      v.field("z2", z2, {"", {}, "second delay element of the biquad"});
+    }
   };
 
   /// frequency: omega_r / 2 pi [Hz], 0 < frequency < 0.45 / dt; damping: psi [-] in (0, 10];

@@ -31,6 +31,10 @@ namespace seaforce {
 struct SlidingModeLaw {
   static constexpr bool kOutputsSlidingVariable = true;
   static constexpr bool kOutputsReferenceModelTorque = false;
+  /// The controller class's name and one line about it (Python, docs).
+  static constexpr const char* kClassName = "SlidingModeController";
+  static constexpr const char* kSummary =
+      "SM: standard surface (12), equivalent control (14), tau_m = tau_eq - g sign(w).";
 
   struct Parameters {
     NominalModel nominal;
@@ -42,8 +46,7 @@ struct SlidingModeLaw {
     /// The fields a scenario file sets (controller.lambda1, ...): see law_fields.hpp.
     template <class V>
     void visit(V& v) {
-      v.section("nominal", nominal);
-      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
+      law_fields::visit_nominal_and_limit(v, *this);
       v.field("lambda1", lambda1, law_fields::kLambda1);
       v.field("switching_gain", switching_gain, law_fields::kSwitchingGain);
       v.field("acceleration_feedforward", acceleration_feedforward,
@@ -58,6 +61,12 @@ struct SlidingModeLaw {
     double w = 0.0;       ///< sliding variable [Nm/s]
     double tau_eq = 0.0;  ///< equivalent control [Nm]
     [[nodiscard]] bool finite() const noexcept { return is_finite(w); }
+
+    template <class V>
+    void visit(V& v) {
+      v.field("w", w, law_fields::kSlidingVariable);
+      v.field("tau_eq", tau_eq, law_fields::kEquivalentControl);
+    }
   };
 
   /// Resolves lambda.

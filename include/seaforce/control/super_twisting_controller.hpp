@@ -36,6 +36,11 @@ namespace seaforce {
 struct SuperTwistingLaw {
   static constexpr bool kOutputsSlidingVariable = true;
   static constexpr bool kOutputsReferenceModelTorque = false;
+  /// The controller class's name and one line about it (Python, docs).
+  static constexpr const char* kClassName = "SuperTwistingController";
+  static constexpr const char* kSummary =
+      "STW on the integral surface: tau_m = tau_eq - alpha |w|^(1/2) sign(w) + z, z' = -beta "
+      "sign(w), |z| <= z_max.";
 
   struct Parameters {
     NominalModel nominal;
@@ -52,10 +57,7 @@ struct SuperTwistingLaw {
     /// The fields a scenario file sets (controller.proportional_gain, ...).
     template <class V>
     void visit(V& v) {
-      v.section("nominal", nominal);
-      v.field("torque_limit", torque_limit, law_fields::kTorqueLimit);
-      v.field("lambda1", lambda1, law_fields::kLambda1);
-      v.field("lambda2", lambda2, law_fields::kLambda2);
+      law_fields::visit_integral_surface(v, *this);
       v.field("proportional_gain", proportional_gain,
               {"Nm/(Nm/s)^0.5", closed(0.0, 100.0),
                "super-twisting alpha of u = -alpha |w|^(1/2) sign(w) + z"});
@@ -63,10 +65,7 @@ struct SuperTwistingLaw {
               {"Nm/s", closed(0.0, 1.0e6), "super-twisting beta of z' = -beta sign(w)"});
       v.field("integral_limit", integral_limit,
               {"Nm", closed(0.0, 100.0), "bound z_max on |z| (Table 2's 0.2 Nm)"});
-      v.field("reset_threshold", reset_threshold, law_fields::kResetThreshold);
-      v.field("reinitialize", reinitialize, law_fields::kReinitialize);
-      v.field("acceleration_feedforward", acceleration_feedforward,
-              law_fields::kAccelerationFeedforward);
+      law_fields::visit_surface_reset(v, *this);
     }
 
     [[nodiscard]] std::optional<std::string> validate(
@@ -78,6 +77,14 @@ struct SuperTwistingLaw {
     double w = 0.0;                         ///< last sliding variable [Nm/s]
     double tau_eq = 0.0;                    ///< last equivalent control [Nm]
     [[nodiscard]] bool finite() const noexcept { return is_finite(w); }
+
+    template <class V>
+    void visit(V& v) {
+      v.section("surface", surface);
+      v.field("z", z, {"Nm", {}, "the super-twisting integral term z, |z| <= integral_limit"});
+      v.field("w", w, law_fields::kSlidingVariable);
+      v.field("tau_eq", tau_eq, law_fields::kEquivalentControl);
+    }
   };
 
   /// Resolves lambda1 and lambda2.
