@@ -21,6 +21,7 @@
 #include <variant>
 
 #include "seaforce/control/adaptive_controller.hpp"
+#include "seaforce/control/disturbance_observer_controller.hpp"
 #include "seaforce/control/integral_sliding_mode_controller.hpp"
 #include "seaforce/control/passive_pid_controller.hpp"
 #include "seaforce/control/sliding_mode_controller.hpp"
@@ -37,8 +38,9 @@ struct LawList {
   static constexpr std::size_t size = sizeof...(Laws);
 };
 
-using ControllerLaws = LawList<SlidingModeController, IntegralSlidingModeController,
-                               SuperTwistingController, PassivePidController, AdaptiveController>;
+using ControllerLaws =
+    LawList<SlidingModeController, IntegralSlidingModeController, SuperTwistingController,
+            PassivePidController, AdaptiveController, DisturbanceObserverController>;
 
 /// The Parameters of any law of ControllerLaws, alternatives in the same order.
 using LawParameters = ControllerLaws::Parameters;
@@ -53,6 +55,7 @@ enum class ControllerKind : std::uint8_t {
   kPid,
   kPd,
   kAdaptive,
+  kDob,
 };
 
 struct ControllerRow {
@@ -139,6 +142,10 @@ inline constexpr std::array kControllerRegistry{
         ControllerKind::kAdaptive, "adaptive",
         "adaptive control of Appendix B: reference model (26), law (27), adaptation (28)",
         [] { return AdaptiveController::Parameters{}; }),
+    law_row<DisturbanceObserverController>(
+        ControllerKind::kDob, "dob",
+        "disturbance observer: plant-inverse feed-forward + PD, first-order Q-filter estimate",
+        [] { return DisturbanceObserverController::Parameters{}; }),
 };
 
 static_assert(
