@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
@@ -116,6 +117,33 @@ TEST(ToolsAnalyze, JsonDashWritesOnlyJsonToStdout) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);  // throws if text were mixed in
   EXPECT_EQ(j["controller"], "ila");
+}
+
+// A law the report has no section of its own for (the disturbance observer) reports the gains
+// its visit() declares, with their units, and the PD it closes the loop with (it used to be
+// shown the adaptive law's bandwidths, as n/a).
+TEST(ToolsAnalyze, ALawWithoutItsOwnSectionReportsItsDeclaredGains) {
+  ScratchDir dir("analyze_dob");
+  const CommandResult r = run_seaforce({"analyze", "--controller", "dob", "--set",
+                                        "controller.observer_bandwidth=30", "--json", "-"},
+                                       dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json s = json::parse(r.out)["surface"];
+  EXPECT_FALSE(s.contains("reference_bandwidth_hz"));
+  std::map<std::string, json> gains;
+  for (const json& g : s["gains"]) gains[g["name"].get<std::string>()] = g;
+  EXPECT_EQ(gains.at("observer_bandwidth")["value"].get<double>(), 30.0);
+  EXPECT_EQ(gains.at("observer_bandwidth")["unit"], "Hz");
+  EXPECT_EQ(gains.at("d_gain")["unit"], "s");
+  EXPECT_EQ(gains.at("p_gain")["value"].get<double>(), 3.0);
+  EXPECT_EQ(gains.count("torque_limit"), 0u);
+  EXPECT_EQ(s["k_p"].get<double>(), 3.0);
+  EXPECT_EQ(s["k_d"].get<double>(), 0.1);
+  const CommandResult text = run_seaforce({"analyze", "--controller", "dob"}, dir.path());
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("p_gain = 3, d_gain = 0.1 s, observer_bandwidth = 20 Hz"),
+            std::string::npos)
+      << text.out;
 }
 
 TEST(ToolsAnalyze, StandardSurfaceMarginVanishesWithHumanInertia) {

@@ -103,10 +103,20 @@ void print_surface(std::ostream& out, const json& s) {
         << ", D = " << show(s["d_gain"]) << " s, I = " << show(s["i_gain"]) << " 1/s rolled off at "
         << show(s["integral_rolloff_hz"]) << " Hz, feed-forward gain "
         << show(s["feedforward_gain"]) << "\n";
-  } else {
+  } else if (s.contains("reference_bandwidth_hz")) {
     out << "Gains (" << s["law"].get<std::string>() << "): reference model "
         << show(s["reference_bandwidth_hz"]) << " Hz, tracking bandwidth "
         << show(s["tracking_bandwidth_hz"]) << " Hz\n";
+  } else {
+    out << "Gains (" << s["law"].get<std::string>() << "):";
+    const char* separator = " ";
+    for (const json& g : s["gains"]) {
+      const std::string unit = g["unit"].get<std::string>();
+      out << separator << g["name"].get<std::string>() << " = " << show(g["value"])
+          << (unit.empty() ? "" : " " + unit);
+      separator = ", ";
+    }
+    out << "\n";
   }
 }
 

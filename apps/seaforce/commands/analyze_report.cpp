@@ -83,10 +83,25 @@ json surface_section(const Scenario& s, const EquivalentPdGains& feedback) {
     j["feedforward_gain"] = num(p.feedforward_gain);
     j["k_p"] = num(feedback.k_p);
     j["k_d"] = num(feedback.k_d);
-  } else {
+  } else if (declares(c, "reference_bandwidth")) {
     j["surface"] = nullptr;
     j["reference_bandwidth_hz"] = num(number(c, "reference_bandwidth"));
     j["tracking_bandwidth_hz"] = num(number(c, "tracking_bandwidth"));
+  } else {
+    // A law this report has no section for: its own gains as it declares them.
+    j["surface"] = nullptr;
+    json gains = json::array();
+    for (const FieldValue& f : field_values(c)) {
+      const double* value = std::get_if<double>(&f.value);
+      if (value == nullptr || f.path.find('.') != std::string::npos || f.path == "torque_limit") {
+        continue;
+      }
+      gains.push_back(
+          {{"name", f.path}, {"value", num(*value)}, {"unit", std::string(f.spec.unit)}});
+    }
+    j["gains"] = gains;
+    j["k_p"] = num(feedback.k_p);
+    j["k_d"] = num(feedback.k_d);
   }
   return j;
 }
