@@ -16,12 +16,12 @@ namespace {
 using testing::config_of;
 using testing::kDt;
 
+template <class... Laws>
+constexpr bool all_are_controllers(LawList<Laws...>) {
+  return (Controller<Laws> && ...);
+}
 static_assert(Controller<AnyController>);
-static_assert(Controller<SlidingModeController>);
-static_assert(Controller<IntegralSlidingModeController>);
-static_assert(Controller<SuperTwistingController>);
-static_assert(Controller<PassivePidController>);
-static_assert(Controller<AdaptiveController>);
+static_assert(all_are_controllers(ControllerLaws{}));
 
 std::string error_of(const ControllerConfig& c) {
   const auto e = c.validate();
@@ -38,7 +38,7 @@ TEST(ControllerKind, NamesRoundTripAndDescriptionsAreDistinct) {
     EXPECT_EQ(d.find('\n'), std::string_view::npos);
     descriptions.insert(std::string(d));
   }
-  EXPECT_EQ(descriptions.size(), 8u);
+  EXPECT_EQ(descriptions.size(), kControllerRegistry.size());
   EXPECT_EQ(to_string(ControllerKind::kIlar), "ilar");
   EXPECT_EQ(parse_controller_kind("adaptive"), ControllerKind::kAdaptive);
   EXPECT_FALSE(parse_controller_kind("ILA").has_value());
