@@ -227,7 +227,7 @@ def identify(directory: str) -> List[str]:
 
 def tune(directory: str) -> List[str]:
     """DIR/tune_convergence.png: every candidate's objective in evaluation order (infeasible
-    ones as crosses at the bottom), the best so far, and the held-out start and tuned values."""
+    ones as crosses on a strip along the bottom edge), the best so far, and the held-out start and tuned values."""
     with open(os.path.join(directory, "tune.json"), "r", encoding="utf-8") as f:
         data = json.load(f)
     evaluations = data["evaluations"]
@@ -238,13 +238,14 @@ def tune(directory: str) -> List[str]:
     # json_number() writes NaN (no feasible candidate yet) as the string "nan".
     best = np.array([np.nan if e["best_so_far"] is None else float(e["best_so_far"])
                      for e in evaluations])
-    fig, ax = plot.plt.subplots(figsize=(6.4, 3.8))
+    fig, ax = plot.plt.subplots(figsize=(8.4, 3.8))
     ax.plot(index[feasible], objective[feasible], ".", color="0.55", label="candidate")
     ax.step(index, best, where="post", color="C0", label="best so far (training)")
     if (~feasible).any():
-        floor = np.nanmin(objective) if feasible.any() else 0.0
-        ax.plot(index[~feasible], np.full((~feasible).sum(), floor), "x", color="C3",
-                label="infeasible")
+        # An infeasible candidate has no objective: mark it on a strip along the bottom edge
+        # (x in data, y in axes units) so that it is never read as a value.
+        ax.plot(index[~feasible], np.full((~feasible).sum(), 0.03), "x", color="C3",
+                transform=ax.get_xaxis_transform(), clip_on=False, label="infeasible")
     held = data["held_out"]
     for key, color in (("start", "C1"), ("tuned", "C2")):
         if held.get(key) and held[key]["objective"] is not None:
@@ -253,7 +254,8 @@ def tune(directory: str) -> List[str]:
     ax.set_xlabel("evaluation")
     ax.set_ylabel(f"{data['metric']} {data['statistic']} [{data['metric_unit']}]")
     ax.set_title(f"tune: {data['controller']}, {len(evaluations)} candidates")
-    ax.legend(fontsize="small")
+    # Beside the axes: inside, it hid the early candidates, which sit high.
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     written = [os.path.join(directory, "tune_convergence.png")]
     plot.save(fig, written[0])
