@@ -45,7 +45,11 @@ MujocoPlantEngine::MujocoPlantEngine(const SeaParameters& plant, const ContactPa
                                      const SimulationParameters& sim) {
   if (const auto error = plant.validate()) throw ConfigError(*error);
   if (const auto error = contact.validate()) throw ConfigError(*error);
-  if (const auto error = sim.validate()) throw ConfigError(*error);
+  // Building this engine is choosing it, whatever sim.engine says: check the settings as the
+  // MuJoCo engine's, so that its mujoco_* fields are read and the builtin's integrator is not.
+  SimulationParameters as_mujoco = sim;
+  as_mujoco.engine = PlantEngineKind::kMujoco;
+  if (const auto error = as_mujoco.validate()) throw ConfigError(*error);
   require_finite_positive(sim.substep(), "substep", "s");
   silence_mujoco_warnings();
 

@@ -373,6 +373,22 @@ const BadConfig kBadConfigs[] = {
      {"sim.duration=-2"},
      "--set 'sim.duration=-2'",
      {"sim.duration = -2 is out of range"}},
+    // A setting the chosen engine never reads.
+    {"MujocoModelWithTheBuiltinEngine",
+     "sim:\n  engine: builtin\n  mujoco_model: sea_metal.xml\n",
+     {},
+     "bad.yaml:3",
+     {"sim.mujoco_model = \"sea_metal.xml\" is read only by sim.engine = mujoco"}},
+    {"MujocoFlagWithTheBuiltinEngine",
+     nullptr,
+     {"sim.mujoco_use_model_parameters=true"},
+     "--set 'sim.mujoco_use_model_parameters=true'",
+     {"sim.mujoco_use_model_parameters = true is read only by sim.engine = mujoco"}},
+    {"BuiltinIntegratorWithMujoco",
+     "sim:\n  engine: mujoco\n  integrator: exact_events\n",
+     {},
+     "bad.yaml:3",
+     {"sim.integrator = exact_events is the builtin engine's integrator"}},
 };
 
 std::string case_name(const ::testing::TestParamInfo<BadConfig>& param) { return param.param.name; }
