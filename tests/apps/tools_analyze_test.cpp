@@ -185,7 +185,9 @@ TEST(ToolsAnalyze, FeedforwardLeavesStandardSurfaceMarginallyStable) {
                                         "--inertia-points", "3", "--json", "-"},
                                        dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const json& p : json::parse(r.out)["margins"]["grid"]) {
+  // Named: a range-for over a member of a temporary would iterate a destroyed object.
+  const json parsed = json::parse(r.out);
+  for (const json& p : parsed["margins"]["grid"]) {
     EXPECT_NEAR(p["paper_gain_margin"].get<double>(), 0.0, 1e-12);
     EXPECT_NEAR(p["dominant_pole_real"].get<double>(), 0.0, 1e-9);
   }
