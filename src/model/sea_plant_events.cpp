@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "seaforce/model/sea_plant.hpp"
 
@@ -127,6 +126,15 @@ void SeaPlant::step_with_events(double tau, const LinkLoad& load, double h) noex
   const std::array<double, 4> net_weights = {-p_.spring_stiffness, -p_.spring_damping,
                                              p_.spring_stiffness, p_.spring_damping};
   double remaining = h;
+  // A phase's series is built only when the phase is cut (rare), and built again rather than
+  // kept in a std::optional: the optional's 2.9 kB were zeroed on every sub-step, half the cost
+  // of a sub-step without events (perf).
+  const auto stuck_phase = [&](const Augmented& z0) {
+    return PhaseSolution(plant_system_matrix(p_, load, true), 0.0, b_link, z0, remaining);
+  };
+  const auto sliding_phase = [&](const Augmented& z0) {
+    return PhaseSolution(plant_system_matrix(p_, load, false), b_motor, b_link, z0, remaining);
+  };
   for (int phase = 0; remaining > 0.0; ++phase) {
     const bool last_phase = phase + 1 == kMaxPhases;  // no further cut: a guard against a cycle
     double sign;
@@ -136,26 +144,21 @@ void SeaPlant::step_with_events(double tau, const LinkLoad& load, double h) noex
         // Stuck: the link moves on the stuck system until |tau - tau_s| reaches F_c. A whole
         // sub-step takes the cached map; the series is built only for a cut.
         const SeaState start = x_;
-        std::optional<PhaseSolution> z;
+        const Augmented z0{x_.theta_m, 0.0, x_.theta_h, x_.omega_h, tau, u1};
         if (remaining == h) {
           step_stuck(load, h);
         } else {
-          z.emplace(plant_system_matrix(p_, load, true), 0.0, b_link,
-                    Augmented{x_.theta_m, 0.0, x_.theta_h, x_.omega_h, tau, u1}, remaining);
-          const SeaState end = z->state(remaining);
+          const SeaState end = stuck_phase(z0).state(remaining);
           x_.theta_h = end.theta_h;
           x_.omega_h = end.omega_h;
         }
         const double net_end = tau - spring_torque(x_);
         if (std::fabs(net_end) <= friction || last_phase) return;
         x_ = start;
-        if (!z) {
-          z.emplace(plant_system_matrix(p_, load, true), 0.0, b_link,
-                    Augmented{x_.theta_m, 0.0, x_.theta_h, x_.omega_h, tau, u1}, remaining);
-        }
+        const PhaseSolution z = stuck_phase(z0);
         sign = net_end > 0.0 ? 1.0 : -1.0;
-        const double t = locate_event(*z, net_weights, tau - sign * friction, remaining);
-        const SeaState at = z->state(t);
+        const double t = locate_event(z, net_weights, tau - sign * friction, remaining);
+        const SeaState at = z.state(t);
         x_.theta_h = at.theta_h;
         x_.omega_h = at.omega_h;
         remaining -= t;
@@ -170,13 +173,11 @@ void SeaPlant::step_with_events(double tau, const LinkLoad& load, double h) noex
     // Sliding with this sign: friction is the held torque -sign F_c.
     const double drive = tau - sign * friction;
     const SeaState start = x_;
-    std::optional<PhaseSolution> z;
+    const Augmented z0{x_.theta_m, x_.omega_m, x_.theta_h, x_.omega_h, drive, u1};
     if (remaining == h) {
       step_linear(drive, load, h);
     } else {
-      z.emplace(plant_system_matrix(p_, load, false), b_motor, b_link,
-                Augmented{x_.theta_m, x_.omega_m, x_.theta_h, x_.omega_h, drive, u1}, remaining);
-      x_ = z->state(remaining);
+      x_ = sliding_phase(z0).state(remaining);
     }
     if (sign * x_.omega_m > 0.0 || last_phase) {
       friction_work_ += friction * std::fabs(x_.theta_m - start.theta_m);
@@ -184,12 +185,9 @@ void SeaPlant::step_with_events(double tau, const LinkLoad& load, double h) noex
     }
     // The motor stops inside the phase.
     x_ = start;
-    if (!z) {
-      z.emplace(plant_system_matrix(p_, load, false), b_motor, b_link,
-                Augmented{x_.theta_m, x_.omega_m, x_.theta_h, x_.omega_h, drive, u1}, remaining);
-    }
-    const double t = locate_event(*z, {0.0, 1.0, 0.0, 0.0}, 0.0, remaining);
-    x_ = z->state(t);
+    const PhaseSolution z = sliding_phase(z0);
+    const double t = locate_event(z, {0.0, 1.0, 0.0, 0.0}, 0.0, remaining);
+    x_ = z.state(t);
     x_.omega_m = 0.0;
     friction_work_ += friction * std::fabs(x_.theta_m - start.theta_m);
     remaining -= t;
