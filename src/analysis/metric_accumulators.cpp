@@ -116,7 +116,10 @@ DivergenceReport DivergenceAccumulator::report(double t_last, std::size_t sample
       for (std::size_t j = k - rises + 1; j <= k; ++j) {
         rising = rising && envelope_[j] > envelope_[j - 1];
       }
-      if (rising) {
+      // A transient such as the release of a held hand jumps past the threshold and decays;
+      // divergence is growth the loop does not recover from, so the run's last envelope must
+      // still be above the threshold (a run that ends inside a transient is flagged).
+      if (rising && envelope_.back() > settings_.growth_factor * reference) {
         const double end = t_first_ + static_cast<double>(k + 1) * settings_.segment_duration;
         flag(DivergenceReason::kEnvelopeGrowth, std::min(end, t_last));
       }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -290,6 +291,32 @@ TEST(Metrics, DivergenceIsDetectedByItsFirstSymptom) {
       sample(t, [](double x) { return 0.5 * std::exp(-5.0 * x) * std::sin(2.0 * kPi * 10.0 * x); });
   EXPECT_FALSE(detect_divergence(t, zero, decaying, zero).diverged);
   EXPECT_LT(detect_divergence(t, zero, tau_s, zero).growth_ratio, 1.5);
+}
+
+// The super-twisting run that the old rule flagged (docs/tuning.md): a small error creeping up
+// while the hand holds the link, a jump to ~37x the envelope floor when it lets go at 1.32 s,
+// then decay back to the small error. The same jump that does not decay is divergence.
+TEST(Metrics, AReleaseTransientThatDecaysIsNotDivergence) {
+  const auto t = times(3.0);
+  const std::vector<double> zero(t.size(), 0.0);
+  const auto held = [](double x) {
+    return 1.2e-3 * (1.0 + 0.01 * x) * std::sin(2.0 * kPi * 8.0 * x);
+  };
+  const auto transient = sample(t, [&](double x) {
+    const double jump = x < 1.32 ? 0.0 : 0.037 * std::exp(-12.0 * (x - 1.32));
+    return held(x) + jump * std::sin(2.0 * kPi * 30.0 * x);
+  });
+  const DivergenceReport decays = detect_divergence(t, zero, transient, zero);
+  EXPECT_FALSE(decays.diverged) << "reason " << to_string(decays.reason) << " at " << decays.time;
+  EXPECT_GT(*std::max_element(decays.envelope.begin(), decays.envelope.end()), 0.03);
+
+  const auto stays = sample(t, [&](double x) {
+    return held(x) + (x < 1.32 ? 0.0 : 0.037 * std::sin(2.0 * kPi * 30.0 * x));
+  });
+  const DivergenceReport lost = detect_divergence(t, zero, stays, zero);
+  EXPECT_TRUE(lost.diverged);
+  EXPECT_EQ(lost.reason, DivergenceReason::kEnvelopeGrowth);
+  EXPECT_DOUBLE_EQ(lost.time, 1.5);
 }
 
 TEST(Metrics, SummaryCombinesTheMetricsOfARun) {

@@ -189,9 +189,11 @@ struct DivergenceSettings {
 };
 enum class DivergenceReason : std::uint8_t {
   kNone,
-  kNonFinite,       ///< NaN or Inf in tau_d, tau_s or tau_m
-  kErrorBound,      ///< |e| > error_bound
-  kEnvelopeGrowth,  ///< envelope (max |e| per segment) grew by growth_factor, rising steadily
+  kNonFinite,   ///< NaN or Inf in tau_d, tau_s or tau_m
+  kErrorBound,  ///< |e| > error_bound
+  /// envelope (max |e| per segment) grew by growth_factor, rising steadily, and stayed there to
+  /// the end of the run
+  kEnvelopeGrowth,
   /// The command sat at the torque limit for at least saturated_fraction of the run and the
   /// error RMS is at least error_to_reference times max(reference RMS, reference_floor): a loop
   /// that oscillates in saturation has lost the reference even within error_bound.
@@ -203,7 +205,9 @@ enum class DivergenceReason : std::uint8_t {
 /// Checks the whole run, sample by sample, and reports the first symptom. The envelope test
 /// cuts the run into consecutive segments of segment_duration from t_first; segment k diverges
 /// when its envelope exceeds growth_factor times max(envelope_floor, the smallest earlier
-/// envelope) and each of the last rising_segments envelopes exceeded the one before. The
+/// envelope), each of the last rising_segments envelopes exceeded the one before, and the run's
+/// last envelope is still above that threshold (a transient that decays, e.g. at the release
+/// of a held hand, is not divergence). The
 /// saturated-oscillation test judges the whole run; its time is the last sample.
 struct DivergenceReport {
   bool diverged = false;
