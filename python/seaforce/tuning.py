@@ -11,16 +11,21 @@ returns every evaluation as numpy arrays, the held-out outcomes and the tuned sc
     from dask.distributed import Client
     r = seaforce.tune(..., client=Client("tcp://scheduler:8786"))   # the same result
 
-With ``client=`` the optimiser stays here and each generation's candidates go to the cluster, one
-task per candidate (its Monte Carlo samples on one worker thread): ``Tuner.run_batched()``
-(seaforce/tune/tuner.hpp) asks for them a generation at a time, and since a candidate's outcome
-depends on its values and the seed alone, the result equals the local run's.
+With ``client=`` the optimiser stays here and each generation's candidates go to the cluster:
+``Tuner.run_batched()`` (seaforce/tune/tuner.hpp) asks for them a generation at a time, each
+candidate is checked here (``Tuner.rejection()``: invalid values and the analytic limits cost
+no simulation), and the samples of the others are split into tasks of ``chunk_samples``
+consecutive samples (``Tuner.simulate_samples()``), so a generation of 7 candidates with 16
+samples each can keep up to 112 worker threads busy. The pieces are combined here in order
+(``Tuner.combine()``); since a sample depends on the candidate's values, the seed and its index
+alone, the result equals the local run's.
 """
 
 from __future__ import annotations
 
 import collections.abc
 import functools
+import math
 from typing import Dict, List, Optional, Tuple
 
 import numpy as np
@@ -50,9 +55,41 @@ def _tuner(spec: tuple, threads: int) -> "_seaforce.Tuner":
                            statistic, list(limits), budget, threads)
 
 
-def _evaluate_candidate(spec: tuple, values: List[float], seed: int) -> "_seaforce.TuneCandidate":
-    """One candidate's Monte Carlo samples on one thread: the task a dask worker runs."""
-    return _tuner(spec, 1).evaluate(values, seed)
+def _simulate_samples(spec: tuple, values: List[float], seed: int, first: int,
+                      count: int) -> List["_seaforce.TuneSample"]:
+    """Samples [first, first + count) of one candidate on one thread: the task a dask worker
+    runs."""
+    return _tuner(spec, 1).simulate_samples(values, seed, first, count)
+
+
+def _sample_chunks(samples: int, candidates: int, client, chunk_samples: Optional[int]):
+    if chunk_samples is None:
+        threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values())
+        # About two tasks per worker thread over the generation, so that a slow task does not
+        # leave the others idle.
+        chunk_samples = max(1, math.ceil(samples * candidates / max(1, 2 * threads)))
+    if chunk_samples < 1:
+        raise ValueError(f"chunk_samples = {chunk_samples}: expected at least 1")
+    return [(first, min(chunk_samples, samples - first))
+            for first in range(0, samples, chunk_samples)]
+
+
+def _evaluate_on(client, spec: tuple, tuner, candidates, seed: int, chunk_samples):
+    outcomes = [tuner.rejection(values, seed) for values in candidates]
+    simulated = [i for i, outcome in enumerate(outcomes) if outcome is None]
+    if not simulated:
+        return outcomes
+    chunks = _sample_chunks(tuner.samples_per_candidate, len(simulated), client, chunk_samples)
+    tasks = [(i, first, count) for i in simulated for first, count in chunks]
+    futures = client.map(_simulate_samples, [spec] * len(tasks),
+                         [candidates[i] for i, _, _ in tasks], [seed] * len(tasks),
+                         [first for _, first, _ in tasks], [count for _, _, count in tasks])
+    pieces: Dict[int, list] = {i: [] for i in simulated}
+    for (i, _, _), part in zip(tasks, client.gather(futures)):
+        pieces[i].extend(part)
+    for i in simulated:
+        outcomes[i] = tuner.combine(candidates[i], pieces[i])
+    return outcomes
 
 
 class TuneResult:
@@ -119,7 +156,8 @@ class TuneResult:
 
 def tune(scenario, controller=None, params=None, monte_carlo=0, perturb=None,
          distribution="uniform", seed=1, metric="whole_run.rms", statistic="mean", limits=None,
-         budget=60, held_out_seed=0, client=None, *, overrides=None, threads=2) -> TuneResult:
+         budget=60, held_out_seed=0, client=None, *, overrides=None, threads=2,
+         chunk_samples=None) -> TuneResult:
     """Tunes as ``seaforce tune`` does and returns every evaluation and the held-out check.
 
     scenario: a path to a scenario file, a seaforce.Scenario or a dict of fields (as for
@@ -132,8 +170,9 @@ def tune(scenario, controller=None, params=None, monte_carlo=0, perturb=None,
     at most, the start included. overrides: {key: value} or ["key=value"] after
     controller.kind (--set).
     client: a dask.distributed.Client: each generation's candidates are evaluated on its
-    workers, one task per candidate; None: here, on threads threads. Either way the result is
-    the CLI's for the same options.
+    workers in tasks of chunk_samples consecutive Monte Carlo samples of one candidate (default:
+    about two tasks per worker thread over a generation); None: here, on threads threads.
+    Either way the result is the CLI's for the same options.
     Raises seaforce.ConfigError for a bad option, before anything runs."""
     if params is None:
         raise TypeError("params: give at least one field to tune, e.g. "
@@ -148,8 +187,6 @@ def tune(scenario, controller=None, params=None, monte_carlo=0, perturb=None,
         return TuneResult(tuner, tuner.run())
 
     def evaluate_batch(candidates, batch_seed):
-        futures = client.map(_evaluate_candidate, [spec] * len(candidates), candidates,
-                             [batch_seed] * len(candidates))
-        return client.gather(futures)
+        return _evaluate_on(client, spec, tuner, candidates, batch_seed, chunk_samples)
 
     return TuneResult(tuner, tuner.run_batched(evaluate_batch))

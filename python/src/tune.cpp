@@ -49,6 +49,21 @@ CandidateOutcome outcome_from_state(const py::tuple& t) {
   return c;
 }
 
+// The fields of a SampleOutcome, in the order of its pickled state.
+py::tuple sample_state(const SampleOutcome& o) {
+  return py::make_tuple(o.value, o.diverged, o.divergence_reason, o.limit_values);
+}
+
+SampleOutcome sample_from_state(const py::tuple& t) {
+  if (t.size() != 4) throw py::value_error("TuneSample: a pickled state has 4 fields");
+  SampleOutcome o;
+  o.value = t[0].cast<double>();
+  o.diverged = t[1].cast<bool>();
+  o.divergence_reason = t[2].cast<std::string>();
+  o.limit_values = t[3].cast<std::vector<double>>();
+  return o;
+}
+
 py::array_t<double> numbers(const std::vector<double>& v) {
   return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
 }
@@ -151,6 +166,21 @@ void bind_tune(py::module_& m) {
                ", samples=" + std::to_string(c.samples) + ")";
       });
 
+  py::class_<SampleOutcome>(m, "TuneSample",
+                            "What a tuning candidate keeps of one Monte Carlo sample "
+                            "(seaforce/tune/tuner.hpp's SampleOutcome): the pieces "
+                            "Tuner.simulate_samples() returns and Tuner.combine() takes.")
+      .def_readonly("value", &SampleOutcome::value, "The metric.")
+      .def_readonly("diverged", &SampleOutcome::diverged)
+      .def_readonly("divergence_reason", &SampleOutcome::divergence_reason)
+      .def_readonly("limit_values", &SampleOutcome::limit_values,
+                    "Each limit's metric, in the order the limits were given.")
+      .def(py::pickle(&sample_state, &sample_from_state))
+      .def("__repr__", [](const SampleOutcome& o) {
+        return "seaforce.TuneSample(value=" + py::repr(py::float_(o.value)).cast<std::string>() +
+               ", diverged=" + std::string(o.diverged ? "True" : "False") + ")";
+      });
+
   py::class_<Tuner>(m, "Tuner",
                     "A robust tuning problem (seaforce/tune/tuner.hpp), checked when built. "
                     "seaforce.tune() is the way to use it.")
@@ -220,6 +250,31 @@ void bind_tune(py::module_& m) {
           },
           py::arg("values"), py::arg("seed"), py::call_guard<py::gil_scoped_release>(),
           "One candidate on the Monte Carlo samples of seed: a TuneCandidate.")
+      .def_property_readonly("samples_per_candidate", &Tuner::samples_per_candidate)
+      .def(
+          "rejection",
+          [](const Tuner& t, const std::vector<double>& values, std::uint64_t seed) {
+            return t.rejection(values, seed);
+          },
+          py::arg("values"), py::arg("seed"),
+          "The TuneCandidate of a candidate rejected before simulating, else None. evaluate() "
+          "is rejection(), else combine() of simulate_samples() over all samples.")
+      .def(
+          "simulate_samples",
+          [](const Tuner& t, const std::vector<double>& values, std::uint64_t seed,
+             std::size_t first,
+             std::size_t count) { return t.simulate_samples(values, seed, first, count); },
+          py::arg("values"), py::arg("seed"), py::arg("first"), py::arg("count"),
+          py::call_guard<py::gil_scoped_release>(),
+          "Samples [first, first + count) of a candidate: a list of TuneSample. Raises "
+          "ConfigError for an invalid candidate or range.")
+      .def(
+          "combine",
+          [](const Tuner& t, const std::vector<double>& values,
+             const std::vector<SampleOutcome>& samples) { return t.combine(values, samples); },
+          py::arg("values"), py::arg("samples"),
+          "The TuneCandidate of a simulated candidate from all its TuneSamples in order "
+          "(evaluate()'s outcome). Raises ConfigError for another number of samples.")
       .def(
           "run",
           [](const Tuner& t) {

@@ -291,9 +291,7 @@ Scenario Tuner::scenario_at(std::span<const double> values) const {
   return b.build();
 }
 
-CandidateOutcome Tuner::evaluate(std::span<const double> values, std::uint64_t seed) const {
-  CandidateOutcome c;
-  c.values.assign(values.begin(), values.end());
+SweepSpec Tuner::sweep_at(std::span<const double> values, std::uint64_t seed) const {
   SweepSpec sweep;
   if (!spec_.controller.empty()) sweep.controllers = {spec_.controller};
   sweep.overrides = spec_.overrides;
@@ -304,9 +302,19 @@ CandidateOutcome Tuner::evaluate(std::span<const double> values, std::uint64_t s
   sweep.perturbations = spec_.perturbations;
   sweep.distribution = spec_.distribution;
   sweep.seed = seed;
-  std::optional<SweepPlan> plan;
+  return sweep;
+}
+
+std::size_t Tuner::samples_per_candidate() const noexcept {
+  return spec_.monte_carlo > 0 ? spec_.monte_carlo : 1;
+}
+
+std::optional<CandidateOutcome> Tuner::rejection(std::span<const double> values, std::uint64_t seed,
+                                                 std::optional<SweepPlan>& plan) const {
+  CandidateOutcome c;
+  c.values.assign(values.begin(), values.end());
   try {
-    plan.emplace(base_, sweep);
+    plan.emplace(base_, sweep_at(values, seed));
   } catch (const ConfigError& e) {
     c.infeasible_reason = std::string("configuration: ") + e.what();
     return c;
@@ -319,23 +327,84 @@ CandidateOutcome Tuner::evaluate(std::span<const double> values, std::uint64_t s
       return c;
     }
   }
-  const std::vector<SweepRow> rows = run_sweep(*plan, {0, runs}, spec_.threads);
+  return std::nullopt;
+}
+
+std::optional<CandidateOutcome> Tuner::rejection(std::span<const double> values,
+                                                 std::uint64_t seed) const {
+  std::optional<SweepPlan> plan;
+  return rejection(values, seed, plan);
+}
+
+std::vector<SampleOutcome> Tuner::sample_outcomes(const SweepPlan& plan, std::size_t first,
+                                                  std::size_t count) const {
+  const std::vector<SweepRow> rows = run_sweep(plan, {first, first + count}, spec_.threads);
+  const std::size_t metric = plan.layout().metric_index(spec_.metric);
+  std::vector<SampleOutcome> out;
+  out.reserve(rows.size());
+  for (const SweepRow& row : rows) {
+    const RunSummary& s = row.summary;
+    SampleOutcome o;
+    o.value = s.values[metric];
+    o.diverged = s.diverged;
+    o.divergence_reason = s.divergence_reason;
+    for (const MetricLimit& l : limits_) {
+      o.limit_values.push_back(s.values[plan.layout().metric_index(l.metric)]);
+    }
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+std::vector<SampleOutcome> Tuner::simulate_samples(std::span<const double> values,
+                                                   std::uint64_t seed, std::size_t first,
+                                                   std::size_t count) const {
+  const std::size_t runs = samples_per_candidate();
+  if (first > runs || count > runs - first) {
+    throw ConfigError("tune: samples " + std::to_string(first) + " to " +
+                      std::to_string(first + count) + " of a candidate with " +
+                      std::to_string(runs) + " samples");
+  }
+  const SweepPlan plan(base_, sweep_at(values, seed));
+  return sample_outcomes(plan, first, count);
+}
+
+CandidateOutcome Tuner::evaluate(std::span<const double> values, std::uint64_t seed) const {
+  std::optional<SweepPlan> plan;
+  if (auto rejected = rejection(values, seed, plan)) return *rejected;
+  return combine(values, sample_outcomes(*plan, 0, plan->runs()));
+}
+
+CandidateOutcome Tuner::combine(std::span<const double> values,
+                                std::span<const SampleOutcome> samples) const {
+  const std::size_t runs = samples_per_candidate();
+  if (samples.size() != runs) {
+    throw ConfigError("tune: " + std::to_string(samples.size()) +
+                      " sample outcomes for a candidate with " + std::to_string(runs));
+  }
+  CandidateOutcome c;
+  c.values.assign(values.begin(), values.end());
   c.simulated = true;
   c.samples = runs;
-  const std::size_t metric = plan->layout().metric_index(spec_.metric);
   std::string diverged_first;
   std::string limit_first;
   for (std::size_t i = 0; i < runs; ++i) {
-    const RunSummary& s = rows[i].summary;
-    c.sample_values.push_back(s.values[metric]);
+    const SampleOutcome& s = samples[i];
+    if (s.limit_values.size() != limits_.size()) {
+      throw ConfigError("tune: sample " + std::to_string(i) + " has " +
+                        std::to_string(s.limit_values.size()) + " limit values, the problem " +
+                        std::to_string(limits_.size()) + " limits");
+    }
+    c.sample_values.push_back(s.value);
     const std::string sample = runs > 1 ? "sample " + std::to_string(i) : "the run";
     if (s.diverged) {
       ++c.diverged;
       if (diverged_first.empty()) diverged_first = sample + ": " + s.divergence_reason;
       continue;
     }
-    for (const MetricLimit& l : limits_) {
-      const double v = s.values[plan->layout().metric_index(l.metric)];
+    for (std::size_t k = 0; k < limits_.size(); ++k) {
+      const MetricLimit& l = limits_[k];
+      const double v = s.limit_values[k];
       c.limit_violation += l.violation(v);
       if (!l.holds(v) && limit_first.empty()) {
         limit_first =

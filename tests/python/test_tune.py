@@ -83,12 +83,15 @@ def test_equals_the_cli_candidate_for_candidate(tmp_path, local):
     assert seaforce.load_config(str(out / "tuned.yaml")) == local.scenario
 
 
-def test_dask_cluster_equals_local(local):
+# None: the default split (here a whole candidate per task); 1: a task per sample; 3: uneven.
+@pytest.mark.parametrize("chunk_samples", [None, 1, 3])
+def test_dask_cluster_equals_local(local, chunk_samples):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
-        remote = seaforce.tune(seaforce.Scenario(), "ila", client=client, **OPTIONS)
+        remote = seaforce.tune(seaforce.Scenario(), "ila", client=client,
+                               chunk_samples=chunk_samples, **OPTIONS)
     for name in ("values", "objective", "feasible", "simulated", "samples", "diverged",
                  "limit_violation", "best_so_far", "sample_values"):
         assert same(getattr(remote, name), getattr(local, name)), name
@@ -108,7 +111,8 @@ def test_worker_processes_equal_local():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
-        remote = seaforce.tune(seaforce.Scenario(), "ila", client=client, **options)
+        remote = seaforce.tune(seaforce.Scenario(), "ila", client=client, chunk_samples=2,
+                               **options)
     assert same(remote.values, local.values)
     assert same(remote.sample_values, local.sample_values)
     assert remote.held_out_tuned.objective == local.held_out_tuned.objective
@@ -119,6 +123,27 @@ def test_a_candidate_pickles_as_a_worker_sends_it(local):
     assert same(c.values, local.held_out_tuned.values)
     assert same(c.sample_values, local.held_out_tuned.sample_values)
     assert (c.feasible, c.objective, c.samples) == (True, local.held_out_tuned.objective, 4)
+
+
+def test_split_samples_combine_to_the_candidate_and_pickle(local):
+    # One candidate's samples in two pieces, one of them sent through pickle as a worker would.
+    tuner = seaforce._seaforce.Tuner(
+        seaforce.Scenario().to_yaml(), controller="ila",
+        overrides=[f"{k}={v}" for k, v in SHORT.items()],
+        parameters=["controller.boundary_layer=5:40"], monte_carlo=4,
+        perturbations=[f"{k}={v}" for k, v in PERTURB.items()], seed=3, budget=12, threads=1)
+    whole = tuner.evaluate([20.0], 3)
+    assert tuner.rejection([20.0], 3) is None
+    pieces = tuner.simulate_samples([20.0], 3, 0, 3) + tuner.simulate_samples([20.0], 3, 3, 1)
+    pieces = pickle.loads(pickle.dumps(pieces))
+    combined = tuner.combine([20.0], pieces)
+    assert same(combined.sample_values, whole.sample_values)
+    assert combined.objective == whole.objective and combined.feasible == whole.feasible
+    assert [p.value for p in pieces] == whole.sample_values.tolist()
+    with pytest.raises(seaforce.ConfigError):
+        tuner.combine([20.0], pieces[:3])
+    with pytest.raises(seaforce.ConfigError):
+        tuner.simulate_samples([20.0], 3, 2, 3)
 
 
 def test_no_feasible_candidate_gives_no_scenario():

@@ -8,8 +8,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seaforce/core/config_error.hpp"
@@ -202,6 +204,61 @@ TEST(Tuner, BatchedGenerationsGiveTheLocalResult) {
     EXPECT_EQ(batches.sizes.back(), local.best ? 2u : 1u);
     EXPECT_EQ(batches.seeds.back(), tuner.held_out_seed());
   }
+}
+
+void expect_identical_outcome(const CandidateOutcome& a, const CandidateOutcome& b,
+                              const std::string& what) {
+  expect_same_outcome(a, b, what);
+  EXPECT_EQ(a.simulated, b.simulated) << what;
+  EXPECT_EQ(a.samples, b.samples) << what;
+  EXPECT_EQ(a.diverged, b.diverged) << what;
+  EXPECT_EQ(a.limit_violation, b.limit_violation) << what;
+}
+
+// One candidate's samples split over several workers: the pieces, combined in order, are the
+// whole evaluation, for a feasible candidate and for one that breaks a limit on some samples;
+// a candidate rejected before simulating is rejected by rejection() alone.
+TEST(Tuner, SplitSamplesCombineToTheWholeCandidate) {
+  TuneSpec spec = small_ila_problem();
+  const Tuner tuner(ScenarioBuilder{}, spec);
+  const std::vector<double> start{20.0};
+  const double mean_rms = tuner.evaluate(start, spec.seed).objective;
+  ASSERT_TRUE(std::isfinite(mean_rms));
+  spec.limits = {"whole_run.rms<=" + std::to_string(mean_rms)};  // broken on some samples
+  const Tuner limited(ScenarioBuilder{}, spec);
+  ASSERT_EQ(limited.samples_per_candidate(), 4u);
+  for (const Tuner* t : {&tuner, &limited}) {
+    const CandidateOutcome whole = t->evaluate(start, spec.seed);
+    EXPECT_FALSE(t->rejection(start, spec.seed).has_value());
+    std::vector<SampleOutcome> pieces;
+    for (const auto& [first, count] : {std::pair<std::size_t, std::size_t>{0, 1}, {1, 2}, {3, 1}}) {
+      const std::vector<SampleOutcome> part = t->simulate_samples(start, spec.seed, first, count);
+      ASSERT_EQ(part.size(), count);
+      pieces.insert(pieces.end(), part.begin(), part.end());
+    }
+    expect_identical_outcome(t->combine(start, pieces), whole, "split");
+  }
+  EXPECT_FALSE(limited.evaluate(start, spec.seed).feasible);
+  EXPECT_GT(limited.evaluate(start, spec.seed).limit_violation, 0.0);
+
+  // Eq. (25) rejects k_r = 0.3 at psi = 0.3 (the window ends near 0.106 s/Nm).
+  TuneSpec ilar = small_ila_problem();
+  ilar.controller = "ilar";
+  ilar.overrides.push_back("controller.resonator.damping=0.3");
+  ilar.overrides.push_back("controller.resonator.frequency=10");
+  ilar.parameters = {"controller.resonator.gain=0:0.4"};
+  const Tuner rejecting(ScenarioBuilder{}, ilar);
+  const std::vector<double> high_gain{0.3};
+  const std::optional<CandidateOutcome> rejected = rejecting.rejection(high_gain, ilar.seed);
+  ASSERT_TRUE(rejected.has_value());
+  expect_identical_outcome(*rejected, rejecting.evaluate(high_gain, ilar.seed), "rejected");
+
+  EXPECT_THROW((void)tuner.simulate_samples(start, spec.seed, 3, 2), ConfigError);
+  std::vector<SampleOutcome> three = tuner.simulate_samples(start, spec.seed, 0, 3);
+  EXPECT_THROW((void)tuner.combine(start, three), ConfigError);
+  three.push_back(three.back());
+  three.back().limit_values.push_back(0.0);  // a limit the problem does not have
+  EXPECT_THROW((void)tuner.combine(start, three), ConfigError);
 }
 
 TEST(Tuner, ABatchThatReturnsOtherCandidatesIsRefused) {

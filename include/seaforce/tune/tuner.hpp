@@ -60,6 +60,7 @@
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/sim/scenario.hpp"
 #include "seaforce/sweep/perturbation.hpp"
+#include "seaforce/sweep/sweep_plan.hpp"
 #include "seaforce/tune/tune_objective.hpp"
 #include "seaforce/tune/tuned_parameter.hpp"
 
@@ -98,6 +99,16 @@ struct CandidateOutcome {
   /// Sum over the samples and limits of MetricLimit::violation() [-]: how far a candidate that
   /// breaks a limit is from keeping it (0 when every limit holds).
   double limit_violation = 0.0;
+};
+
+/// What a candidate's outcome keeps of one of its Monte Carlo samples: the part of
+/// evaluate() that a worker elsewhere computes when a candidate's samples are split
+/// (Tuner::simulate_samples(), then Tuner::combine()).
+struct SampleOutcome {
+  double value = kNaN;  ///< the metric [metric unit]
+  bool diverged = false;
+  std::string divergence_reason;     ///< "none" unless diverged
+  std::vector<double> limit_values;  ///< each limit's metric, in limits() order
 };
 
 struct TuneEvaluation {
@@ -148,8 +159,27 @@ class Tuner {
   /// The unperturbed scenario with these parameter values (the file, controller, overrides,
   /// values, nominal-model rule, validation). Throws ConfigError for invalid values.
   [[nodiscard]] Scenario scenario_at(std::span<const double> values) const;
-  /// One candidate on the samples of `seed`.
+  /// One candidate on the samples of `seed`: rejection(), else combine() of simulate_samples()
+  /// over all samples.
   [[nodiscard]] CandidateOutcome evaluate(std::span<const double> values, std::uint64_t seed) const;
+
+  // evaluate() in pieces, so that one candidate's samples can run on several machines: the
+  // outcome is evaluate()'s whenever the pieces together cover the samples in order.
+  /// Samples per candidate: monte_carlo, or 1 (the unperturbed scenario).
+  [[nodiscard]] std::size_t samples_per_candidate() const noexcept;
+  /// The outcome of a candidate rejected before simulating (an invalid value, an analytic
+  /// limit on some sample), or nothing when it has to be simulated.
+  [[nodiscard]] std::optional<CandidateOutcome> rejection(std::span<const double> values,
+                                                          std::uint64_t seed) const;
+  /// Samples [first, first + count) of a candidate that rejection() let through. Throws
+  /// ConfigError for an invalid candidate or a range beyond samples_per_candidate().
+  [[nodiscard]] std::vector<SampleOutcome> simulate_samples(std::span<const double> values,
+                                                            std::uint64_t seed, std::size_t first,
+                                                            std::size_t count) const;
+  /// The outcome of a simulated candidate from all its samples, in order. Throws ConfigError
+  /// unless there are samples_per_candidate() of them with one value per limit.
+  [[nodiscard]] CandidateOutcome combine(std::span<const double> values,
+                                         std::span<const SampleOutcome> samples) const;
   /// The whole search and the held-out check; on_evaluation sees every candidate as it is done.
   [[nodiscard]] TuneResult run(
       const std::function<void(const TuneEvaluation&)>& on_evaluation = {}) const;
@@ -165,6 +195,14 @@ class Tuner {
       const std::function<void(const TuneEvaluation&)>& on_evaluation = {}) const;
 
  private:
+  /// The candidate's runs: the base with its values as overrides, on the samples of seed.
+  [[nodiscard]] SweepSpec sweep_at(std::span<const double> values, std::uint64_t seed) const;
+  [[nodiscard]] std::optional<CandidateOutcome> rejection(std::span<const double> values,
+                                                          std::uint64_t seed,
+                                                          std::optional<SweepPlan>& plan) const;
+  [[nodiscard]] std::vector<SampleOutcome> sample_outcomes(const SweepPlan& plan, std::size_t first,
+                                                           std::size_t count) const;
+
   ScenarioBuilder base_;
   TuneSpec spec_;
   std::vector<TunedParameter> parameters_;
