@@ -48,10 +48,8 @@ struct DisturbanceObserverLaw {
     template <class V>
     void visit(V& v) {
       law_fields::visit_nominal_and_limit(v, *this);
-      v.field("p_gain", p_gain,
-              {"", closed(0.0, 1.0e3), "proportional gain P on the torque error"});
-      v.field("d_gain", d_gain,
-              {"s", closed(0.0, 10.0), "derivative gain D on the torque-error rate"});
+      v.field("p_gain", p_gain, law_fields::kProportionalGain);
+      v.field("d_gain", d_gain, law_fields::kDerivativeGain);
       v.field("observer_bandwidth", observer_bandwidth,
               {"Hz", closed(0.0, law_fields::kMaxFrequency),
                "cut-off of the disturbance observer's first-order Q-filter; 0 = no observer"});

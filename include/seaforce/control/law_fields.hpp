@@ -14,6 +14,11 @@ inline constexpr FieldSpec kLambda1{
 inline constexpr FieldSpec kLambda2{
     "rad^2/s^2", positive(1.0e10).or_auto(),
     "surface gain lambda2 of Eq. (18); auto = k/J_m (k_p = 0, Appendix A)"};
+/// The PD gains on the torque error e_p = tau_d - tau_s of the passive PID and the DOB.
+inline constexpr FieldSpec kProportionalGain{"", closed(0.0, 1.0e3),
+                                             "proportional gain P on the torque error"};
+inline constexpr FieldSpec kDerivativeGain{"s", closed(0.0, 10.0),
+                                           "derivative gain D on the torque-error rate"};
 inline constexpr FieldSpec kSwitchingGain{"Nm", closed(0.0, 100.0),
                                           "switching gain g (Table 2's k: 0.5 Nm; ERRATA 3)"};
 inline constexpr FieldSpec kBoundaryLayer{"Nm/s", positive(1.0e9), "boundary layer Phi of Eq. (7)"};

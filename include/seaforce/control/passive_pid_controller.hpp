@@ -50,13 +50,11 @@ struct PassivePidLaw {
     template <class V>
     void visit(V& v) {
       law_fields::visit_nominal_and_limit(v, *this);
-      v.field("p_gain", p_gain,
-              {"", closed(0.0, 1.0e3), "proportional gain P on the torque error"});
+      v.field("p_gain", p_gain, law_fields::kProportionalGain);
       v.field("i_gain", i_gain,
               {"1/s", closed(0.0, 1.0e5),
                "integral gain I, the integral rolled off as I / (s + 2 pi f_ro)"});
-      v.field("d_gain", d_gain,
-              {"s", closed(0.0, 10.0), "derivative gain D on the torque-error rate"});
+      v.field("d_gain", d_gain, law_fields::kDerivativeGain);
       v.field("integral_rolloff", integral_rolloff,
               {"Hz", closed(0.0, law_fields::kMaxFrequency),
                "roll-off f_ro of the leaky integral (ERRATA 7); 0 = a pure integrator"});
