@@ -4,17 +4,26 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "seaforce/core/field_spec.hpp"
 #include "seaforce/model/sea_parameters.hpp"
 
 namespace seaforce {
 
+/// A belief about a plant quantity: the plant's unit and range (plant_fields) with its own
+/// description.
+[[nodiscard]] constexpr FieldSpec belief_of(const FieldSpec& plant, std::string_view doc) noexcept {
+  return {plant.unit, plant.range, doc};
+}
+
 struct NominalModel {
-  double spring_stiffness = 1.040;         ///< k [Nm/rad]
-  double motor_inertia = 0.00041;          ///< Jm [kg m^2]
-  double link_inertia = kWoodLoadInertia;  ///< Jl [kg m^2]
-  double torque_constant = 0.42;           ///< kt [Nm/A]: converts torque commands to current
+  // The defaults are the plant's (Table 1): with no mismatch configured, the belief is the truth.
+  double spring_stiffness = SeaParameters{}.spring_stiffness;  ///< k [Nm/rad]
+  double motor_inertia = SeaParameters{}.motor_inertia;        ///< Jm [kg m^2]
+  double link_inertia = SeaParameters{}.link_inertia;          ///< Jl [kg m^2]
+  /// kt [Nm/A]: converts torque commands to current
+  double torque_constant = SeaParameters{}.torque_constant;
 
   /// Jm / k [s^2]: the leading coefficient of Eq. (10).
   [[nodiscard]] constexpr double motor_time_constant_sq() const noexcept {
@@ -24,22 +33,22 @@ struct NominalModel {
   [[nodiscard]] static NominalModel from(const SeaParameters& plant) noexcept {
     return {plant.spring_stiffness, plant.motor_inertia, plant.link_inertia, plant.torque_constant};
   }
-  /// The fields, with the same ranges as the true plant (SeaParameters::validate): the belief
-  /// must be physical too.
+  /// The fields, with the ranges of the true plant's (SeaParameters::visit): the belief must be
+  /// physical too.
   template <class V>
   void visit(V& v) {
     v.field("spring_stiffness", spring_stiffness,
-            {"Nm/rad", positive(1.0e6),
-             "the controller's belief of k; defaults to plant.spring_stiffness"});
+            belief_of(plant_fields::kSpringStiffness,
+                      "the controller's belief of k; defaults to plant.spring_stiffness"));
     v.field("motor_inertia", motor_inertia,
-            {"kg m^2", positive(10.0),
-             "the controller's belief of J_m; defaults to plant.motor_inertia"});
+            belief_of(plant_fields::kMotorInertia,
+                      "the controller's belief of J_m; defaults to plant.motor_inertia"));
     v.field("link_inertia", link_inertia,
-            {"kg m^2", positive(10.0),
-             "the controller's belief of J_l; defaults to plant.link_inertia"});
+            belief_of(plant_fields::kLinkInertia,
+                      "the controller's belief of J_l; defaults to plant.link_inertia"));
     v.field("torque_constant", torque_constant,
-            {"Nm/A", positive(100.0),
-             "the controller's belief of k_t; defaults to plant.torque_constant"});
+            belief_of(plant_fields::kTorqueConstant,
+                      "the controller's belief of k_t; defaults to plant.torque_constant"));
   }
   [[nodiscard]] std::optional<std::string> validate(
       const std::string& prefix = "controller.nominal") const;

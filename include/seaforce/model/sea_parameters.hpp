@@ -22,6 +22,19 @@ namespace seaforce {
 inline constexpr double kWoodLoadInertia = 0.00025;
 inline constexpr double kMetalLoadInertia = 0.00390;
 
+/// The declarations of the plant quantities the controller's NominalModel believes in too, so
+/// that their unit and range are written once.
+namespace plant_fields {
+inline constexpr FieldSpec kSpringStiffness{"Nm/rad", positive(1.0e6),
+                                            "spring stiffness k (Table 1)"};
+inline constexpr FieldSpec kTorqueConstant{"Nm/A", positive(100.0),
+                                           "motor torque constant k_t (Table 1)"};
+inline constexpr FieldSpec kMotorInertia{"kg m^2", positive(10.0), "motor inertia J_m (Table 1)"};
+inline constexpr FieldSpec kLinkInertia{
+    "kg m^2", positive(10.0),
+    "link inertia J_l: 0.00025 wood frame, 0.0039 metal support (Table 1)"};
+}  // namespace plant_fields
+
 struct SeaParameters {
   double spring_stiffness = 1.040;         ///< k [Nm/rad], Table 1
   double spring_damping = 0.0;             ///< d_s, internal spring damping [Nm s/rad]
@@ -39,17 +52,12 @@ struct SeaParameters {
   // where Eq. (8) would divide by zero or create energy.
   template <class V>
   void visit(V& v) {
-    v.field("spring_stiffness", spring_stiffness,
-            {"Nm/rad", positive(1.0e6), "spring stiffness k (Table 1)"});
+    v.field("spring_stiffness", spring_stiffness, plant_fields::kSpringStiffness);
     v.field("spring_damping", spring_damping,
             {"Nm s/rad", closed(0.0, 1.0e3), "internal damping d_s of the spring"});
-    v.field("torque_constant", torque_constant,
-            {"Nm/A", positive(100.0), "motor torque constant k_t (Table 1)"});
-    v.field("motor_inertia", motor_inertia,
-            {"kg m^2", positive(10.0), "motor inertia J_m (Table 1)"});
-    v.field("link_inertia", link_inertia,
-            {"kg m^2", positive(10.0),
-             "link inertia J_l: 0.00025 wood frame, 0.0039 metal support (Table 1)"});
+    v.field("torque_constant", torque_constant, plant_fields::kTorqueConstant);
+    v.field("motor_inertia", motor_inertia, plant_fields::kMotorInertia);
+    v.field("link_inertia", link_inertia, plant_fields::kLinkInertia);
     v.field("motor_friction", motor_friction,
             {"Nm", closed(0.0, 100.0), "motor Coulomb friction (not in Table 1; ERRATA 12)"});
     v.field("motor_viscous_friction", motor_viscous_friction,
