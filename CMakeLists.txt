@@ -85,7 +85,9 @@ if(SEAFORCE_TUNE_SOURCES AND TARGET seaforce_sweep)
   find_package(pagmo CONFIG REQUIRED)
   add_library(seaforce_tune ${SEAFORCE_TUNE_SOURCES})
   add_library(seaforce::tune ALIAS seaforce_tune)
-  target_link_libraries(seaforce_tune PUBLIC seaforce_sweep PRIVATE Pagmo::pagmo seaforce_warnings)
+  set_target_properties(seaforce_tune PROPERTIES EXPORT_NAME tune)
+  target_link_libraries(seaforce_tune PUBLIC seaforce_sweep
+                                      PRIVATE Pagmo::pagmo $<BUILD_INTERFACE:seaforce_warnings>)
 endif()
 
 add_subdirectory(src/io)
@@ -151,11 +153,29 @@ if(TARGET seaforce_mujoco)
   install(EXPORT seaforceMujocoTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})
   install(FILES cmake/seaforceFindMujoco.cmake DESTINATION ${seaforce_package_dir})
 endif()
-# tune (pagmo), identification (Ceres, whose Debian CMake config is broken: see
-# src/identification/CMakeLists.txt) and calibration (NLopt) are not packaged yet, so their
-# headers are not installed.
+# tune (pagmo), identification (Ceres) and calibration (NLopt) are components of their own
+# (find_package(seaforce COMPONENTS tune identification calibration)), each with its export set,
+# so that a user of the core libraries needs none of these optimisers. The headers of a component
+# whose library was not built could not be linked, and are left out.
+set(seaforce_unbuilt_headers)
+foreach(component tune identification calibration)
+  string(TOUPPER ${component} upper)
+  set(SEAFORCE_PACKAGE_HAS_${upper} OFF)
+  if(TARGET seaforce_${component})
+    set(SEAFORCE_PACKAGE_HAS_${upper} ON)
+    install(TARGETS seaforce_${component} EXPORT seaforce_${component}Targets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(EXPORT seaforce_${component}Targets NAMESPACE seaforce::
+            DESTINATION ${seaforce_package_dir})
+  else()
+    list(APPEND seaforce_unbuilt_headers PATTERN ${component} EXCLUDE)
+  endif()
+endforeach()
+if(TARGET seaforce_identification)
+  install(FILES cmake/seaforceFindCeres.cmake DESTINATION ${seaforce_package_dir})
+endif()
 install(DIRECTORY include/seaforce DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        PATTERN tune EXCLUDE PATTERN identification EXCLUDE PATTERN calibration EXCLUDE)
+        ${seaforce_unbuilt_headers})
 configure_package_config_file(cmake/seaforceConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/seaforceConfig.cmake
                               INSTALL_DESTINATION ${seaforce_package_dir})

@@ -2,7 +2,8 @@
 # Installs the build tree into a scratch prefix, then
 #   1. configures, builds and runs tests/install/consumer, which finds seaforce with
 #      find_package(seaforce) (COMPONENTS mujoco when the build has MuJoCo) and runs a YAML
-#      scenario through the simulator and the real-time loop;
+#      scenario through the simulator and the real-time loop, and its program `optimisers`,
+#      which runs the tune, identification and calibration components on that scenario;
 #   2. compiles and links a small program with the flags of `pkg-config seaforce`.
 # Usage: run_install_test.sh BUILD_DIR WITH_MUJOCO(ON|OFF) CXX
 set -euo pipefail
@@ -21,6 +22,7 @@ cmake -S "$here/consumer" -B "$scratch/build" -DCMAKE_PREFIX_PATH="$scratch/pref
       -DCONSUMER_WITH_MUJOCO="$with_mujoco" >/dev/null
 cmake --build "$scratch/build" >/dev/null
 "$scratch/build/consumer" "$here/consumer/scenario.yaml"
+"$scratch/build/optimisers" "$here/consumer/scenario.yaml"
 
 pc_dir=$(dirname "$(find "$scratch/prefix" -name seaforce.pc -print -quit)")
 export PKG_CONFIG_PATH="$pc_dir${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
