@@ -195,8 +195,8 @@ def step_normalised(traces: Sequence[Sequence[Trace]], row_labels: Sequence[str]
 
 def comparison(traces: Sequence[Trace], labels: Sequence[str], quantity: str = "error",
                title: str = "", annotations: Optional[Sequence[str]] = None) -> plt.Figure:
-    """Stacked panels of one quantity ("error" = tau_s - tau_d in 1e-3 Nm, or any column) for
-    several runs: used for the zero-switching-gain test."""
+    """Stacked panels of one quantity ("error" = tau_s - tau_d in 1e-3 Nm, or any column, in the
+    unit a trace file gives it) for several runs: used for the zero-switching-gain test."""
     n = len(traces)
     fig, axes = plt.subplots(n, 1, sharex=True, figsize=(7.5, 1.9 * n + 0.8), squeeze=False)
     for i, tr in enumerate(traces):
@@ -208,7 +208,9 @@ def comparison(traces: Sequence[Trace], labels: Sequence[str], quantity: str = "
             ax.set_ylabel("error\n[$10^{-3}$ Nm]")
         else:
             ax.plot(t, tr[quantity], color=_MEASURED, linewidth=0.7)
-            ax.set_ylabel(quantity)
+            # A trace file knows its columns' units; a plain mapping of arrays does not.
+            unit = getattr(tr, "units", {}).get(quantity, "")
+            ax.set_ylabel(f"{quantity} [{unit}]" if unit else quantity)
         ax.set_title(labels[i], fontsize=9, loc="left")
         if annotations is not None and annotations[i]:
             ax.text(0.99, 0.9, annotations[i], transform=ax.transAxes, ha="right", va="top",

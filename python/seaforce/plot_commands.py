@@ -190,14 +190,25 @@ def sweep(directory: str, metric: str = "") -> List[str]:
 
 # --- identify: replay.csv of `seaforce identify` ---------------------------------------------
 
-def identify(directory: str) -> List[str]:
-    """DIR/identify_fit.png from DIR/replay.csv: per fitted signal, the measured one and the model
-    at the starting values and at the optimum, and below it the residual of each. Returns the
-    files written."""
+def _signal_units(directory: str) -> Dict[str, str]:
+    """{signal: unit} from DIR/identify.json, which the identify command writes before
+    replay.csv: the units are declared with the signals in C++, not here."""
+    with open(os.path.join(directory, "identify.json"), "r", encoding="utf-8") as f:
+        return {r["signal"]: r["unit"] for r in json.load(f)["residuals"]}
+
+
+def identify_figure(directory: str):
+    """The figure of DIR/replay.csv and DIR/identify.json: per fitted signal, the measured one and
+    the model at the starting values and at the optimum, and below it the residual of each, in
+    the signal's unit."""
     trace = plot.load_trace(os.path.join(directory, "replay.csv"))
     names = [c[: -len("_measured")] for c in trace if c.endswith("_measured")]
     if not names:
         raise ValueError("replay.csv has no *_measured column")
+    units = _signal_units(directory)
+    missing = [n for n in names if not units.get(n)]
+    if missing:
+        raise ValueError("identify.json gives no unit for the signal(s) " + ", ".join(missing))
     t = trace["t"]
     fig, axes = plot.plt.subplots(2, len(names), figsize=(6.0 * len(names), 6.0), sharex=True,
                                   squeeze=False)
@@ -208,18 +219,23 @@ def identify(directory: str) -> List[str]:
         top.plot(t, trace[f"{name}_initial"], color="tab:orange", lw=0.8, ls="--",
                  label="model, start")
         top.plot(t, trace[f"{name}_fitted"], color="tab:blue", lw=0.8, label="model, identified")
-        top.set_ylabel(name)
+        top.set_ylabel(f"{name} [{units[name]}]")
         top.legend(loc="upper right", fontsize="small")
         bottom.plot(t, trace[f"{name}_initial"] - measured, color="tab:orange", lw=0.6,
                     label="start")
         bottom.plot(t, trace[f"{name}_fitted"] - measured, color="tab:blue", lw=0.6,
                     label="identified")
-        bottom.set_ylabel(f"{name} residual")
+        bottom.set_ylabel(f"{name} residual [{units[name]}]")
         bottom.set_xlabel("t [s]")
         bottom.legend(loc="upper right", fontsize="small")
     fig.suptitle("measured vs re-simulated (seaforce identify)")
+    return fig
+
+
+def identify(directory: str) -> List[str]:
+    """DIR/identify_fit.png: identify_figure(DIR). Returns the files written."""
     path = os.path.join(directory, "identify_fit.png")
-    plot.save(fig, path)
+    plot.save(identify_figure(directory), path)
     return [path]
 
 
@@ -300,7 +316,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("directory", metavar="DIR")
     p.add_argument("--metric", default="", help="a sweep.csv metric (default: sweep.json's)")
     p.set_defaults(run=_sweep_command)
-    p = commands.add_parser("identify", help="DIR/identify_fit.png from DIR/replay.csv")
+    p = commands.add_parser(
+        "identify", help="DIR/identify_fit.png from DIR/replay.csv and DIR/identify.json")
     p.add_argument("directory", metavar="DIR")
     p.set_defaults(run=_identify_command)
     p = commands.add_parser("tune", help="DIR/tune_convergence.png from DIR/tune.json")

@@ -179,3 +179,58 @@ def test_simulate_directory_writes_the_four_panel_png(tmp_path, short_scenario):
     assert plot_commands.simulate(str(tmp_path), release_time=0.25) == [
         str(tmp_path / "four_panel.png")]
     assert is_png(tmp_path / "four_panel.png")
+
+
+def _identify_directory(tmp_path, units):
+    """A replay.csv and the identify.json beside it, as `seaforce identify` writes them, for
+    signals {name: unit}."""
+    t = np.arange(0.0, 0.1, 0.01)
+    columns = {"t": t}
+    for k, name in enumerate(units):
+        columns[f"{name}_measured"] = np.sin(t + k)
+        columns[f"{name}_initial"] = 1.1 * np.sin(t + k)
+        columns[f"{name}_fitted"] = np.sin(t + k) + 1e-4
+    np.savetxt(tmp_path / "replay.csv", np.column_stack(list(columns.values())), delimiter=",",
+               header=",".join(columns), comments="")
+    residuals = [{"signal": n, "unit": u, "rms_initial": 0.1, "rms_fitted": 1e-4}
+                 for n, u in units.items()]
+    (tmp_path / "identify.json").write_text(json.dumps({"residuals": residuals}))
+
+
+def test_identify_figure_gives_every_axis_its_quantity_and_the_unit_identify_declares(tmp_path):
+    from seaforce import plot_commands
+
+    for units in ({"theta_m": "rad", "theta_h": "rad"}, {"spring_torque": "Nm"}):
+        _identify_directory(tmp_path, units)
+        fig = plot_commands.identify_figure(str(tmp_path))
+        top, bottom = fig.axes[: len(units)], fig.axes[len(units):]
+        assert [ax.get_ylabel() for ax in top] == [f"{n} [{u}]" for n, u in units.items()]
+        assert [ax.get_ylabel() for ax in bottom] == [
+            f"{n} residual [{u}]" for n, u in units.items()]
+        assert [ax.get_xlabel() for ax in bottom] == ["t [s]"] * len(units)
+        seaforce.plot.plt.close(fig)
+    assert plot_commands.identify(str(tmp_path)) == [str(tmp_path / "identify_fit.png")]
+    assert is_png(tmp_path / "identify_fit.png")
+
+
+def test_identify_figure_without_the_units_of_identify_json_fails_with_the_reason(tmp_path,
+                                                                                capsys):
+    from seaforce import plot_commands
+
+    _identify_directory(tmp_path, {"theta_m": "rad"})
+    (tmp_path / "identify.json").write_text(json.dumps({"residuals": []}))
+    assert plot_commands.main(["plot_commands.py", "identify", str(tmp_path)]) == 1
+    assert "identify.json gives no unit for the signal(s) theta_m" in capsys.readouterr().err
+    assert not (tmp_path / "identify_fit.png").exists()
+
+
+def test_comparison_of_a_trace_file_column_labels_it_with_the_files_unit(tmp_path):
+    trace = seaforce.traces.TraceFile("run.csv", {"t": np.arange(3.0), "tau_m": np.zeros(3)},
+                                      {"t": "s", "tau_m": "Nm"}, {"t": True, "tau_m": True}, "")
+    fig = seaforce.plot.comparison([trace], ["run"], quantity="tau_m")
+    assert fig.axes[0].get_ylabel() == "tau_m [Nm]"
+    seaforce.plot.plt.close(fig)
+    plain = {"t": np.arange(3.0), "tau_m": np.zeros(3)}  # no units to give
+    fig = seaforce.plot.comparison([plain], ["run"], quantity="tau_m")
+    assert fig.axes[0].get_ylabel() == "tau_m"
+    seaforce.plot.plt.close(fig)
