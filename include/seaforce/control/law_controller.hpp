@@ -118,13 +118,14 @@ class LawController {
     State next = state_;
     const double raw =
         law_.command(LawStep<Parameters, State>{parameters_, in, measured, next, out});
-    if (is_finite(raw) && state_is_finite(next)) {
-      state_ = next;
-      out.tau_m = finalize_torque(raw, parameters_.torque_limit, out.status);
-    } else {
-      out.tau_m = finalize_torque(kNaN, parameters_.torque_limit, out.status);
-    }
-    return out;
+    const bool commit = is_finite(raw) && state_is_finite(next);
+    if (commit) state_ = next;
+    // The result is assembled from scalars rather than returned as `out`: command() wrote out
+    // field by field in memory, and copying it out as a block reads 16 bytes across two 8-byte
+    // stores still in flight, which cannot be forwarded (a stall per update in the closed loop).
+    ControllerStatus status = out.status;
+    const double tau_m = finalize_torque(commit ? raw : kNaN, parameters_.torque_limit, status);
+    return ControllerOutput{tau_m, out.w, out.tau_r, status};
   }
 
   [[nodiscard]] const State& state() const noexcept { return state_; }
