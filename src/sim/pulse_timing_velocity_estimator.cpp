@@ -58,10 +58,61 @@ void PulseTimingVelocityEstimator::start_direction(std::int64_t from, int direct
 }
 
 void PulseTimingVelocityEstimator::process_pending() noexcept {
+  const int end = pending_ - 1;
+  const PendingEdges edges =
+      direction_ != 0 && moves_along_direction(end) ? monotone_edges(end) : each_edge(end);
+  if (edges.last > 0) {
+    const int last = edges.last;
+    last_edge_ = {edges.last_count, times_[last - 1], angles_[last - 1], times_[last],
+                  angles_[last]};
+    last_untimed_ = true;
+    edge_in_window_ = true;
+  }
+  count_ = edges.end_count;
+  times_[0] = times_[end];
+  angles_[0] = angles_[end];
+  pending_ = 1;
+}
+
+// Counts are a monotone function of the angle (a product with the positive 1/r, a floor, a
+// saturation), so samples that never move against direction_ give counts that never do either:
+// no reversal can be among them. A NaN fails every comparison and takes the general path.
+bool PulseTimingVelocityEstimator::moves_along_direction(int end) const noexcept {
+  bool along = true;
+  if (direction_ > 0) {
+    for (int i = 1; i <= end; ++i) along &= angles_[i] >= angles_[i - 1];
+  } else {
+    for (int i = 1; i <= end; ++i) along &= angles_[i] <= angles_[i - 1];
+  }
+  return along;
+}
+
+// Monotone counts: equal counts at both ends mean no edge at all, and otherwise the last edge is
+// the last change, found from the end; at speed that is the last sub-step, so two counts are
+// computed instead of one per sample.
+PulseTimingVelocityEstimator::PendingEdges PulseTimingVelocityEstimator::monotone_edges(
+    int end) const noexcept {
+  PendingEdges out{0, 0, end > 0 ? quantizer_.counts(angles_[end]) : count_};
+  if (out.end_count == count_) return out;
+  std::int64_t after = out.end_count;
+  for (int i = end; i > 0; --i) {
+    const std::int64_t before = i > 1 ? quantizer_.counts(angles_[i - 1]) : count_;
+    if (before != after) {
+      out.last = i;
+      out.last_count = after;
+      return out;
+    }
+    after = before;
+  }
+  return out;  // not reached: the end counts differ
+}
+
+PulseTimingVelocityEstimator::PendingEdges PulseTimingVelocityEstimator::each_edge(
+    int end) noexcept {
   std::int64_t counts[kBuffer];
   counts[0] = count_;
   int last = 0;  // the entry that ends the last sub-step with an edge; 0: none
-  for (int i = 1; i < pending_; ++i) {
+  for (int i = 1; i <= end; ++i) {
     const std::int64_t n = quantizer_.counts(angles_[i]);
     counts[i] = n;
     const std::int64_t previous = counts[i - 1];
@@ -75,16 +126,7 @@ void PulseTimingVelocityEstimator::process_pending() noexcept {
     }
     last = direction != 0 ? i : last;
   }
-  if (last > 0) {
-    last_edge_ = {counts[last], times_[last - 1], angles_[last - 1], times_[last], angles_[last]};
-    last_untimed_ = true;
-    edge_in_window_ = true;
-  }
-  const int end = pending_ - 1;
-  count_ = counts[end];
-  times_[0] = times_[end];
-  angles_[0] = angles_[end];
-  pending_ = 1;
+  return {last, counts[last], counts[end]};
 }
 
 void PulseTimingVelocityEstimator::time_last_edge() noexcept {

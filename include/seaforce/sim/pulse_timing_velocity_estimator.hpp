@@ -16,8 +16,10 @@
 /// The simulator feeds the true angle at every plant sub-step; an edge's time is found by linear
 /// interpolation of the angle within the sub-step, then floored to the timer tick. feed() only
 /// stores the sample; the samples are turned into edges in a batch (at sample(), or when the
-/// 16-entry buffer is full), where the count of every sub-step is computed independently and
-/// the last edge is picked with a select rather than a branch (at speed, whether a sub-step
+/// 16-entry buffer is full). When no sample moves against the direction of the last edge (the
+/// usual case) there is no reversal among them, and only the counts from the end back to the
+/// last change are computed; otherwise the count of every sub-step is computed independently
+/// and the last edge is picked with a select rather than a branch (at speed, whether a sub-step
 /// crosses an edge is a coin toss for the branch predictor). Only the edges that matter are
 /// timed: the first edge in a new direction, and the window's last edge.
 ///
@@ -66,6 +68,19 @@ class PulseTimingVelocityEstimator {
 
   /// Turns the stored samples into edges.
   void process_pending() noexcept;
+  /// What the stored samples 1..end hold: the entry ending the sub-step of the last edge (0:
+  /// none) and the count it reaches, and the count of entry end.
+  struct PendingEdges {
+    int last;
+    std::int64_t last_count;
+    std::int64_t end_count;
+  };
+  /// True when no sample moves against direction_ (which must be +1 or -1).
+  [[nodiscard]] bool moves_along_direction(int end) const noexcept;
+  /// The edges of samples that move along direction_: no reversal among them.
+  [[nodiscard]] PendingEdges monotone_edges(int end) const noexcept;
+  /// The edges sample by sample, starting a direction at each reversal.
+  PendingEdges each_edge(int end) noexcept;
   /// The first edge in a new direction (or ever) becomes the reference: count `from` left
   /// between (t0, angle0) and (t1, angle1).
   void start_direction(std::int64_t from, int direction, double t0, double angle0, double t1,
