@@ -41,12 +41,24 @@ concept ReferenceSource = requires(const R reference, double t) {
   noexcept->std::same_as<ReferenceSample>;
 };
 
+/// The reference at time t of control period `step`: through sample_at(step, t) where the
+/// source has it (the same value as sample(t), found without a search), else sample(t).
+template <ReferenceSource R>
+[[nodiscard]] ReferenceSample reference_at(const R& reference, std::size_t step,
+                                           double t) noexcept {
+  if constexpr (requires { reference.sample_at(step, t); }) {
+    return reference.sample_at(step, t);
+  } else {
+    return reference.sample(t);
+  }
+}
+
 template <Controller C, TraceSink S, ReferenceSource R = ReferenceGenerator>
 void run_closed_loop(SimulatedSea& sea, C& controller, const R& reference, S& trace) noexcept {
   const std::size_t periods = trace.capacity() - trace.size();
   for (std::size_t i = 0; i < periods; ++i) {
     const double t = sea.time();
-    const ReferenceSample r = reference.sample(t);
+    const ReferenceSample r = reference_at(reference, sea.steps(), t);
     ControllerInput in = sea.measure();
     in.tau_d = r.tau_d;
     in.tau_d_dot = r.tau_d_dot;

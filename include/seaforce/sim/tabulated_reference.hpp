@@ -24,6 +24,13 @@ class TabulatedReference {
   void tabulate(const ReferenceParameters& parameters, double duration, double period,
                 std::size_t samples);
 
+  /// sample(t) for the t of control period `step`, which the closed loop knows: when t is that
+  /// step's grid time the table's entry is found without sample()'s division, else sample(t).
+  [[nodiscard]] ReferenceSample sample_at(std::size_t step, double t) const noexcept {
+    if (step < samples_.size() && static_cast<double>(step) * period_ == t) return samples_[step];
+    return sample(t);
+  }
+
   /// Real-time safe.
   [[nodiscard]] ReferenceSample sample(double t) const noexcept {
     const double position = t / period_ + 0.5;
