@@ -92,6 +92,7 @@ void SeaPlant::compute_map(const LinkLoad& load, double h, bool motor_stuck,
     out.columns[4][i] = gm(i, 0);
     out.columns[5][i] = gm(i, 1);
   }
+  out.friction_impulse = p_.motor_friction * h * inv_motor_inertia_;
   out.stiffness = load.stiffness;
   out.damping = load.damping;
   out.inertia = load.inertia;

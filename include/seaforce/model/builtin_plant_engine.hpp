@@ -32,13 +32,10 @@ class BuiltinPlantEngine final : public PlantEngine {
     const int n = substeps > 0 ? substeps : 1;
     const double h = period / n;
     LinkLoad human = human_load_;
-    for (int i = 0; i < n; ++i) {
-      const SeaState& s = plant_.state();
+    plant_.step_substeps(motor_torque, n, h, [&](int i, const SeaState& s) noexcept {
       human = load.load(t_start + i * h, s);
-      // One call site, so that the sub-step is inlined into the loop.
-      const LinkLoad total = contact_.enabled() ? combine(human, contact_.load(s)) : human;
-      plant_.step(motor_torque, total, h);
-    }
+      return contact_.enabled() ? combine(human, contact_.load(s)) : human;
+    });
     human_load_ = human;
   }
 

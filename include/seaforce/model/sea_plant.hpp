@@ -85,22 +85,16 @@ class SeaPlant {
   /// to motor_torque_limit (NaN gives zero): the drive cannot exceed it whatever the caller asks.
   [[gnu::always_inline]] void step(double motor_torque_delivered, const LinkLoad& load,
                                    double h) noexcept {
+    step_clamped(clamp_symmetric(motor_torque_delivered, p_.motor_torque_limit), load, h);
+  }
+  /// `substeps` step()s of length h with this motor torque, the load of sub-step i being
+  /// load_at(i, state()) (called once per sub-step, in order): the same results as the step()
+  /// calls, with the torque clamped once for all of them.
+  template <class LoadAt>
+  [[gnu::always_inline]] void step_substeps(double motor_torque_delivered, int substeps, double h,
+                                            LoadAt&& load_at) noexcept {
     const double tau = clamp_symmetric(motor_torque_delivered, p_.motor_torque_limit);
-    last_torque_ = tau;
-    remember_load(load);
-    if (integrator_ == PlantIntegrator::kExactEvents) {
-      step_with_events(tau, load, h);
-      return;
-    }
-    const double theta_m0 = x_.theta_m;
-    const double omega_m0 = x_.omega_m;
-    if (omega_m0 == 0.0 && p_.motor_friction > 0.0 &&
-        std::fabs(tau - spring_torque(x_)) <= p_.motor_friction) {
-      step_stuck(load, h);
-      return;
-    }
-    step_linear(tau, load, h);
-    apply_coulomb_impulse(theta_m0, omega_m0, h);
+    for (int i = 0; i < substeps; ++i) step_clamped(tau, load_at(i, x_), h);
   }
 
   [[nodiscard]] const SeaState& state() const noexcept { return x_; }
@@ -127,6 +121,9 @@ class SeaPlant {
   /// vector registers without shuffles.
   struct LinearMap {
     double stiffness = kNaN, damping = kNaN, inertia = kNaN, h = kNaN;  // the key
+    /// F_c h / Jm: the most Coulomb friction changes the motor velocity in one sub-step (kept
+    /// with the map, as it depends on h alone, rather than recomputed at every sub-step).
+    double friction_impulse = 0.0;
     alignas(16) double columns[6][4] = {};
   };
 
@@ -153,10 +150,30 @@ class SeaPlant {
     last_load_.torque = load.torque;
   }
 
+  /// step() with the torque already clamped.
+  [[gnu::always_inline]] void step_clamped(double tau, const LinkLoad& load, double h) noexcept {
+    last_torque_ = tau;
+    remember_load(load);
+    if (integrator_ == PlantIntegrator::kExactEvents) {
+      step_with_events(tau, load, h);
+      return;
+    }
+    const double theta_m0 = x_.theta_m;
+    const double omega_m0 = x_.omega_m;
+    if (omega_m0 == 0.0 && p_.motor_friction > 0.0 &&
+        std::fabs(tau - spring_torque(x_)) <= p_.motor_friction) {
+      step_stuck(load, h);
+      return;
+    }
+    const LinearMap& m = step_linear(tau, load, h);
+    apply_coulomb_impulse(theta_m0, omega_m0, h, m.friction_impulse);
+  }
+
   /// kExactEvents: one sub-step cut at its friction events (src/model/sea_plant_events.cpp).
   void step_with_events(double tau, const LinkLoad& load, double h) noexcept;
 
-  void step_linear(double tau, const LinkLoad& load, double h) noexcept {
+  /// Returns the map it used.
+  const LinearMap& step_linear(double tau, const LinkLoad& load, double h) noexcept {
     const LinearMap& m = cache_.find(*this, load, h, false);
     const double u1 = load.stiffness * load.rest_angle - load.torque;
     const double in[6] = {x_.theta_m, x_.omega_m, x_.theta_h, x_.omega_h, tau, u1};
@@ -171,6 +188,7 @@ class SeaPlant {
     x_.omega_m = out[1];
     x_.theta_h = out[2];
     x_.omega_h = out[3];
+    return m;
   }
 
   /// The motor is stuck: only the link moves, by the integrator's map of the stuck system.
@@ -186,9 +204,10 @@ class SeaPlant {
     x_.omega_h = x3 + increment(3);
   }
 
-  void apply_coulomb_impulse(double theta_m0, double omega_m0, double h) noexcept {
+  /// max_change: the map's friction_impulse for this h.
+  void apply_coulomb_impulse(double theta_m0, double omega_m0, double h,
+                             double max_change) noexcept {
     if (p_.motor_friction <= 0.0) return;
-    const double max_change = p_.motor_friction * h * inv_motor_inertia_;
     const double w = x_.omega_m;
     if (w > max_change || w < -max_change) {
       // Sliding: friction acted over the whole sub-step.
