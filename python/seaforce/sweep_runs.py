@@ -136,13 +136,19 @@ def _concatenate(chunks: Sequence[dict], plan) -> dict:
     return rows
 
 
-def _chunks(runs: int, client, chunk_runs: Optional[int]) -> List[Tuple[int, int]]:
-    if chunk_runs is None:
+def _chunks(items: int, client, chunk: Optional[int], *, name: str = "chunk_runs",
+            tasks_per_thread: int = _CHUNKS_PER_THREAD,
+            work: Optional[int] = None) -> List[Tuple[int, int]]:
+    """[begin, end) ranges of `chunk` consecutive items of `items`. chunk None: sized so that
+    `work` items (default: `items`) make about tasks_per_thread tasks per worker thread of the
+    client. name: the option chunk came from, for the error."""
+    if chunk is None:
         threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values())
-        chunk_runs = max(1, math.ceil(runs / max(1, threads * _CHUNKS_PER_THREAD)))
-    if chunk_runs < 1:
-        raise ValueError(f"chunk_runs = {chunk_runs}: expected at least 1")
-    return [(begin, min(begin + chunk_runs, runs)) for begin in range(0, runs, chunk_runs)]
+        total = items if work is None else work
+        chunk = max(1, math.ceil(total / max(1, threads * tasks_per_thread)))
+    if chunk < 1:
+        raise ValueError(f"{name} = {chunk}: expected at least 1")
+    return [(begin, min(begin + chunk, items)) for begin in range(0, items, chunk)]
 
 
 def sweep(scenario, controllers=None, grid=None, monte_carlo=0, perturb=None,

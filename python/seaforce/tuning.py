@@ -25,13 +25,12 @@ from __future__ import annotations
 
 import collections.abc
 import functools
-import math
 from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
 from . import _seaforce
-from .sweep_runs import _base, _overrides, _perturbations, _text
+from .sweep_runs import _base, _chunks, _overrides, _perturbations, _text
 
 
 def _parameters(params) -> Tuple[str, ...]:
@@ -62,25 +61,17 @@ def _simulate_samples(spec: tuple, values: List[float], seed: int, first: int,
     return _tuner(spec, 1).simulate_samples(values, seed, first, count)
 
 
-def _sample_chunks(samples: int, candidates: int, client, chunk_samples: Optional[int]):
-    if chunk_samples is None:
-        threads = sum(w.get("nthreads", 1) for w in client.scheduler_info()["workers"].values())
-        # About two tasks per worker thread over the generation, so that a slow task does not
-        # leave the others idle.
-        chunk_samples = max(1, math.ceil(samples * candidates / max(1, 2 * threads)))
-    if chunk_samples < 1:
-        raise ValueError(f"chunk_samples = {chunk_samples}: expected at least 1")
-    return [(first, min(chunk_samples, samples - first))
-            for first in range(0, samples, chunk_samples)]
-
-
 def _evaluate_on(client, spec: tuple, tuner, candidates, seed: int, chunk_samples):
     outcomes = [tuner.rejection(values, seed) for values in candidates]
     simulated = [i for i, outcome in enumerate(outcomes) if outcome is None]
     if not simulated:
         return outcomes
-    chunks = _sample_chunks(tuner.samples_per_candidate, len(simulated), client, chunk_samples)
-    tasks = [(i, first, count) for i in simulated for first, count in chunks]
+    # About two tasks per worker thread over the generation, so that a slow task does not leave
+    # the others idle.
+    samples = tuner.samples_per_candidate
+    chunks = _chunks(samples, client, chunk_samples, name="chunk_samples", tasks_per_thread=2,
+                     work=samples * len(simulated))
+    tasks = [(i, begin, end - begin) for i in simulated for begin, end in chunks]
     futures = client.map(_simulate_samples, [spec] * len(tasks),
                          [candidates[i] for i, _, _ in tasks], [seed] * len(tasks),
                          [first for _, first, _ in tasks], [count for _, _, count in tasks])
