@@ -136,6 +136,12 @@ def _concatenate(chunks: Sequence[dict], plan) -> dict:
     return rows
 
 
+def _check_chunk_option(name: str, chunk: Optional[int], client) -> None:
+    """A chunk size sizes the tasks of a client: without one it would do nothing."""
+    if chunk is not None and client is None:
+        raise ValueError(f"{name} = {chunk}: only for a run on a dask client (client=)")
+
+
 def _chunks(items: int, client, chunk: Optional[int], *, name: str = "chunk_runs",
             tasks_per_thread: int = _CHUNKS_PER_THREAD,
             work: Optional[int] = None) -> List[Tuple[int, int]]:
@@ -167,11 +173,13 @@ def sweep(scenario, controllers=None, grid=None, monte_carlo=0, perturb=None,
     overrides: {key: value} or ["key=value"], applied after controller.kind (--set).
     client: a dask.distributed.Client: the runs go to its workers in chunks of chunk_runs
     consecutive runs (default: about four chunks per worker thread); None: threads local
-    threads. Either way the result equals the CLI's sweep.csv run for run.
+    threads (chunk_runs then raises ValueError: it would do nothing). Either way the result
+    equals the CLI's sweep.csv run for run.
     Raises seaforce.ConfigError for a bad option, before anything runs."""
     yaml, source = _base(scenario)
     spec = (yaml, source, _controllers(controllers), _overrides(overrides), _ranges(grid),
             int(monte_carlo), _perturbations(perturb), str(distribution), int(seed))
+    _check_chunk_option("chunk_runs", chunk_runs, client)
     plan = _plan(spec)
     if client is None:
         rows = plan.run(0, plan.runs, threads)

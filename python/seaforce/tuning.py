@@ -30,7 +30,7 @@ from typing import Dict, List, Optional, Tuple
 import numpy as np
 
 from . import _seaforce
-from .sweep_runs import _base, _chunks, _overrides, _perturbations, _text
+from .sweep_runs import _base, _check_chunk_option, _chunks, _overrides, _perturbations, _text
 
 
 def _parameters(params) -> Tuple[str, ...]:
@@ -162,7 +162,8 @@ def tune(scenario, controller=None, params=None, monte_carlo=0, perturb=None,
     controller.kind (--set).
     client: a dask.distributed.Client: each generation's candidates are evaluated on its
     workers in tasks of chunk_samples consecutive Monte Carlo samples of one candidate (default:
-    about two tasks per worker thread over a generation); None: here, on threads threads.
+    about two tasks per worker thread over a generation); None: here, on threads threads
+    (chunk_samples then raises ValueError: it would do nothing).
     Either way the result is the CLI's for the same options.
     Raises seaforce.ConfigError for a bad option, before anything runs."""
     if params is None:
@@ -173,6 +174,7 @@ def tune(scenario, controller=None, params=None, monte_carlo=0, perturb=None,
             _parameters(params), int(monte_carlo), _perturbations(perturb), str(distribution),
             int(seed), int(held_out_seed), str(metric), str(statistic),
             tuple(limits) if limits is not None else (), int(budget))
+    _check_chunk_option("chunk_samples", chunk_samples, client)
     tuner = _tuner(spec, int(threads))
     if client is None:
         return TuneResult(tuner, tuner.run())

@@ -109,3 +109,6 @@ def test_bad_options_raise_config_error_before_running():
         seaforce.sweep(seaforce.Scenario(), grid={"human.stifness": "1:2:2"})
     with pytest.raises(TypeError):
         seaforce.sweep(42)
+    # A chunk size without a cluster would do nothing.
+    with pytest.raises(ValueError, match="chunk_runs = 3: only for a run on a dask client"):
+        seaforce.sweep(seaforce.Scenario(), chunk_runs=3)

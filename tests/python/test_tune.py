@@ -166,3 +166,6 @@ def test_bad_options_raise_config_error_before_running():
                       statistic="median")
     with pytest.raises(TypeError):
         seaforce.tune(seaforce.Scenario(), "ila")
+    with pytest.raises(ValueError, match="chunk_samples = 2: only for a run on a dask client"):
+        seaforce.tune(seaforce.Scenario(), "ila", params={"controller.boundary_layer": (5, 40)},
+                      chunk_samples=2)
