@@ -84,6 +84,65 @@ TEST(Runner, RunsThreeSecondsAtThreeKilohertzAndCountsEveryPeriod) {
   EXPECT_EQ(r.controller, "ila");
 }
 
+/// The sim backend with one stall of `stall_s`, in the first read() at or after `stall_from_s`
+/// from start(): the loop's next wake-up lands whole periods later.
+class StallingActuator final : public ActuatorInterface {
+ public:
+  StallingActuator(const Scenario& s, double stall_from_s, double stall_s)
+      : sim_(s, {}),
+        stall_from_ns_(static_cast<std::int64_t>(stall_from_s * 1e9)),
+        stall_ns_(static_cast<std::int64_t>(stall_s * 1e9)) {}
+
+  [[nodiscard]] std::string_view name() const noexcept override { return sim_.name(); }
+  [[nodiscard]] EncoderSpec encoders() const noexcept override { return sim_.encoders(); }
+  void start() override {
+    sim_.start();
+    started_ns_ = monotonic_now_ns();
+  }
+  void stop() noexcept override { sim_.stop(); }
+  ReadStatus read(SensorSample& out) noexcept override {
+    const std::int64_t now = monotonic_now_ns();
+    if (!stalled_ && now >= started_ns_ + stall_from_ns_) {
+      stalled_ = true;
+      sleep_until_ns(now + stall_ns_);
+    }
+    return sim_.read(out);
+  }
+  void write(const ActuatorCommand& command) noexcept override { sim_.write(command); }
+  void enable() noexcept override { sim_.enable(); }
+  void disable() noexcept override { sim_.disable(); }
+  [[nodiscard]] bool enabled() const noexcept override { return sim_.enabled(); }
+
+  [[nodiscard]] bool stalled() const noexcept { return stalled_; }
+
+ private:
+  SimActuator sim_;
+  std::int64_t stall_from_ns_;
+  std::int64_t stall_ns_;
+  std::int64_t started_ns_ = 0;
+  bool stalled_ = false;
+};
+
+TEST(Runner, AStallAcrossTheEndOfTheRunSkipsItsLastDeadlinesAndRunsNoCycleAfterIt) {
+  // 600 deadlines in 0.2 s at 3 kHz; a 120-period stall starting within the last 60 periods
+  // misses every remaining deadline. They are skipped, not run late past the end, and not
+  // counted beyond the run (which once made cycles + skipped exceed the deadlines).
+  const Scenario s;
+  const double period = s.sim.control_period();
+  StallingActuator hardware(s, 0.2 - 60 * period, 120 * period);
+  RunnerOptions options;
+  options.duration = 0.2;
+  options.realtime.lock_memory = false;
+  Runner<AnyController> runner(hardware, s, lenient(s, hardware.encoders()), factory_for(s),
+                               options);
+  const RunReport r = runner.run();
+  ASSERT_TRUE(hardware.stalled());
+  EXPECT_EQ(r.expected_cycles, 600u);
+  EXPECT_EQ(r.cycles + r.skipped_periods, r.expected_cycles);
+  EXPECT_GE(r.skipped_periods, 1u) << "the stall missed the run's last deadline";
+  EXPECT_EQ(r.supervisor.accepted, r.cycles);
+}
+
 TEST(Runner, TakesNewParametersAndRequestsWhileRunning) {
   const Scenario s;
   SimActuator hardware(s, {});

@@ -222,8 +222,16 @@ class Runner {
     int decimation = 0;
     while (consumed < expected_cycles_ && !stop_.load(std::memory_order_relaxed)) {
       const Wakeup w = timer.wait();
-      consumed += 1 + w.skipped;
       if (w.overrun) ++overruns_;
+      if (w.skipped >= expected_cycles_ - consumed) {
+        // A stall across the run's end: its remaining deadlines were all missed, and a cycle
+        // now would run after the requested duration. Count them as skipped and stop, so that
+        // cycles + skipped periods is the run's deadlines exactly.
+        skipped_ += expected_cycles_ - consumed;
+        consumed = expected_cycles_;
+        break;
+      }
+      consumed += 1 + w.skipped;
       skipped_ += w.skipped;
       apply_requests();
 
