@@ -35,10 +35,13 @@ Wakeup PeriodicTimer::wait() noexcept {
       w.skipped = static_cast<std::uint64_t>(missed);
       skipped_ += w.skipped;
     }
+    // No sleep: the loop runs from `now`, and reading the clock again could put a preemption in
+    // between that makes lateness exceed the period the skip just bounded it by.
+    w.woke_ns = now;
   } else {
     sleep_until_ns(next_ns_);
+    w.woke_ns = monotonic_now_ns();
   }
-  w.woke_ns = monotonic_now_ns();
   w.deadline_ns = next_ns_;
   w.lateness_ns = w.woke_ns - w.deadline_ns;
   next_ns_ += period_ns_;
