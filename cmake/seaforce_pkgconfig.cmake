@@ -1,7 +1,8 @@
 # seaforce.pc: the installed libraries for pkg-config users (`pkg-config --cflags --libs
 # seaforce`). The libraries are static archives, so every library they use is listed under
-# Requires (not Requires.private), and an archive comes before the ones it depends on. MuJoCo is
-# left out: its Debian package ships no .pc file (link -lseaforce_mujoco -lmujoco by hand).
+# Requires (not Requires.private), and an archive comes before the ones it depends on. MuJoCo and
+# the optimiser components (tune, identification, calibration) are left out: Debian's MuJoCo,
+# pagmo and Ceres ship no .pc file to require, so these are found with find_package only.
 set(SEAFORCE_PC_REQUIRES "eigen3 yaml-cpp hdf5 zlib")
 set(SEAFORCE_PC_LIBS "-lseaforce_sweep -lseaforce_config -lseaforce_io -lseaforce -lseaforce_build_info -pthread")
 if(TARGET seaforce_rt)

@@ -6,6 +6,7 @@
 #include "seaforce/analysis/state_space.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
+#include "seaforce/model/human_parameters.hpp"
 
 namespace seaforce {
 
@@ -47,16 +48,16 @@ std::optional<std::string> SampledLoopSettings::validate(const std::string& pref
 }
 
 std::optional<std::string> PdMarginSweepSettings::validate(const std::string& prefix) const {
+  // The model's ranges are its declared ones (those of the plant it believes in). Its torque
+  // constant, unused here, is checked too: a NominalModel is valid or not as a whole.
+  if (auto error = model.validate(prefix + ".model")) return error;
   Validator v(prefix);
-  // The model fields are checked here rather than by NominalModel::validate(), which also
-  // checks the torque constant this analysis does not use.
-  v.positive("model.spring_stiffness", model.spring_stiffness, 1.0e9, "Nm/rad")
-      .positive("model.motor_inertia", model.motor_inertia, 1.0e6, "kg m^2")
-      .positive("model.link_inertia", model.link_inertia, 1.0e6, "kg m^2");
   if (!std::isnan(sm_lambda)) v.positive("sm_lambda", sm_lambda, 1.0e9, "rad/s");
   if (!std::isnan(lambda1)) v.positive("lambda1", lambda1, 1.0e9, "rad/s");
-  v.positive("min_human_inertia", min_human_inertia, 1.0e6, "kg m^2")
-      .positive("max_human_inertia", max_human_inertia, 1.0e6, "kg m^2")
+  // A logarithmic grid, so the smallest inertia must be positive; the largest is the human's.
+  const double human_max = HumanParameters::kInertia.hi;
+  v.positive("min_human_inertia", min_human_inertia, human_max, "kg m^2")
+      .positive("max_human_inertia", max_human_inertia, human_max, "kg m^2")
       .require(max_human_inertia >= min_human_inertia, "max_human_inertia",
                "must not be below min_human_inertia")
       .in_range_int("points", static_cast<long long>(points), 1, 100000);

@@ -278,6 +278,22 @@ TEST(PdLoop, InvalidParametersAreRejectedWithTheFieldName) {
   PdMarginSweepSettings settings;
   settings.max_human_inertia = 1e-6;
   EXPECT_THROW((void)pd_margin_sweep(settings), ConfigError);
+  // The model's ranges are the declared ones of the plant (k up to 1e6 Nm/rad), not wider ones
+  // of the analysis; the human inertia's is the human's (up to 10 kg m^2).
+  auto error_of = [](const PdMarginSweepSettings& s) { return s.validate().value_or(""); };
+  settings = PdMarginSweepSettings{};
+  EXPECT_EQ(error_of(settings), "");
+  settings.model.spring_stiffness = 2.0e6;
+  EXPECT_NE(error_of(settings).find("sweep.model.spring_stiffness"), std::string::npos)
+      << error_of(settings);
+  settings = PdMarginSweepSettings{};
+  settings.model.link_inertia = 20.0;
+  EXPECT_NE(error_of(settings).find("sweep.model.link_inertia"), std::string::npos)
+      << error_of(settings);
+  settings = PdMarginSweepSettings{};
+  settings.max_human_inertia = 20.0;
+  EXPECT_NE(error_of(settings).find("sweep.max_human_inertia"), std::string::npos)
+      << error_of(settings);
 }
 
 }  // namespace

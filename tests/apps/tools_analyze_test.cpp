@@ -230,6 +230,7 @@ TEST(ToolsAnalyze, BadOptionsExitWithTwoNamingTheProblem) {
       {{"analyze", "gains"}, "--bandwidth"},
       {{"analyze", "--inertia-min", "0"}, "--inertia-min = 0"},
       {{"analyze", "--inertia-min", "1", "--inertia-max", "0.1"}, "--inertia-max"},
+      {{"analyze", "--inertia-max", "20"}, "--inertia-max = 20 is out of range"},
       {{"analyze", "--derivative", "forward"}, "--derivative 'forward'"},
       {{"analyze", "--set", "controller.lambda9=3"}, "controller.lambda9"},
   };

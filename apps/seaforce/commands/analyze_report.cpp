@@ -14,6 +14,7 @@
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/field_values.hpp"
 #include "seaforce/core/validation.hpp"
+#include "seaforce/model/human_parameters.hpp"
 #include "tools/analysis_report.hpp"
 
 namespace seaforce::cli {
@@ -278,9 +279,12 @@ json boundary_section(const Scenario& s) {
 }  // namespace
 
 void AnalyzeSettings::validate_or_throw() const {
+  // The grid is logarithmic (a positive start) and spans human inertias, whose range is the
+  // human model's.
+  const double human_max = HumanParameters::kInertia.hi;
   Validator v;
-  v.positive("--inertia-min", min_human_inertia, 1.0e3, "kg m^2")
-      .positive("--inertia-max", max_human_inertia, 1.0e3, "kg m^2")
+  v.positive("--inertia-min", min_human_inertia, human_max, "kg m^2")
+      .positive("--inertia-max", max_human_inertia, human_max, "kg m^2")
       .in_range_int("--inertia-points", static_cast<long long>(inertia_points), 1, 1000)
       .require(inertia_points == 1 || max_human_inertia > min_human_inertia, "--inertia-max",
                "must be larger than --inertia-min");
