@@ -44,6 +44,16 @@ SupervisorConfig lenient(const Scenario& s, const EncoderSpec& e) {
   return c;
 }
 
+/// A lenient run of `duration` seconds without locking memory.
+RunReport run_unlocked(ActuatorInterface& hardware, const Scenario& s, double duration) {
+  RunnerOptions options;
+  options.duration = duration;
+  options.realtime.lock_memory = false;
+  Runner<AnyController> runner(hardware, s, lenient(s, hardware.encoders()), factory_for(s),
+                               options);
+  return runner.run();
+}
+
 /// Waits (bounded) until pred() holds.
 bool eventually(const std::function<bool()>& pred, double seconds = 5.0) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -130,12 +140,7 @@ TEST(Runner, AStallAcrossTheEndOfTheRunSkipsItsLastDeadlinesAndRunsNoCycleAfterI
   const Scenario s;
   const double period = s.sim.control_period();
   StallingActuator hardware(s, 0.2 - 60 * period, 120 * period);
-  RunnerOptions options;
-  options.duration = 0.2;
-  options.realtime.lock_memory = false;
-  Runner<AnyController> runner(hardware, s, lenient(s, hardware.encoders()), factory_for(s),
-                               options);
-  const RunReport r = runner.run();
+  const RunReport r = run_unlocked(hardware, s, 0.2);
   ASSERT_TRUE(hardware.stalled());
   EXPECT_EQ(r.expected_cycles, 600u);
   EXPECT_EQ(r.cycles + r.skipped_periods, r.expected_cycles);
@@ -312,12 +317,7 @@ TEST(Runner, ReportsTheReactionAndTheFinalController) {
   SimulatedDriveOptions d;
   d.faults.add({SampleFaultKind::kDrop, 600, 300, 0.0});
   SimActuator hardware(s, d);
-  RunnerOptions options;
-  options.duration = 0.5;
-  options.realtime.lock_memory = false;
-  Runner<AnyController> runner(hardware, s, lenient(s, hardware.encoders()), factory_for(s),
-                               options);
-  const RunReport r = runner.run();
+  const RunReport r = run_unlocked(hardware, s, 0.5);
   EXPECT_EQ(r.final_state, SupervisorState::kFault);
   EXPECT_EQ(r.first_fault, SafetyFault::kSampleMissing);
   EXPECT_GT(r.fault_periods, 0u);
