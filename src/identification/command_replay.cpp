@@ -6,8 +6,9 @@ namespace seaforce {
 
 CommandReplay::CommandReplay(const Scenario& scenario)
     : sea_(scenario),
-      mean_reading_offset_(
-          -0.5 * EncoderQuantizer(scenario.sensors.encoder_resolution_deg).resolution()) {}
+      mean_reading_offset_(EncoderQuantizer(scenario.sensors.encoder_resolution_deg,
+                                            scenario.sensors.encoder_reading)
+                               .mean_reading_offset()) {}
 
 void CommandReplay::run(std::span<const double> tau_m, std::span<double> theta_m,
                         std::span<double> theta_h) noexcept {

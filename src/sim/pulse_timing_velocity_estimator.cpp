@@ -49,8 +49,8 @@ std::int64_t PulseTimingVelocityEstimator::crossing_ticks(double boundary, doubl
 void PulseTimingVelocityEstimator::start_direction(std::int64_t from, int direction, double t0,
                                                    double angle0, double t1,
                                                    double angle1) noexcept {
-  // Count c spans [c r, (c + 1) r): going up from c crosses (c + 1) r, going down crosses c r.
-  const double first_boundary = quantizer_.angle(direction > 0 ? from + 1 : from);
+  // Going up from count c crosses into c + 1 at its lower edge; going down leaves c at its own.
+  const double first_boundary = quantizer_.lower_edge(direction > 0 ? from + 1 : from);
   reference_ticks_ = crossing_ticks(first_boundary, t0, angle0, t1, angle1);
   reference_count_ = from + direction;
   direction_ = direction;
@@ -130,9 +130,9 @@ PulseTimingVelocityEstimator::PendingEdges PulseTimingVelocityEstimator::each_ed
 }
 
 void PulseTimingVelocityEstimator::time_last_edge() noexcept {
-  // The last boundary crossed: n r going up to count n, (n + 1) r going down to it.
+  // The last boundary crossed: count n's lower edge going up to n, n + 1's going down to it.
   const EdgeStep& e = last_edge_;
-  const double boundary = quantizer_.angle(e.angle1 > e.angle0 ? e.count : e.count + 1);
+  const double boundary = quantizer_.lower_edge(e.angle1 > e.angle0 ? e.count : e.count + 1);
   last_ticks_ = crossing_ticks(boundary, e.t0, e.angle0, e.t1, e.angle1);
   last_untimed_ = false;
 }

@@ -41,7 +41,7 @@ SimulatedSea::SimulatedSea(const Scenario& scenario, std::unique_ptr<PlantEngine
       human_(scenario.human, scenario.sim.substep(), scenario.sim.seed),
       current_loop_(scenario.plant, scenario.controller.nominal().torque_constant),
       delay_(scenario.sensors.actuation_delay_samples),
-      quantizer_(scenario.sensors.encoder_resolution_deg),
+      quantizer_(scenario.sensors.encoder_resolution_deg, scenario.sensors.encoder_reading),
       noise_(scenario.sensors.angle_noise, scenario.sim.seed),
       pulse_m_(quantizer_, scenario.sensors.pulse_timer_resolution, scenario.sensors.pulse_timeout),
       pulse_h_(quantizer_, scenario.sensors.pulse_timer_resolution, scenario.sensors.pulse_timeout),

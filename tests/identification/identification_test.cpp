@@ -105,6 +105,45 @@ TEST(Identification, RecoversTheHandFromAQuantisedNoisyLog) {
   }
 }
 
+TEST(Identification, EncodersThatReadTheNearestCountAreFitWhenTheScenarioSaysSo) {
+  // A log from encoders that read the nearest count is half a count above a flooring one's, on
+  // average. Told so (sensors.encoder_reading = nearest), the fit recovers the hand as from a
+  // flooring log; assuming floor, it fits worse and moves the estimates.
+  Scenario real = truth();
+  set_field(real, "sensors.encoder_reading", "nearest");
+  const LoggedRun log = simulate_logged_run(real);
+  const std::vector<std::pair<std::string, double>> off = {
+      {"human.stiffness", 0.7}, {"human.damping", 1.4}, {"human.inertia", 0.6}};
+  const std::vector<std::string> specs = {"human.stiffness", "human.damping", "human.inertia"};
+
+  const Scenario told = perturbed(real, off);
+  const IdentificationResult right = identify(told, log, parameters(told, specs));
+  ASSERT_TRUE(right.solver.converged) << right.solver.message;
+  Scenario assumed = told;
+  set_field(assumed, "sensors.encoder_reading", "floor");
+  const IdentificationResult wrong = identify(assumed, log, parameters(assumed, specs));
+  ASSERT_TRUE(wrong.solver.converged) << wrong.solver.message;
+
+  // Measured when this was written: K 7.99975 in [7.99903, 8.00047] told, 7.99286 in
+  // [7.99143, 7.99429] assuming floor; B and J alike; residual 9.2e-5 against 1.8e-4 rad.
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const ParameterEstimate& e = right.estimates[i];
+    const ParameterEstimate& biased = wrong.estimates[i];
+    const double truth_value = value(real, specs[i]);
+    EXPECT_EQ(e.identifiability, Identifiability::kIdentified) << specs[i] << e.reason;
+    EXPECT_NEAR(e.estimate, truth_value, 0.01 * truth_value) << specs[i];
+    EXPECT_LE(e.interval_lower, truth_value) << specs[i];
+    EXPECT_GE(e.interval_upper, truth_value) << specs[i];
+    EXPECT_TRUE(biased.interval_upper < truth_value || biased.interval_lower > truth_value)
+        << specs[i] << ": the half-count offset, absorbed, moves the interval off the truth";
+  }
+  for (std::size_t k = 0; k < right.signals.size(); ++k) {
+    EXPECT_LT(right.signals[k].rms_fitted, 1.0e-4) << right.signals[k].name;
+    EXPECT_LT(right.signals[k].rms_fitted, 0.6 * wrong.signals[k].rms_fitted)
+        << right.signals[k].name;
+  }
+}
+
 TEST(Identification, HandInertiaOfALinkThatNeverMovesIsNotGivenANumber) {
   // The hand holds the link rigidly (K = 10^4 Nm/rad): the link moves less than one encoder
   // count, so nothing in the log depends on the hand's inertia; the spring still is.

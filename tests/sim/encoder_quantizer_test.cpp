@@ -23,6 +23,45 @@ TEST(EncoderQuantizer, FloorsToWholeCountsOnBothSidesOfZero) {
   EXPECT_EQ(q.counts(-1.0), -3184);
 }
 
+TEST(EncoderQuantizer, ReadingTheNearestCountCentresTheCountsOnTheirAngles) {
+  const EncoderQuantizer q(0.018, EncoderReading::kNearest);
+  const double r = q.resolution();
+  EXPECT_EQ(q.counts(0.0), 0);
+  EXPECT_EQ(q.counts(0.49 * r), 0);
+  EXPECT_EQ(q.counts(-0.49 * r), 0);
+  EXPECT_EQ(q.counts(0.51 * r), 1);
+  EXPECT_EQ(q.counts(-0.51 * r), -1);
+  EXPECT_EQ(q.counts(2.6 * r), 3);
+  EXPECT_EQ(q.counts(-2.6 * r), -3);
+  EXPECT_EQ(q.counts(1.0), 3183);  // 3183.1 counts
+  EXPECT_EQ(q.counts(-1.0), -3183);
+  EXPECT_NEAR(q.quantize(2.6 * r), 3.0 * r, 1e-18);
+  // Count n is read from its lower edge (n - 1/2) r on; a floored count from n r.
+  EXPECT_NEAR(q.lower_edge(3), 2.5 * r, 1e-18);
+  EXPECT_EQ(EncoderQuantizer(0.018).lower_edge(3), EncoderQuantizer(0.018).angle(3));
+  EXPECT_EQ(q.counts(q.lower_edge(3) + 1e-12), 3);
+  EXPECT_EQ(q.counts(q.lower_edge(3) - 1e-12), 2);
+  EXPECT_EQ(q.counts(kNaN), 0);
+  EXPECT_EQ(q.counts(1.0e300), 4000000000000000000);
+}
+
+TEST(EncoderQuantizer, TheMeanReadingErrorIsMinusHalfACountForFloorAndZeroForNearest) {
+  // Angles spread evenly over many counts: the mean of (reading - angle) is what the
+  // identification's replay adds to its true angles.
+  for (const EncoderReading reading : {EncoderReading::kFloor, EncoderReading::kNearest}) {
+    const EncoderQuantizer q(0.018, reading);
+    const double r = q.resolution();
+    double sum = 0.0;
+    const int n = 100000;
+    for (int i = 0; i < n; ++i) {
+      const double angle = -50.0 * r + 100.0 * r * (i + 0.5) / n;
+      sum += q.quantize(angle) - angle;
+    }
+    EXPECT_NEAR(sum / n, q.mean_reading_offset(), 1e-4 * r);
+    EXPECT_NEAR(q.mean_reading_offset(), reading == EncoderReading::kFloor ? -0.5 * r : 0.0, 1e-18);
+  }
+}
+
 TEST(EncoderQuantizer, CountsAreInt64AndSaturateInsteadOfOverflowing) {
   const EncoderQuantizer q(0.018);
   EXPECT_EQ(q.counts(1.0e6), 3183098861);  // beyond int32

@@ -48,6 +48,24 @@ TEST(PulseTimingVelocityEstimator, HandComputedSlowRampUsesOneInterPeriod) {
   EXPECT_NEAR(v.last_edge_time(), 2.5e-3, 1e-12);
 }
 
+TEST(PulseTimingVelocityEstimator, EncodersReadingTheNearestCountHaveTheirEdgesHalfACountLower) {
+  // Reading the nearest count, 1 mrad per count, theta = 1 rad/s t crosses the edges at 0.5,
+  // 1.5, 2.5 mrad: the same times as the flooring encoder of the test above on 0.5 mrad + t.
+  PulseTimingVelocityEstimator v(EncoderQuantizer(1.0e-3 * 180.0 / kPi, EncoderReading::kNearest),
+                                 1.0e-6, 0.02);
+  const auto out = run(
+      v, [](double t) { return t; }, 9);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(out[k], 0.0) << k;
+  for (int k = 4; k < 8; ++k) EXPECT_NEAR(out[k], 1.0, 1e-9) << k;
+  EXPECT_NEAR(v.last_edge_time(), 2.5e-3, 1e-12);
+  // And going down: from 0.4 mrad at -1 rad/s, count 0 is left at -0.5 mrad (t = 0.9 ms), then
+  // -1.5 mrad (1.9 ms).
+  const auto down = run(
+      v, [](double t) { return 0.4e-3 - t; }, 7);
+  EXPECT_NEAR(down[5], -1.0, 1e-9);  // 2.0 ms: the second edge gives the first inter-period
+  EXPECT_NEAR(v.last_edge_time(), 1.9e-3, 1e-12);
+}
+
 TEST(PulseTimingVelocityEstimator, ConstantVelocityIsExactToTheTimerResolution) {
   const EncoderQuantizer q(0.018);
   const double r = q.resolution();

@@ -9,9 +9,10 @@
 ///
 /// Row i of the prediction is the state at the start of period i, before tau_m[i] is applied,
 /// which is when a logged row's angles were read. The prediction is the mean reading of the
-/// scenario's encoders at the true angle: an encoder floors to whole counts, so it reads half a
-/// count below the angle on average, and a perfect model leaves the zero-mean quantisation error
-/// (+-half a count) and the noise in the residual.
+/// scenario's encoders at the true angle (sensors.encoder_reading): a flooring encoder reads half
+/// a count below the angle on average, one that reads the nearest count reads it on average, and
+/// a perfect model leaves the zero-mean quantisation error (+-half a count) and the noise in the
+/// residual.
 
 #include <span>
 
@@ -31,7 +32,7 @@ class CommandReplay {
 
  private:
   SimulatedSea sea_;
-  double mean_reading_offset_;  // minus half a count [rad]
+  double mean_reading_offset_;  // EncoderQuantizer::mean_reading_offset() [rad]
 };
 
 }  // namespace seaforce

@@ -13,6 +13,7 @@
 #include "seaforce/core/field_spec.hpp"
 #include "seaforce/core/validation_error.hpp"
 #include "seaforce/sim/actuation_delay.hpp"
+#include "seaforce/sim/encoder_quantizer.hpp"
 
 namespace seaforce {
 
@@ -29,6 +30,7 @@ inline constexpr std::array<std::string_view, 2> kVelocityEstimatorNames = {"pul
 
 struct SensorParameters {
   double encoder_resolution_deg = 0.018;  ///< both encoders [deg]; 0 disables quantisation
+  EncoderReading encoder_reading = EncoderReading::kFloor;  ///< how both read a count
   VelocityEstimatorKind velocity_estimator = VelocityEstimatorKind::kPulseTiming;
   double pulse_timer_resolution = 1.0e-7;  ///< edge time-stamp tick [s]
   double pulse_timeout = 0.02;             ///< no edge for this long: velocity is zero [s]
@@ -44,6 +46,10 @@ struct SensorParameters {
     v.field("encoder_resolution_deg", encoder_resolution_deg,
             {"deg", closed(0.0, 10.0),
              "resolution of both encoders (0.018 on the prototype); 0 = no quantisation"});
+    v.field("encoder_reading", encoder_reading,
+            {.doc = "how both encoders read a count: floor ([n r, (n + 1) r) reads n r, a "
+                    "quadrature counter zeroed on an edge) or nearest ([(n - 1/2) r, "
+                    "(n + 1/2) r) reads n r)"});
     v.field("velocity_estimator", velocity_estimator,
             {.doc = "pulse_timing: encoder pulse inter-periods (the prototype); "
                     "finite_difference: low-passed backward difference"});
