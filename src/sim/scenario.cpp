@@ -58,8 +58,21 @@ std::optional<ValidationError> Scenario::field_error() const {
                        closed(0.0, sim.substep()), "s (the plant sub-step)")) {
     return e;
   }
-  return outside("sensors.pulse_timeout", sensors.pulse_timeout, closed(period, 10.0),
-                 "s (from one control period)");
+  if (auto e = outside("sensors.pulse_timeout", sensors.pulse_timeout, closed(period, 10.0),
+                       "s (from one control period)")) {
+    return e;
+  }
+  // Without quantisation there are no counts to read: a reading other than the default would
+  // silently do nothing.
+  if (sensors.encoder_reading != EncoderReading::kFloor && sensors.encoder_resolution_deg == 0.0) {
+    return ValidationError{
+        "sensors.encoder_reading",
+        std::string(kEncoderReadingNames[static_cast<std::size_t>(sensors.encoder_reading)]), "",
+        "",
+        "has no effect with sensors.encoder_resolution_deg = 0 (no "
+        "quantisation): leave it at floor"};
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> Scenario::validate_fields() const {

@@ -232,6 +232,17 @@ TEST(FieldTable, CrossFieldRulesNameTheirField) {
   EXPECT_EQ(error->path, "reference.start_time");
   EXPECT_EQ(error->message(),
             "reference.start_time = 3 leaves no time for the chirp: must be < sim.duration = 3 s");
+
+  // A setting that would do nothing is refused: no counts to read without quantisation.
+  Scenario unquantised;
+  unquantised.sensors.encoder_resolution_deg = 0.0;
+  EXPECT_FALSE(unquantised.field_error().has_value());
+  unquantised.sensors.encoder_reading = EncoderReading::kNearest;
+  error = unquantised.field_error();
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->message(),
+            "sensors.encoder_reading = nearest has no effect with sensors.encoder_resolution_deg "
+            "= 0 (no quantisation): leave it at floor");
 }
 
 TEST(FieldTable, DefaultScenarioIsValid) { EXPECT_EQ(Scenario{}.validate(), std::nullopt); }

@@ -49,7 +49,7 @@ struct SensorParameters {
     v.field("encoder_reading", encoder_reading,
             {.doc = "how both encoders read a count: floor ([n r, (n + 1) r) reads n r, a "
                     "quadrature counter zeroed on an edge) or nearest ([(n - 1/2) r, "
-                    "(n + 1/2) r) reads n r)"});
+                    "(n + 1/2) r) reads n r; needs encoder_resolution_deg > 0)"});
     v.field("velocity_estimator", velocity_estimator,
             {.doc = "pulse_timing: encoder pulse inter-periods (the prototype); "
                     "finite_difference: low-passed backward difference"});
