@@ -340,6 +340,9 @@ std::vector<SampleOutcome> Tuner::sample_outcomes(const SweepPlan& plan, std::si
                                                   std::size_t count) const {
   const std::vector<SweepRow> rows = run_sweep(plan, {first, first + count}, spec_.threads);
   const std::size_t metric = plan.layout().metric_index(spec_.metric);
+  std::vector<std::size_t> limit_metrics;
+  for (const MetricLimit& l : limits_)
+    limit_metrics.push_back(plan.layout().metric_index(l.metric));
   std::vector<SampleOutcome> out;
   out.reserve(rows.size());
   for (const SweepRow& row : rows) {
@@ -348,9 +351,7 @@ std::vector<SampleOutcome> Tuner::sample_outcomes(const SweepPlan& plan, std::si
     o.value = s.values[metric];
     o.diverged = s.diverged;
     o.divergence_reason = s.divergence_reason;
-    for (const MetricLimit& l : limits_) {
-      o.limit_values.push_back(s.values[plan.layout().metric_index(l.metric)]);
-    }
+    for (const std::size_t k : limit_metrics) o.limit_values.push_back(s.values[k]);
     out.push_back(std::move(o));
   }
   return out;
