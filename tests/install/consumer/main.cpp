@@ -22,18 +22,15 @@
 #include <seaforce/sim/closed_loop.hpp>
 #include <sstream>
 #include <string>
+
+#include "consumer_check.hpp"
 #ifdef CONSUMER_WITH_MUJOCO
 #include <seaforce/mujoco/mujoco_plant_engine.hpp>
 #endif
 
 namespace {
 
-int failures = 0;
-
-void check(bool ok, const char* what) {
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what);
-  if (!ok) ++failures;
-}
+using consumer::check;
 
 // After the first reference period, so that the start of the integral surface is left out.
 double tracking_rms(const seaforce::SimulationResult& r) {
@@ -119,5 +116,5 @@ int main(int argc, char** argv) {
   std::printf("MuJoCo: RMS tracking error %.5f Nm\n", tracking_rms(mujoco));
   check(tracking_rms(mujoco) < 0.05, "on MuJoCo too, the RMS tracking error is below 50 mNm");
 #endif
-  return failures == 0 ? 0 : 1;
+  return consumer::exit_code();
 }

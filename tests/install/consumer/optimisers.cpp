@@ -21,14 +21,11 @@
 #include <seaforce/tune/tuner.hpp>
 #include <vector>
 
+#include "consumer_check.hpp"
+
 namespace {
 
-int failures = 0;
-
-void check(bool ok, const char* what) {
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what);
-  if (!ok) ++failures;
-}
+using consumer::check;
 
 void identification(const seaforce::Scenario& truth) {
   const seaforce::LoggedRun log = seaforce::simulate_logged_run(truth);
@@ -102,5 +99,5 @@ int main(int argc, char** argv) {
     std::printf("FAIL: %s\n", e.what());
     return 1;
   }
-  return failures == 0 ? 0 : 1;
+  return consumer::exit_code();
 }
