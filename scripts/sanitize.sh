@@ -12,6 +12,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 sanitizers=${1:-address,undefined}
 build=${SEAFORCE_BUILD_DIR:-$root/build-sanitize}
 bash "$root/scripts/install-deps.sh"
+source "$root/scripts/ccache-env.sh"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

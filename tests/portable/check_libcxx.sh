@@ -10,6 +10,7 @@ mkdir -p "$work"
 rm -f "$work"/*.o
 compiler=${SEAFORCE_LIBCXX_COMPILER:-clang++}
 command -v "$compiler" >/dev/null || { echo "check_libcxx: $compiler not found" >&2; exit 1; }
+source "$root/scripts/ccache-env.sh"
 launcher=()
 command -v ccache >/dev/null && launcher=(ccache)
 # -O1: the numbers do not depend on the optimisation level (IEEE arithmetic, no fast-math, no
