@@ -110,6 +110,15 @@ endif()
 
 if(SEAFORCE_BUILD_RT)
   add_subdirectory(src/rt)
+  # The live monitor of `seaforce run` (src/monitor), with Debian's cpp-httplib.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+  if(HTTPLIB_FOUND AND TARGET seaforce_config)
+    add_subdirectory(src/monitor)
+  else()
+    message(WARNING "cpp-httplib not found (apt-get install libcpp-httplib-dev): `seaforce run "
+                    "--monitor` disabled")
+  endif()
 endif()
 if(SEAFORCE_BUILD_APPS)
   add_subdirectory(apps/seaforce)

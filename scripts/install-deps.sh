@@ -37,16 +37,35 @@ packages=(
   # Ceres: the bounded least-squares fit and its covariance of `seaforce identify`
   # (src/identification).
   libceres-dev
+  # The live monitor of `seaforce run --monitor` (src/monitor, docs/monitor.md): cpp-httplib
+  # serves the page; chromium (headless) is the browser of its test, driven by puppeteer-core.
+  libcpp-httplib-dev chromium
 )
+# Node.js and npm for the page's pinned packages (web/package-lock.json): Debian's, unless a node
+# with its npm is there already (a NodeSource nodejs carries npm and conflicts with Debian's npm).
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[[ ${#missing[@]} -eq 0 ]] && exit 0
+if [[ ${#missing[@]} -gt 0 ]]; then
+  SUDO=""
+  [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  echo "seaforce: installing Debian packages: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
 
-SUDO=""
-[[ $(id -u) -ne 0 ]] && SUDO="sudo"
-echo "seaforce: installing Debian packages: ${missing[*]}"
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The page's npm packages, exactly as web/package-lock.json pins them: uPlot (served by the
+# binary, so the page needs no network) and puppeteer-core for the browser test. No install
+# scripts run, and no browser is downloaded: the test uses Debian's /usr/bin/chromium. Skipped
+# when web/node_modules already holds this lockfile's packages.
+web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
+if ! cmp -s "$web/package-lock.json" "$web/node_modules/.seaforce-lock.json"; then
+  echo "seaforce: npm ci in $web"
+  (cd "$web" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --ignore-scripts --no-audit --no-fund)
+  cp "$web/package-lock.json" "$web/node_modules/.seaforce-lock.json"
+fi

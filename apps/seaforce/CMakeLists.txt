@@ -17,7 +17,8 @@ target_include_directories(seaforce_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seaforce_cli PRIVATE seaforce::seaforce seaforce::build_info seaforce_config seaforce_sweep seaforce_tune seaforce_io
                                            nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt
                                            Threads::Threads seaforce_warnings)
-foreach(optional_target seaforce_rt seaforce_mujoco seaforce_identification seaforce_calibration)
+foreach(optional_target seaforce_rt seaforce_monitor seaforce_mujoco seaforce_identification
+                        seaforce_calibration)
   if(TARGET ${optional_target})
     target_link_libraries(seaforce_cli PRIVATE ${optional_target})
     string(TOUPPER ${optional_target} upper)

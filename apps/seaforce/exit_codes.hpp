@@ -5,7 +5,8 @@
 ///   0  success
 ///   1  a runtime failure (an output cannot be written, a socket error, ...)
 ///   2  a configuration or usage error (ConfigError, UsageError, a CLI11 parse error)
-///   3  `seaforce run` ended with the safety supervisor in fault (unless --allow-fault-exit-zero)
+///   3  `seaforce run` ended with the safety supervisor in fault (unless --allow-fault-exit-zero),
+///      or the operator stopped it from the monitor page (--monitor)
 ///   4  a simulation produced NaN or Inf (simulate, sweep, reproduce), or a claim of reproduce
 ///      rests on one: the outputs are written and kept for inspection, but the result is not to
 ///      be trusted

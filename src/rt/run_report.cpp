@@ -50,6 +50,12 @@ void print_report(std::ostream& out, const RunReport& r) {
     out << "  safe reaction: " << r.fault_periods << " periods in fault, " << r.fault_torque_periods
         << " with torque, max |torque| " << r.fault_max_abs_torque << " Nm\n";
   }
+  if (!r.stop.reason.empty()) {
+    out << "  stopped: " << r.stop.reason << "; the loop saw it " << r.stop.seen_after_request * 1e6
+        << " us after the request and " << r.stop.periods_after_request
+        << " periods began after it; zero torque written " << r.stop.zero_torque_after_seen * 1e6
+        << " us after the loop saw it\n";
+  }
   out << "  tracking while active (" << r.active_cycles << " cycles): RMS error "
       << r.rms_error * 1e3 << " mNm, max " << r.max_abs_error * 1e3 << " mNm\n";
 }

@@ -9,8 +9,8 @@
 namespace seaforce::rt {
 
 TraceLogger::TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path,
-                         RecordedTrace* keep)
-    : ring_(ring), keep_(keep) {
+                         RecordedTrace* keep, TelemetryPublisher* telemetry)
+    : ring_(ring), keep_(keep), telemetry_(telemetry) {
   if (csv_path.empty()) return;
   file_ = std::fopen(csv_path.c_str(), "w");
   if (file_ == nullptr) {
@@ -51,6 +51,7 @@ void TraceLogger::drain() noexcept {
         keep_ = nullptr;
       }
     }
+    if (telemetry_ != nullptr) telemetry_->offer(*record);
   }
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The library's folders are layers: a folder includes only itself and the folders below it.
-#   core  <-  model  <-  control  <-  analysis  <-  sim
+#   core  <-  model  <-  control  <-  analysis  <-  sim   (<- config, rt <- monitor)
 # (model is the plant and the human; control the laws, which see only nominal models; analysis
 # studies signals, transfer functions and loops; sim runs scenarios and judges their runs with
 # analysis' metrics.) Fails listing every include that points upwards or sideways,
@@ -14,6 +14,9 @@ declare -A allowed=(
   [control]="core model control"
   [sim]="core model control analysis sim"
   [analysis]="core model control analysis"
+  # The live monitor of `seaforce run` sits on top: the real-time runner, the configuration
+  # (gain changes go through apply_override) and what those stand on.
+  [monitor]="core model control analysis sim config rt monitor"
 )
 status=0
 for area in "${!allowed[@]}"; do

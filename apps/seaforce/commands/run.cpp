@@ -5,7 +5,8 @@
 /// (docs/realtime.md). Parameters can be changed while it runs: --watch reloads the config file
 /// when it changes, --commands reads `set controller.KEY=VALUE`, `enable`, `disable`, `clear`,
 /// `status` and `stop` lines from standard input. A run that ends with the supervisor in fault
-/// exits with kExitFault (exit_codes.hpp) unless --allow-fault-exit-zero.
+/// exits with kExitFault (exit_codes.hpp) unless --allow-fault-exit-zero. --monitor HOST:PORT
+/// serves the operator's live page (docs/monitor.md); a stop from it also exits kExitFault.
 
 #ifdef SEAFORCE_RT_AVAILABLE
 
@@ -45,6 +46,11 @@
 #include "seaforce/rt/sim_actuator.hpp"
 #include "seaforce/rt/udp_actuator.hpp"
 #include "trace_format_option.hpp"
+#ifdef SEAFORCE_MONITOR_AVAILABLE
+#include "data_paths.hpp"
+#include "seaforce/monitor/monitor_secret.hpp"
+#include "seaforce/monitor/run_monitor.hpp"
+#endif
 
 namespace seaforce::cli {
 namespace {
@@ -69,6 +75,10 @@ struct RunOptions {
   bool commands = false;
   bool allow_fault_exit_zero = false;
   bool quiet = false;
+  // the operator's page (docs/monitor.md)
+  std::string monitor;
+  bool monitor_allow_remote = false;
+  std::string monitor_secret_file;
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -295,6 +305,41 @@ std::optional<Scenario> reload_controller(const RunOptions& o, const Scenario& l
   return next;
 }
 
+#ifdef SEAFORCE_MONITOR_AVAILABLE
+using LiveMonitor = monitor::RunMonitor<Runner<AnyController>>;
+
+std::unique_ptr<LiveMonitor> start_monitor(const RunOptions& o, Runner<AnyController>& runner,
+                                           Scenario& live, TelemetryPublisher& telemetry,
+                                           const ActuatorInterface& hardware,
+                                           const SupervisorConfig& supervisor, double duration) {
+  monitor::MonitorOptions m;
+  m.address = o.monitor;
+  m.allow_remote = o.monitor_allow_remote;
+  m.secret = o.monitor_secret_file.empty()
+                 ? monitor::make_monitor_secret()
+                 : monitor::read_monitor_secret(o.monitor_secret_file, "--monitor-secret-file");
+  m.web_dir = data_dir() / "web";
+  monitor::MonitorMeta meta{live.name,
+                            std::string(to_string(live.controller.kind())),
+                            std::string(hardware.name()),
+                            live.sim.control_rate,
+                            telemetry.options().rate,
+                            duration,
+                            supervisor.torque_limit,
+                            {}};
+  auto view = std::make_unique<LiveMonitor>(m, runner, live, telemetry, meta);
+  view->server().start();
+  const std::string url = view->server().url();
+  std::cout << "seaforce run: monitor at "
+            << (o.monitor_secret_file.empty()
+                    ? url
+                    : url.substr(0, url.find("?secret=")) + "?secret=<the secret in " +
+                          o.monitor_secret_file + ">")
+            << std::endl;
+  return view;
+}
+#endif
+
 void run(const RunOptions& o) {
   const RealtimeConfig settings = load_realtime(o.realtime, "run", kRunSections);  // ConfigError
   const Scenario& scenario = settings.scenario;
@@ -323,6 +368,17 @@ void run(const RunOptions& o) {
   options.trace_decimation = settings.runner.trace_every;
   options.auto_enable = settings.runner.enable;
   options.mode = settings.runner.mode;
+  if (o.monitor.empty() && (o.monitor_allow_remote || !o.monitor_secret_file.empty())) {
+    throw UsageError(
+        std::string(o.monitor_allow_remote ? "--monitor-allow-remote" : "--monitor-secret-file") +
+        " needs --monitor HOST:PORT: without it no page is served");
+  }
+#ifdef SEAFORCE_MONITOR_AVAILABLE
+  std::optional<TelemetryPublisher> telemetry;
+  if (!o.monitor.empty()) options.telemetry = &telemetry.emplace();
+#else
+  if (!o.monitor.empty()) throw UsageError("--monitor: this build has no monitor (cpp-httplib)");
+#endif
   const double dt = scenario.sim.control_period();
   Runner<AnyController> runner(
       *hardware, scenario, supervisor,
@@ -337,6 +393,14 @@ void run(const RunOptions& o) {
     std::cout << "until stopped" << std::endl;
   }
 
+  // The main thread owns `live`: --watch, --commands and the page's gain changes all go here.
+  Scenario live = scenario;
+#ifdef SEAFORCE_MONITOR_AVAILABLE
+  std::unique_ptr<LiveMonitor> view;
+  if (telemetry) {
+    view = start_monitor(o, runner, live, *telemetry, *hardware, supervisor, options.duration);
+  }
+#endif
   g_interrupted = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -354,7 +418,6 @@ void run(const RunOptions& o) {
 
   // The main thread watches for signals, file changes and command lines; the loop never waits
   // for it.
-  Scenario live = scenario;
   std::filesystem::file_time_type stamp{};
   const bool watching = o.watch;
   if (watching) stamp = std::filesystem::last_write_time(o.realtime.scenario.config);
@@ -370,7 +433,10 @@ void run(const RunOptions& o) {
   }
   while (!finished) {
     if (progress) progress->set_done(runner.cycles());
-    if (g_interrupted) runner.request_stop();
+    if (g_interrupted) runner.request_stop("interrupted");
+#ifdef SEAFORCE_MONITOR_AVAILABLE
+    if (view) view->server().serve_pending();
+#endif
     if (stdin_open) {
       pollfd p{STDIN_FILENO, POLLIN, 0};
       if (::poll(&p, 1, 50) > 0) {
@@ -413,6 +479,12 @@ void run(const RunOptions& o) {
     }
   }
   loop.join();
+#ifdef SEAFORCE_MONITOR_AVAILABLE
+  if (view) {
+    view->server().finish(report.stop.reason.empty() ? "ran its duration" : report.stop.reason);
+    view->server().stop();
+  }
+#endif
   if (progress) {
     progress->set_done(runner.cycles());
     progress->finish();
@@ -433,6 +505,24 @@ void run(const RunOptions& o) {
   if (!o.json.empty()) {
     nlohmann::json j = to_json(report, supervisor);
     j["build"] = build_info_json();
+    if (!report.stop.reason.empty()) {
+      j["stop"] = {{"reason", report.stop.reason},
+                   {"seen_after_request_us", report.stop.seen_after_request * 1e6},
+                   {"periods_after_request", report.stop.periods_after_request},
+                   {"zero_torque_after_seen_us", report.stop.zero_torque_after_seen * 1e6}};
+    }
+#ifdef SEAFORCE_MONITOR_AVAILABLE
+    if (view) {
+      nlohmann::json events = nlohmann::json::array();
+      for (const monitor::OperatorEvent& e : view->server().events()) {
+        events.push_back({{"run_time_s", e.run_time},
+                          {"wall_time", e.wall_time},
+                          {"kind", e.kind},
+                          {"text", e.text}});
+      }
+      j["operator"] = events;
+    }
+#endif
     replace_file(o.json, j.dump(2) + "\n");
   }
   if (report.final_state == SupervisorState::kFault && !o.allow_fault_exit_zero) {
@@ -442,6 +532,9 @@ void run(const RunOptions& o) {
                           ", latched " + to_string(report.latched) +
                           " (--allow-fault-exit-zero exits 0 after a fault)",
                       kExitFault);
+  }
+  if (report.stop.reason == "operator stop") {
+    throw ExitFailure("the operator stopped the run from the monitor page", kExitFault);
   }
 }
 
@@ -470,6 +563,14 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--allow-fault-exit-zero", o->allow_fault_exit_zero,
                 "Exit 0 even when the run ends in fault (default: exit 3)");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress line on stderr");
+  cmd->add_option("--monitor", o->monitor,
+                  "Serve the operator's live page at HOST:PORT (numeric; loopback unless "
+                  "--monitor-allow-remote; port 0 = any), see docs/monitor.md");
+  cmd->add_flag("--monitor-allow-remote", o->monitor_allow_remote,
+                "--monitor: permit an address outside 127.0.0.0/8");
+  cmd->add_option("--monitor-secret-file", o->monitor_secret_file,
+                  "--monitor: read the page's secret from this file (mode 0600) instead of "
+                  "making and printing one");
   cmd->callback([o, cmd] {
     o->trace_format_given = cmd->get_option("--trace-format")->count() > 0;
     run(*o);

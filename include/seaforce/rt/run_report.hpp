@@ -16,6 +16,14 @@
 
 namespace seaforce::rt {
 
+/// How a run that was stopped before its duration ended (RunReport::stop).
+struct StopRecord {
+  std::string reason;  ///< "operator stop", "interrupted", ...; empty: the run ran its duration
+  double seen_after_request = 0.0;          ///< request_stop() to the loop seeing it [s]
+  double zero_torque_after_seen = 0.0;      ///< the loop seeing it to the zero command written [s]
+  std::uint64_t periods_after_request = 0;  ///< control periods whose step began after it
+};
+
 struct RunReport {
   std::string hardware;             ///< backend name
   std::string controller;           ///< controller kind
@@ -59,6 +67,8 @@ struct RunReport {
   bool trace_write_failed = false;  ///< a record could not be written or kept
   std::uint64_t parameter_updates = 0;
   std::uint64_t requests_rejected = 0;  ///< enable/disable/clear refused by the supervisor
+
+  StopRecord stop;
 
   std::vector<std::string> warnings;
 };

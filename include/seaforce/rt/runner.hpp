@@ -5,7 +5,9 @@
 ///                      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) to each deadline, then
 ///                      ControlCycle::step(): read -> supervise -> update -> supervise -> write.
 ///                      No allocation, lock, I/O or exception in the loop.
-///   logging thread     drains an SPSC ring of TraceRecords, writes the CSV trace (--out).
+///   logging thread     drains an SPSC ring of TraceRecords, writes the CSV trace (--out) and
+///                      feeds the live telemetry (options.telemetry), which the loop never sees
+///                      but for a copy of the link counters every telemetry period.
 ///   any other thread   set_controller_config(): builds and configures the new controller off
 ///                      the real-time thread and publishes it through a triple buffer; the loop
 ///                      takes it at the next period boundary and resets it (the integral surface
@@ -45,6 +47,7 @@
 #include "seaforce/rt/run_report.hpp"
 #include "seaforce/rt/safety_supervisor.hpp"
 #include "seaforce/rt/spsc_ring.hpp"
+#include "seaforce/rt/telemetry_publisher.hpp"
 #include "seaforce/rt/trace_logger.hpp"
 #include "seaforce/rt/triple_buffer.hpp"
 #include "seaforce/sim/scenario.hpp"
@@ -60,6 +63,7 @@ struct RunnerOptions {
   bool keep_trace = false;                ///< keep the records for recorded_trace() (HDF5)
   bool auto_enable = true;                ///< request enable before the first period
   CommandMode mode = CommandMode::kTorque;
+  TelemetryPublisher* telemetry = nullptr;  ///< live view (rt/telemetry_publisher.hpp); null: none
 
   /// The first value that makes no sense, naming "<prefix>.<field>": a negative or non-finite
   /// duration, a priority outside 0..max SCHED_FIFO priority, a CPU that is not online (-1 and
@@ -107,7 +111,8 @@ class Runner {
           options_.duration * scenario_.sim.control_rate / options_.trace_decimation + 1;
       recorded_.reserve(static_cast<std::size_t>(std::min(records, 1e8)));
     }
-    TraceLogger logger(ring_, options_.trace_csv, options_.keep_trace ? &recorded_ : nullptr);
+    TraceLogger logger(ring_, options_.trace_csv, options_.keep_trace ? &recorded_ : nullptr,
+                       options_.telemetry);
     hardware_.start();  // may throw, like the logger: nothing is locked yet
     logger.start();
     running_.store(true);
@@ -152,12 +157,14 @@ class Runner {
     report.trace_write_failed = logger.write_failed();
     report.parameter_updates = cycle_.counters().parameter_updates;
     report.requests_rejected = requests_rejected_;
+    fill_stop(report);
     return report;
   }
 
   /// Builds the controller for `config` here (ConfigError when invalid; nothing is published)
-  /// and hands it to the loop. One writer at a time; never blocks the loop.
-  void set_controller_config(const ControllerConfig& config) {
+  /// and hands it to the loop. One writer at a time; never blocks the loop. Returns the version
+  /// the loop will report (TraceRecord::parameter_version) once it runs this controller.
+  std::uint64_t set_controller_config(const ControllerConfig& config) {
     C controller = factory_(config);
     std::lock_guard<std::mutex> writer(writer_mutex_);
     ControllerSlot<C>& slot = controllers_.back();
@@ -165,9 +172,18 @@ class Runner {
     slot.controller = std::move(controller);
     slot.version = ++published_version_;
     controllers_.publish();
+    return slot.version;
   }
 
-  void request_stop() noexcept { stop_.store(true, std::memory_order_relaxed); }
+  /// Ends the run at the next period boundary (zero torque, then the stage off). `reason` is a
+  /// string literal that the report keeps (RunReport::stop); the first request's reason counts.
+  void request_stop(const char* reason = "stop requested") noexcept {
+    const char* none = nullptr;
+    if (stop_reason_.compare_exchange_strong(none, reason)) {
+      stop_requested_ns_.store(monotonic_now_ns(), std::memory_order_relaxed);
+    }
+    stop_.store(true, std::memory_order_release);
+  }
   void request_enable() noexcept { requests_.fetch_or(kEnable, std::memory_order_relaxed); }
   void request_disable() noexcept { requests_.fetch_or(kDisable, std::memory_order_relaxed); }
   void request_clear() noexcept { requests_.fetch_or(kClear, std::memory_order_relaxed); }
@@ -197,6 +213,17 @@ class Runner {
     if ((r & kEnable) && !supervisor_.request_enable()) ++requests_rejected_;
   }
 
+  void fill_stop(RunReport& report) const {
+    const char* reason = stop_reason_.load();
+    if (reason == nullptr || stop_seen_ns_ < 0) return;  // ended by its duration
+    const std::int64_t requested = stop_requested_ns_.load();
+    report.stop.reason = reason;
+    report.stop.seen_after_request = static_cast<double>(stop_seen_ns_ - requested) * 1e-9;
+    report.stop.zero_torque_after_seen =
+        static_cast<double>(zero_torque_ns_ - stop_seen_ns_) * 1e-9;
+    report.stop.periods_after_request = periods_after_stop_;
+  }
+
   void realtime_loop() noexcept {
     try {
       // Locked here, once both threads exist: their stacks are locked with the rest, and a
@@ -220,8 +247,11 @@ class Runner {
     std::int64_t previous_woke = -1;
     std::uint64_t consumed = 0;  // deadlines run or skipped
     int decimation = 0;
-    while (consumed < expected_cycles_ && !stop_.load(std::memory_order_relaxed)) {
+    const std::uint64_t link_every = link_publication_periods();
+    while (consumed < expected_cycles_ && !stop_.load(std::memory_order_acquire)) {
       const Wakeup w = timer.wait();
+      // A stop that came in while the loop slept is obeyed now, not after one more period.
+      if (stop_.load(std::memory_order_acquire)) break;
       if (w.overrun) ++overruns_;
       if (w.skipped >= expected_cycles_ - consumed) {
         // A stall across the run's end: its remaining deadlines were all missed, and a cycle
@@ -238,6 +268,8 @@ class Runner {
       const std::int64_t begin = monotonic_now_ns();
       const TraceRecord record = cycle_.step({w.lateness_ns, w.overrun});
       const std::int64_t end = monotonic_now_ns();
+      const std::int64_t stop_at = stop_requested_ns_.load(std::memory_order_relaxed);
+      if (stop_at != 0 && begin > stop_at) ++periods_after_stop_;
 
       wakeup_.record(w.lateness_ns);
       if (previous_woke >= 0) {
@@ -256,14 +288,26 @@ class Runner {
       live_state_.store(record.state, std::memory_order_relaxed);
       live_latched_.store(record.latched, std::memory_order_relaxed);
       live_version_.store(record.parameter_version, std::memory_order_relaxed);
+      if (options_.telemetry != nullptr && record.cycle % link_every == 0) {
+        options_.telemetry->publish_link(hardware_.link_counters());
+      }
     }
+    if (stop_.load(std::memory_order_acquire)) stop_seen_ns_ = monotonic_now_ns();
     final_state_ = supervisor_.state();
     final_latched_ = supervisor_.latched();
     final_first_fault_ = supervisor_.first_fault();
     cycle_.finish();
+    if (stop_seen_ns_ >= 0) zero_torque_ns_ = monotonic_now_ns();
     elapsed_s_ = static_cast<double>(monotonic_now_ns() - start) * 1e-9;
     if (options_.duration > 0.0 && consumed < expected_cycles_) expected_cycles_ = consumed;
     if (options_.duration == 0.0) expected_cycles_ = consumed;
+  }
+
+  /// The loop copies the link counters for the telemetry once per telemetry frame.
+  [[nodiscard]] std::uint64_t link_publication_periods() const noexcept {
+    if (options_.telemetry == nullptr) return 1;
+    const double periods = scenario_.sim.control_rate / options_.telemetry->options().rate;
+    return periods < 1.0 ? 1 : static_cast<std::uint64_t>(periods);
   }
 
   ActuatorInterface& hardware_;
@@ -280,6 +324,8 @@ class Runner {
   std::uint64_t published_version_ = 0;
 
   std::atomic<bool> stop_{false};
+  std::atomic<const char*> stop_reason_{nullptr};
+  std::atomic<std::int64_t> stop_requested_ns_{0};
   std::atomic<std::uint32_t> requests_{0};
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> live_cycles_{0};
@@ -299,6 +345,9 @@ class Runner {
   std::uint64_t trace_dropped_ = 0;
   std::uint64_t requests_rejected_ = 0;
   double elapsed_s_ = 0.0;
+  std::int64_t stop_seen_ns_ = -1;        // when the loop saw the stop request [ns, monotonic]
+  std::int64_t zero_torque_ns_ = -1;      // when the zero-torque command had been written
+  std::uint64_t periods_after_stop_ = 0;  // periods whose step began after the request
   SupervisorState final_state_ = SupervisorState::kDisabled;
   FaultSet final_latched_;
   std::optional<SafetyFault> final_first_fault_;

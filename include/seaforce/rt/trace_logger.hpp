@@ -12,6 +12,7 @@
 
 #include "seaforce/rt/recorded_trace.hpp"
 #include "seaforce/rt/spsc_ring.hpp"
+#include "seaforce/rt/telemetry_publisher.hpp"
 #include "seaforce/rt/trace_record.hpp"
 
 namespace seaforce::rt {
@@ -19,10 +20,11 @@ namespace seaforce::rt {
 class TraceLogger {
  public:
   /// Opens csv_path (empty: no CSV) and appends every record to `keep` when it is not null
-  /// (neither: records are consumed and counted only). Throws std::runtime_error when the file
-  /// cannot be created.
+  /// (neither: records are consumed and counted only), and offers each to `telemetry` when it
+  /// is not null (after writing it: the trace never waits for the view). Throws
+  /// std::runtime_error when the file cannot be created.
   TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path,
-              RecordedTrace* keep = nullptr);
+              RecordedTrace* keep = nullptr, TelemetryPublisher* telemetry = nullptr);
   ~TraceLogger();
   TraceLogger(const TraceLogger&) = delete;
   TraceLogger& operator=(const TraceLogger&) = delete;
@@ -46,6 +48,7 @@ class TraceLogger {
   SpscRing<TraceRecord>& ring_;
   std::FILE* file_ = nullptr;
   RecordedTrace* keep_;
+  TelemetryPublisher* telemetry_;
   std::thread thread_;
   std::atomic<bool> done_{false};
   std::atomic<std::uint64_t> records_{0};
