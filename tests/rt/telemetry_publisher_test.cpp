@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "seaforce/control/any_controller.hpp"
@@ -160,6 +161,35 @@ TEST(TelemetryPublisher, TheRunnerFeedsItFromTheLoggerAndTheLoopPublishesLinkCou
   const auto frames = drain(stalled);
   ASSERT_EQ(frames.size(), 4u);
   EXPECT_GT(frames.back().link_updates, 0u) << "the loop copied the link counters";
+}
+
+TEST(RunnerStop, AStopRequestedWhileTheLoopSleepsRunsNoFurtherPeriodAndKeepsItsReason) {
+  Scenario s;
+  SimActuator hardware(s, {});
+  SupervisorConfig supervisor = supervisor_config_for(s, hardware.encoders());
+  supervisor.watchdog_timeout = 1.0;
+  supervisor.overrun_limit = 1'000'000;
+  RunnerOptions options;
+  options.duration = 30.0;
+  options.realtime.lock_memory = false;
+  const double dt = s.sim.control_period();
+  Runner<AnyController> runner(
+      hardware, s, supervisor, [dt](const ControllerConfig& c) { return make_controller(c, dt); },
+      options);
+  std::thread stopper([&] {
+    while (runner.cycles() < 300) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    runner.request_stop("operator stop");
+    runner.request_stop("interrupted");  // the first reason counts
+  });
+  const RunReport r = runner.run();
+  stopper.join();
+  EXPECT_EQ(r.stop.reason, "operator stop");
+  EXPECT_EQ(r.stop.periods_after_request, 0u)
+      << "the loop checks for a stop when it wakes, before it runs the period";
+  EXPECT_GE(r.stop.seen_after_request, 0.0);
+  EXPECT_GE(r.stop.zero_torque_after_seen, 0.0);
+  EXPECT_FALSE(hardware.enabled());
+  EXPECT_LT(r.cycles, 30000u);
 }
 
 TEST(TraceValues, FollowTheColumnsOfTheCsvTrace) {
