@@ -31,32 +31,6 @@ IntegralSlidingModeLaw::Parameters IntegralSlidingModeLaw::configure(const Param
   return resolved;
 }
 
-double IntegralSlidingModeLaw::command(const LawStep<Parameters, State>& step) const noexcept {
-  const auto& [p, in, measured, next, out] = step;
-  const auto [w, tau_eq] = feedback.update(next.surface, in, measured, out);
-
-  double h = 0.0;
-  switch (p.boundary) {
-    case BoundaryKind::kSign:
-      h = SignBoundary{}(w);
-      break;
-    case BoundaryKind::kLinear:
-      h = linear(w);
-      if (!linear.inside(w)) out.status.set(kStatusOutsideBoundary);
-      break;
-    case BoundaryKind::kLinearResonator:
-      // Eq. (21) inside the boundary; the resonator always sees the clipped surface, so its
-      // state stays bounded and continuous (see the class comment).
-      next.resonator_output = resonator.step(next.resonator, linear.clip(w));
-      h = linear(w) + p.resonator.gain * next.resonator_output;
-      if (!linear.inside(w)) out.status.set(kStatusOutsideBoundary);
-      break;
-  }
-  next.w = w;
-  next.tau_eq = tau_eq;
-  return tau_eq - p.switching_gain * h;
-}
-
 EquivalentPdGains IntegralSlidingModeLaw::equivalent_pd_gains(
     const Parameters& /*p*/) const noexcept {
   return fixed_pd(feedback.gains().k_p, feedback.gains().k_d, "equivalent control (19)");

@@ -25,19 +25,6 @@ SlidingModeLaw::Parameters SlidingModeLaw::configure(const Parameters& parameter
   return resolved;
 }
 
-double SlidingModeLaw::command(const LawStep<Parameters, State>& step) const noexcept {
-  const auto& [p, in, measured, next, out] = step;
-  const double e = measured.tau_s - in.tau_d;
-  const double e_dot = measured.tau_s_dot - in.tau_d_dot;
-  out.w = surface.evaluate(e, e_dot);
-  // Eq. (13): the effort that keeps w' = 0 on the nominal plant (10).
-  double tau_eq = measured.tau_s + jm_over_k * (in.tau_d_ddot - p.lambda1 * e_dot);
-  if (p.acceleration_feedforward) tau_eq += p.nominal.motor_inertia * in.alpha_h;
-  next.w = out.w;
-  next.tau_eq = tau_eq;
-  return tau_eq - p.switching_gain * sign(out.w);
-}
-
 EquivalentPdGains SlidingModeLaw::equivalent_pd_gains(const Parameters& p) const noexcept {
   // tau_eq of Eq. (14) holds tau_s: k_p = -1 on e = tau_d - tau_s; k_d = Jm/k lambda.
   return fixed_pd(-1.0, p.nominal.motor_inertia / p.nominal.spring_stiffness * p.lambda1,

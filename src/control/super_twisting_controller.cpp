@@ -24,19 +24,6 @@ SuperTwistingLaw::Parameters SuperTwistingLaw::configure(const Parameters& param
   return resolved;
 }
 
-double SuperTwistingLaw::command(const LawStep<Parameters, State>& step) const noexcept {
-  const auto& [p, in, measured, next, out] = step;
-  const double z = next.z;
-  const auto [w, tau_eq] = feedback.update(next.surface, in, measured, out);
-  const double sign_w = sign(w);
-  // z' = -beta sign(w), clipped to the amplitude of Table 2. The clip is the law's own
-  // anti-windup, not a safety event, so it raises no status flag.
-  next.z = clamp_symmetric(z - p.integral_gain * dt * sign_w, p.integral_limit);
-  next.w = w;
-  next.tau_eq = tau_eq;
-  return tau_eq - p.proportional_gain * std::sqrt(std::abs(w)) * sign_w + z;
-}
-
 EquivalentPdGains SuperTwistingLaw::equivalent_pd_gains(const Parameters& /*p*/) const noexcept {
   return fixed_pd(feedback.gains().k_p, feedback.gains().k_d, "equivalent control (19)");
 }

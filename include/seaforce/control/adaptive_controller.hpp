@@ -142,6 +142,15 @@ struct AdaptiveLaw {
   double lambda = 0.0;
   double jm_over_k = 0.0;
   double dt = kDefaultControlPeriod;
+
+  /// The configured numbers of the law, for law_image.hpp.
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("reference", reference);
+    v.field("lambda", lambda, {"rad/s", {}, "lambda of s = e' + lambda e"});
+    v.field("jm_over_k", jm_over_k, {"s^2", {}, "Jm / k"});
+    v.field("dt", dt, {"s", {}, "control period"});
+  }
 };
 
 class AdaptiveController final : public LawController<AdaptiveLaw> {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "seaforce/core/field_spec.hpp"
 #include "seaforce/core/numeric.hpp"
 
 namespace seaforce {
@@ -46,6 +47,13 @@ class LinearBoundary {
     return w;
   }
   [[nodiscard]] constexpr double boundary_layer() const noexcept { return boundary_layer_; }
+
+  /// The configured numbers, for law_image.hpp (a target restores them instead of configuring).
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("boundary_layer", boundary_layer_, {"Nm/s", {}, "Phi"});
+    v.field("inverse", inverse_, {"s/Nm", {}, "1 / Phi"});
+  }
 
  private:
   double boundary_layer_;

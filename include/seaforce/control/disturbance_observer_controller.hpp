@@ -84,6 +84,13 @@ struct DisturbanceObserverLaw {
 
   double pole = 0.0;           ///< exp(-w_q dt), the discrete pole of Q
   double observer_gain = 0.0;  ///< w_q exp(-w_q dt), on the momentum increment [1/s]
+
+  /// The configured numbers of the law, for law_image.hpp.
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("pole", pole, {"", {}, "exp(-w_q dt)"});
+    v.field("observer_gain", observer_gain, {"1/s", {}, "w_q exp(-w_q dt)"});
+  }
 };
 
 class DisturbanceObserverController final : public LawController<DisturbanceObserverLaw> {

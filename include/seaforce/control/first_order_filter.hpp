@@ -29,6 +29,13 @@ class FirstOrderFilter {
   [[nodiscard]] constexpr double pole() const noexcept { return pole_; }              ///< p [-]
   [[nodiscard]] constexpr double input_gain() const noexcept { return input_gain_; }  ///< q
 
+  /// The configured numbers, for law_image.hpp (a target restores them instead of configuring).
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("pole", pole_, {"", {}, "p of y = p y_prev + q u"});
+    v.field("input_gain", input_gain_, {"", {}, "q of y = p y_prev + q u"});
+  }
+
  private:
   constexpr FirstOrderFilter(double pole, double input_gain) noexcept
       : pole_(pole), input_gain_(input_gain) {}

@@ -123,6 +123,14 @@ struct IntegralSlidingModeLaw {
   IntegralSurfaceFeedback feedback;
   LinearBoundary linear;
   Resonator resonator;
+
+  /// The configured numbers of the law, for law_image.hpp.
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("feedback", feedback);
+    v.section("linear", linear);
+    v.section("resonator", resonator);
+  }
 };
 
 /// parameters() are the parameters as configured, with the lambdas resolved.

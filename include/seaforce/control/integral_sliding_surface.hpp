@@ -72,6 +72,16 @@ class IntegralSlidingSurface {
   [[nodiscard]] const SurfaceGains& gains() const noexcept { return gains_; }
   [[nodiscard]] double reset_threshold() const noexcept { return reset_threshold_; }
 
+  /// The configured numbers, for law_image.hpp (a target restores them instead of configuring).
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("gains", gains_);
+    v.field("inverse_lambda2", inverse_lambda2_, {"s^2/rad^2", {}, "1 / lambda2"});
+    v.field("reset_threshold", reset_threshold_, {"Nm/s", {}, "w_th"});
+    v.field("reinitialize", reinitialize_, {"", {}, "Eq. (20) on"});
+    v.field("dt", dt_, {"s", {}, "control period"});
+  }
+
  private:
   SurfaceGains gains_{100.0, 2500.0};
   double inverse_lambda2_ = 1.0 / 2500.0;

@@ -51,6 +51,15 @@ class IntegralSurfaceFeedback {
   /// k_p and k_d of Eq. (19).
   [[nodiscard]] const EquivalentControlGains& gains() const noexcept { return pd_; }
 
+  /// The configured numbers, for law_image.hpp (a target restores them instead of configuring).
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("surface", surface_);
+    v.section("pd", pd_);
+    v.section("nominal", nominal_);
+    v.field("acceleration_feedforward", acceleration_feedforward_, {"", {}, "Eq. (19)'s term"});
+  }
+
  private:
   IntegralSlidingSurface surface_;
   EquivalentControlGains pd_;

@@ -13,12 +13,13 @@
 ///
 /// A law is a small type that the controller holds by value:
 ///
+// clang-format off
 ///   struct MyLaw {
 ///     static constexpr bool kOutputsSlidingVariable = false;       // fills ControllerOutput::w
-///     static constexpr bool kOutputsReferenceModelTorque = false;  // fills
-///     ControllerOutput::tau_r static constexpr const char* kClassName = "MyController";   //
-///     Python's class name static constexpr const char* kSummary = "one line"; struct Parameters {
-///     // with `nominal` and `torque_limit`
+///     static constexpr bool kOutputsReferenceModelTorque = false;  // fills ControllerOutput::tau_r
+///     static constexpr const char* kClassName = "MyController";    // Python's class name
+///     static constexpr const char* kSummary = "one line";
+///     struct Parameters {                    // with `nominal` and `torque_limit`
 ///       NominalModel nominal;
 ///       double torque_limit = 2.0;           ///< [Nm]
 ///       double gain = 1.0;
@@ -30,10 +31,12 @@
 ///       template <class V> void visit(V& v); // every field once, for Python and the tests
 ///       bool finite() const noexcept;        // optional: part of the commit test
 ///     };
-///     // Not real-time: sets up the law's building blocks for validated parameters and returns
-///     // them with every automatic value resolved (what parameters() reports). May throw
-///     // ConfigError.
+///     // Not real-time, host only: sets up the law's building blocks for validated parameters
+///     // and returns them with every automatic value resolved (what parameters() reports).
+///     // May throw ConfigError.
 ///     Parameters configure(const Parameters& validated, double dt);
+///     // Every number configure() computed, for law_image.hpp: the target restores them.
+///     template <class V> void visit_configuration(V& v);
 ///     State initial_state(const Parameters& p) const noexcept;  // optional: State{} otherwise
 ///     // Real-time: the raw motor torque (LawStep below: the parameters, the input, the
 ///     // measured spring torque, the next state to write, the output's other fields).
@@ -45,6 +48,12 @@
 ///    public:
 ///     using LawController::LawController;
 ///   };
+// clang-format on
+///
+/// On a target without the configuration code (docs/embedded.md) the controller is built
+/// with `MyController c{kUnconfigured};` and filled by restore_image() (law_image.hpp) from
+/// the image the host saved after configure(): configure() and validate() are then never
+/// instantiated, and nothing of them is linked.
 ///
 /// update() is then noexcept, allocation-free and returns a finite |tau_m| <= torque_limit for
 /// any input, whatever command() computes.
@@ -56,6 +65,7 @@
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/equivalent_pd_gains.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/field_spec.hpp"
 #include "seaforce/core/validation.hpp"
 
 namespace seaforce {
@@ -64,6 +74,12 @@ namespace seaforce {
 inline constexpr double kDefaultControlPeriod = 1.0 / 3000.0;
 /// The longest control period a law accepts [s].
 inline constexpr double kMaxControlPeriod = 0.1;
+
+/// The tag of the constructor that leaves a controller to be filled by restore_image().
+struct Unconfigured {
+  explicit constexpr Unconfigured() = default;
+};
+inline constexpr Unconfigured kUnconfigured{};
 
 /// What a law's command() reads and writes in one update().
 template <class Parameters, class State>
@@ -87,6 +103,8 @@ class LawController {
 
   LawController() { configure(Parameters{}, kDefaultControlPeriod); }
   LawController(const Parameters& parameters, double dt) { configure(parameters, dt); }
+  /// The law's default members, to be restored from an image (law_image.hpp) before use.
+  explicit LawController(Unconfigured) noexcept { reset(); }
 
   /// Not real-time: validates (ConfigError naming the field, the value and the range), then
   /// configures. On an error nothing of *this has changed.
@@ -131,6 +149,15 @@ class LawController {
   [[nodiscard]] const State& state() const noexcept { return state_; }
   [[nodiscard]] const Parameters& parameters() const noexcept { return parameters_; }
   [[nodiscard]] double dt() const noexcept { return dt_; }
+
+  /// Every number configure() left: the resolved parameters (the kind's preset first), the
+  /// period and the law's building blocks. For law_image.hpp, which saves and restores it.
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("parameters", parameters_);
+    v.field("dt", dt_, FieldSpec{"s", {}, "control period"});
+    v.section("law", law_);
+  }
   /// The PD of Eq. (17) the configured law closes the loop with, when the law says.
   [[nodiscard]] EquivalentPdGains equivalent_pd_gains() const noexcept requires
       requires(const Law& l, const Parameters& p) {

@@ -91,6 +91,15 @@ struct PassivePidLaw {
   FirstOrderFilter derivative_filter;
   double integral_limit = 0.0;    ///< torque_limit / I [Nm s]
   double derivative_limit = 0.0;  ///< kDerivativeMargin torque_limit / D [Nm/s]
+
+  /// The configured numbers of the law, for law_image.hpp.
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("integrator", integrator);
+    v.section("derivative_filter", derivative_filter);
+    v.field("integral_limit", integral_limit, {"Nm s", {}, "torque_limit / I"});
+    v.field("derivative_limit", derivative_limit, {"Nm/s", {}, "bound of the filtered e_p'"});
+  }
 };
 
 class PassivePidController final : public LawController<PassivePidLaw> {

@@ -52,6 +52,17 @@ class ReferenceModel {
   [[nodiscard]] double lambda1() const noexcept { return lambda1_; }  ///< [rad/s]
   [[nodiscard]] double lambda2() const noexcept { return lambda2_; }  ///< [rad^2/s^2]
 
+  /// The configured numbers, for law_image.hpp (a target restores them instead of configuring).
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("lambda1", lambda1_, {"rad/s", {}, "2 zeta omega_n"});
+    v.field("lambda2", lambda2_, {"rad^2/s^2", {}, "omega_n^2"});
+    v.field("phi11", phi11_, {"", {}, "transition matrix"});
+    v.field("phi12", phi12_, {"s", {}, "transition matrix"});
+    v.field("phi21", phi21_, {"1/s", {}, "transition matrix"});
+    v.field("phi22", phi22_, {"", {}, "transition matrix"});
+  }
+
  private:
   double lambda1_ = 0.0;
   double lambda2_ = 0.0;

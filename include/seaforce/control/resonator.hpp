@@ -83,6 +83,19 @@ class Resonator {
   [[nodiscard]] double natural_frequency() const noexcept { return omega_r_; }  ///< [rad/s]
   [[nodiscard]] double damping() const noexcept { return damping_; }            ///< psi [-]
 
+  /// The configured numbers, for law_image.hpp (a target restores them instead of configuring).
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("b0", c_.b0, {"", {}, "biquad numerator"});
+    v.field("b1", c_.b1, {"", {}, "biquad numerator"});
+    v.field("b2", c_.b2, {"", {}, "biquad numerator"});
+    v.field("a1", c_.a1, {"", {}, "biquad denominator"});
+    v.field("a2", c_.a2, {"", {}, "biquad denominator"});
+    v.field("omega_r", omega_r_, {"rad/s", {}, "omega_r"});
+    v.field("damping", damping_, {"", {}, "psi"});
+    v.field("dt", dt_, {"s", {}, "control period"});
+  }
+
  private:
   Coefficients c_;
   double omega_r_ = 0.0;

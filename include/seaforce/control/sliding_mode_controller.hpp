@@ -77,6 +77,13 @@ struct SlidingModeLaw {
 
   SlidingSurface surface;
   double jm_over_k = 0.0;
+
+  /// The configured numbers of the law, for law_image.hpp.
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("surface", surface);
+    v.field("jm_over_k", jm_over_k, {"s^2", {}, "Jm / k"});
+  }
 };
 
 class SlidingModeController final : public LawController<SlidingModeLaw> {

@@ -18,6 +18,12 @@ class SlidingSurface {
   }
   [[nodiscard]] double lambda() const noexcept { return lambda_; }
 
+  /// The configured numbers, for law_image.hpp (a target restores them instead of configuring).
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("lambda", lambda_, {"rad/s", {}, "lambda of Eq. (12)"});
+  }
+
  private:
   double lambda_ = 1.0;
 };

@@ -95,6 +95,13 @@ struct SuperTwistingLaw {
 
   IntegralSurfaceFeedback feedback;
   double dt = kDefaultControlPeriod;
+
+  /// The configured numbers of the law, for law_image.hpp.
+  template <class V>
+  void visit_configuration(V& v) {
+    v.section("feedback", feedback);
+    v.field("dt", dt, {"s", {}, "control period"});
+  }
 };
 
 class SuperTwistingController final : public LawController<SuperTwistingLaw> {

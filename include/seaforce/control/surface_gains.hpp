@@ -23,6 +23,12 @@ struct SurfaceGains {
   [[nodiscard]] double natural_frequency() const noexcept;
   /// lambda1 / (2 sqrt(lambda2)) [-]
   [[nodiscard]] double damping_ratio() const noexcept;
+
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("lambda1", lambda1, {"rad/s", {}, "lambda1"});
+    v.field("lambda2", lambda2, {"rad^2/s^2", {}, "lambda2"});
+  }
 };
 
 /// lambda1 = 2 zeta omega, lambda2 = omega^2 with omega = 2 pi bandwidth.
@@ -38,6 +44,12 @@ struct SurfaceGains {
 struct EquivalentControlGains {
   double k_p = 0.0;  ///< proportional gain on e = tau_s - tau_d [-]
   double k_d = 0.0;  ///< derivative gain on e' [s]
+
+  template <class V>
+  void visit_configuration(V& v) {
+    v.field("k_p", k_p, {"", {}, "k_p of Eq. (19)"});
+    v.field("k_d", k_d, {"s", {}, "k_d of Eq. (19)"});
+  }
 };
 
 /// k_p = Jm/k lambda2 - 1, k_d = Jm/k lambda1. A k_p within round-off of zero is returned as
