@@ -37,6 +37,9 @@ packages=(
   # Ceres: the bounded least-squares fit and its covariance of `seaforce identify`
   # (src/identification).
   libceres-dev
+  # The controllers on a microcontroller (docs/embedded.md): the Cortex-M cross compiler with
+  # picolibc and its libstdc++, and QEMU's MPS2 boards for the processor-in-the-loop runs.
+  gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm
 )
 
 missing=()

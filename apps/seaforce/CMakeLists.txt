@@ -17,6 +17,11 @@ target_include_directories(seaforce_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seaforce_cli PRIVATE seaforce::seaforce seaforce::build_info seaforce_config seaforce_sweep seaforce_tune seaforce_io
                                            nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt
                                            Threads::Threads seaforce_warnings)
+target_link_libraries(seaforce_cli PRIVATE seaforce_pil)
+target_compile_definitions(seaforce_cli PRIVATE SEAFORCE_FIRMWARE_DIR="${SEAFORCE_FIRMWARE_DIR}")
+if(SEAFORCE_BUILD_FIRMWARE)
+  add_dependencies(seaforce_cli seaforce_firmware_m7 seaforce_firmware_m4)
+endif()
 foreach(optional_target seaforce_rt seaforce_mujoco seaforce_identification seaforce_calibration)
   if(TARGET ${optional_target})
     target_link_libraries(seaforce_cli PRIVATE ${optional_target})

@@ -43,9 +43,6 @@ StoredController* stored(sf_controller* c) noexcept {
   auto* s = std::launder(reinterpret_cast<StoredController*>(c->storage.bytes));
   return s->magic == StoredController::kMagic ? s : nullptr;
 }
-const StoredController* stored(const sf_controller* c) noexcept {
-  return stored(const_cast<sf_controller*>(c));
-}
 
 StoredController* make_empty(sf_controller* c) noexcept {
   std::memset(c->storage.bytes, 0, sizeof c->storage.bytes);
@@ -91,6 +88,19 @@ ImageStatus restore_law(StoredController& s, std::size_t law, const LawImage& im
   }
 }
 
+/// Calls f with the stored law controller, if any. By index and std::get_if rather than
+/// std::visit, whose valueless-variant path would pull abort() into the firmware.
+template <std::size_t I = 1, class F>
+void with_law(StoredController::Variant& law, F&& f) noexcept {
+  if constexpr (I < std::variant_size_v<StoredController::Variant>) {
+    if (auto* c = std::get_if<I>(&law)) {
+      f(*c);
+    } else {
+      with_law<I + 1>(law, f);
+    }
+  }
+}
+
 sf_output zero_output(std::uint16_t status) noexcept { return sf_output{0.0, kNaN, kNaN, status}; }
 
 }  // namespace
@@ -114,11 +124,7 @@ sf_status sf_controller_init(sf_controller* controller, const sf_image* image) {
 void sf_controller_reset(sf_controller* controller) {
   if (controller == nullptr) return;
   if (StoredController* s = stored(controller)) {
-    std::visit(
-        [](auto& c) noexcept {
-          if constexpr (!std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) c.reset();
-        },
-        s->law);
+    with_law(s->law, [](auto& c) noexcept { c.reset(); });
   }
 }
 
@@ -132,31 +138,21 @@ sf_status sf_controller_update(sf_controller* controller, const sf_input* input,
   } else if (s != nullptr) {
     const ControllerInput in{input->tau_d,   input->tau_d_dot, input->tau_d_ddot, input->theta_m,
                              input->theta_h, input->omega_m,   input->omega_h,    input->alpha_h};
-    std::visit(
-        [&](auto& c) noexcept {
-          if constexpr (!std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) {
-            const ControllerOutput o = c.update(in);
-            out = sf_output{o.tau_m, o.w, o.tau_r, o.status.flags};
-          }
-        },
-        s->law);
+    with_law(s->law, [&](auto& c) noexcept {
+      const ControllerOutput o = c.update(in);
+      out = sf_output{o.tau_m, o.w, o.tau_r, o.status.flags};
+    });
   }
   if (output != nullptr) *output = out;
   return output == nullptr ? SF_ERROR_NULL_ARGUMENT : status;
 }
 
 double sf_controller_period(const sf_controller* controller) {
-  const StoredController* s = controller == nullptr ? nullptr : stored(controller);
-  if (s == nullptr) return 0.0;
-  return std::visit(
-      [](const auto& c) noexcept -> double {
-        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) {
-          return 0.0;
-        } else {
-          return c.dt();
-        }
-      },
-      s->law);
+  StoredController* s =
+      controller == nullptr ? nullptr : stored(const_cast<sf_controller*>(controller));
+  double period = 0.0;
+  if (s != nullptr) with_law(s->law, [&](const auto& c) noexcept { period = c.dt(); });
+  return period;
 }
 
 }  // extern "C"

@@ -7,6 +7,10 @@ find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB SEAFORCE_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/tools_*_test.cpp)
+# The processor-in-the-loop tests need the cross-compiled firmware.
+if(NOT SEAFORCE_BUILD_FIRMWARE)
+  list(FILTER SEAFORCE_CLI_TEST_SOURCES EXCLUDE REGEX "cli_pil_test.cpp$")
+endif()
 add_executable(seaforce_cli_tests ${SEAFORCE_CLI_TEST_SOURCES})
 # seaforce::seaforce for the controller registry: the kinds the CLI must list.
 target_link_libraries(seaforce_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main

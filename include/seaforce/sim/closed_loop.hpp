@@ -15,6 +15,7 @@
 #include <array>
 #include <concepts>
 #include <cstddef>
+#include <utility>
 
 #include "seaforce/control/controller.hpp"
 #include "seaforce/sim/reference.hpp"
@@ -104,5 +105,26 @@ struct SimulationResult {
 /// included: plant_stability.hpp); the run itself cannot fail. The trace's w and tau_r columns
 /// are marked undefined for a controller that does not output them.
 [[nodiscard]] SimulationResult simulate(const Scenario& scenario);
+
+/// simulate() with a controller of the caller's instead of make_controller()'s, configured for
+/// the scenario's control period (the processor-in-the-loop run puts the firmware's here). It
+/// is reset first. The same plant, reference and trace, with the columns of
+/// scenario.controller.kind() defined. Throws ConfigError on a bad scenario.
+template <Controller C>
+[[nodiscard]] SimulationResult simulate_with(const Scenario& scenario, C& controller) {
+  scenario.validate_or_throw();
+  SimulatedSea sea(scenario);
+  const ReferenceGenerator reference(scenario.reference, scenario.sim.duration);
+  Trace trace(scenario.sim);
+  const std::array<bool, Trace::kDoubleColumns> defined =
+      defined_columns(scenario.controller.kind());
+  for (std::size_t c = 0; c < defined.size(); ++c) {
+    if (!defined[c]) trace.mark_undefined(c);
+  }
+  sea.reset();
+  controller.reset();
+  run_closed_loop(sea, controller, reference, trace);
+  return {scenario, std::move(trace)};
+}
 
 }  // namespace seaforce
