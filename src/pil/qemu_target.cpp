@@ -71,6 +71,8 @@ std::vector<std::string> qemu_arguments(const QemuSettings& s, const std::filesy
           "-monitor",
           "none",
           "-nodefaults",
+          "-nic",
+          "none",
           "-kernel",
           s.firmware.string(),
           "-icount",

@@ -2,8 +2,8 @@
 // host's tau_m bit for bit in the closed loop, within the flash, RAM and instruction budgets of
 // docs/embedded.md; the Cortex-M4's software doubles too; the timing method is checked against a
 // loop of a known instruction count; and a target that is missing or silent stops the run with
-// a non-zero exit, never a hang. The runs are 0.2 s (600 periods) to keep the suite short; the
-// note of docs/embedded.md's table runs the whole 3 s.
+// a non-zero exit, never a hang. The runs are 0.2 s (600 periods, the hand letting go at 0.1 s)
+// to keep the suite short; docs/embedded.md's table runs the whole 3 s.
 
 #include <gtest/gtest.h>
 
@@ -40,10 +40,11 @@ class PilRun : public ::testing::TestWithParam<PilCase> {};
 TEST_P(PilRun, TheTargetsTorqueIsBitIdenticalToTheHostsWithinTheBudgets) {
   const PilCase c = GetParam();
   ScratchDir scratch("pil_" + c.kind + "_" + c.target);
-  const CommandResult r = run_seaforce(
-      {"pil", "--config", config_of(c.kind), "--controller", c.kind, "--target", c.target, "--set",
-       "sim.duration=0.2", "--out", (scratch.path() / "out").string()},
-      scratch.path());
+  const CommandResult r =
+      run_seaforce({"pil", "--config", config_of(c.kind), "--controller", c.kind, "--target",
+                    c.target, "--set", "sim.duration=0.2", "--set", "human.release_time=0.1",
+                    "--out", (scratch.path() / "out").string()},
+                   scratch.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json pil = read_json(scratch.path() / "out" / "pil.json");
   EXPECT_TRUE(pil["bit_identical"].get<bool>());
@@ -91,7 +92,8 @@ TEST(Pil, TheTimingIsCalibratedOnAKnownInstructionCount) {
   ScratchDir scratch("pil_calibration");
   const CommandResult r =
       run_seaforce({"pil", "--config", kConfigs + "sine_hold_release.yaml", "--controller", "pd",
-                    "--set", "sim.duration=0.01", "--out", (scratch.path() / "out").string()},
+                    "--set", "sim.duration=0.01", "--set", "human.release_time=0.005", "--out",
+                    (scratch.path() / "out").string()},
                    scratch.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json timing =

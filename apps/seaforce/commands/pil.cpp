@@ -7,6 +7,7 @@
 /// Exit 1 when the target cannot be run or stops answering, 5 when its torque differs from the
 /// host's in any bit.
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -41,6 +42,12 @@ struct PilOptions {
 /// The firmware the desktop build made for a target (cmake/seaforceFirmware.cmake).
 std::filesystem::path built_firmware(const std::string& target) {
   return std::filesystem::path(SEAFORCE_FIRMWARE_DIR) / target / "seaforce_pil_firmware.elf";
+}
+
+std::string whole(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f", value);
+  return text;
 }
 
 nlohmann::json report_json(const pil::PilReport& r) {
@@ -79,8 +86,8 @@ void run(const PilOptions& options) {
   (void)pil::machine_of_target(options.target);  // refuses a bad --target before any work
   settings.qemu.qemu = options.qemu;
   settings.qemu.reply_timeout = options.reply_timeout;
-  settings.qemu.firmware =
-      options.firmware.empty() ? built_firmware(options.target) : options.firmware;
+  settings.qemu.firmware = options.firmware.empty() ? built_firmware(options.target)
+                                                    : std::filesystem::path(options.firmware);
   OutputDirectory output(options.out, "pil");
   const pil::PilResult result = pil::run_pil(scenario, settings);
 
