@@ -71,8 +71,6 @@ std::vector<std::string> qemu_arguments(const QemuSettings& s, const std::filesy
           "-monitor",
           "none",
           "-nodefaults",
-          "-nic",
-          "none",
           "-kernel",
           s.firmware.string(),
           "-icount",
