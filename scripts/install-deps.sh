@@ -40,6 +40,9 @@ packages=(
   # The live monitor of `seaforce run --monitor` (src/monitor, docs/monitor.md): cpp-httplib
   # serves the page; chromium (headless) is the browser of its test, driven by puppeteer-core.
   libcpp-httplib-dev chromium
+  # The controllers on a microcontroller (docs/embedded.md): the Cortex-M cross compiler with
+  # picolibc and its libstdc++, and QEMU's MPS2 boards for the processor-in-the-loop runs.
+  gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm
 )
 # Node.js and npm for the page's pinned packages (web/package-lock.json): Debian's, unless a node
 # with its npm is there already (a NodeSource nodejs carries npm and conflicts with Debian's npm).
