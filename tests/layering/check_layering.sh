@@ -17,6 +17,11 @@ declare -A allowed=(
   # The live monitor of `seaforce run` sits on top: the real-time runner, the configuration
   # (gain changes go through apply_override) and what those stand on.
   [monitor]="core model control analysis sim config rt monitor"
+  # The C ABI (include/seaforce/c): its real-time half sees the laws only, so that it compiles
+  # for the microcontroller; its desktop half builds images from a scenario's configuration.
+  [c]="core model control config c"
+  # Processor-in-the-loop runs: the simulator on the host, the C ABI's frames to the firmware.
+  [pil]="core model control analysis sim c pil"
 )
 status=0
 for area in "${!allowed[@]}"; do
