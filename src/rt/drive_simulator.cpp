@@ -149,7 +149,8 @@ void DriveSimulator::send_feedback(bool answer) noexcept {
     packet.motor_velocity = static_cast<float>(s.motor_velocity);
     packet.link_velocity = static_cast<float>(s.link_velocity);
     packet.applied_torque = static_cast<float>(s.applied_torque);
-    packet.command_ack = command_.sequence;
+    // A sample that a scheduled feedback_delay holds back answers the command of its time.
+    packet.command_ack = s.command_age < command_.sequence ? command_.sequence - s.command_age : 0;
     const FeedbackBytes bytes = session_.seal(packet);
     ++counters_.feedback_sent;
     feedback_faults_.submit(bytes, [&](std::span<const std::uint8_t> b) {

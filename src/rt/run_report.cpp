@@ -34,8 +34,9 @@ void print_report(std::ostream& out, const RunReport& r) {
   out << "  supervisor: " << to_string(r.final_state) << ", latched " << to_string(r.latched);
   if (r.first_fault) out << " (first " << to_string(*r.first_fault) << ")";
   out << "; samples accepted " << r.supervisor.accepted << ", missing " << r.supervisor.missing
-      << ", repeated " << r.supervisor.repeated << ", stale " << r.supervisor.stale << ", lost "
-      << r.supervisor.lost << ", spikes rejected " << r.supervisor.spikes_rejected << "\n";
+      << ", repeated " << r.supervisor.repeated << ", stale " << r.supervisor.stale << ", late "
+      << r.supervisor.late << ", lost " << r.supervisor.lost << ", spikes rejected "
+      << r.supervisor.spikes_rejected << "\n";
   if (r.link.sent + r.link.datagrams > 0) {
     out << "  link: sent " << r.link.sent << ", received " << r.link.datagrams << ", accepted "
         << r.link.accepted << ", dropped " << r.link.dropped_total() << " (";

@@ -36,6 +36,10 @@ std::string_view to_string(SafetyFault fault) noexcept {
       return "drive_fault";
     case SafetyFault::kOscillation:
       return "oscillation";
+    case SafetyFault::kFeedbackLatency:
+      return "feedback_latency";
+    case SafetyFault::kLimitCycle:
+      return "limit_cycle";
   }
   return "unknown";
 }

@@ -1,5 +1,6 @@
 #include "seaforce/rt/safety_supervisor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -53,6 +54,7 @@ std::optional<std::string> SupervisorConfig::validate(const std::string& prefix)
   Validator v(prefix);
   v.in_range_int("oscillation_reversals", oscillation_reversals, 1, oscillation_window)
       .in_range("reaction_torque_cap", reaction_torque_cap, 0.0, torque_limit, "Nm");
+  // limit_cycle_frequency against the loop rate is checked by configure(), which knows it.
   return v.error();
 }
 
@@ -62,6 +64,15 @@ SupervisorConfig supervisor_config_for(const Scenario& scenario, const EncoderSp
   c.torque_limit = scenario.controller.torque_limit();
   c.reaction_torque_cap = std::min(c.reaction_torque_cap, c.torque_limit);
   c.growth_floor = 0.1 * c.torque_limit;
+  c.limit_cycle_rms = 0.5 * c.torque_limit;
+  // A sample may answer a command at most 1 ms old: a tenth of the smallest delay margin of the
+  // equivalent loops (10.7 ms, ISM released; docs/analysis.md), and 3 periods at 3 kHz, which
+  // leaves a late feedback datagram or two of scheduling jitter.
+  constexpr double kMaxFeedbackDelay = 1.0e-3;  // [s]
+  const double rate = scenario.sim.control_rate;
+  if (is_finite(rate) && rate > 0.0) {
+    c.max_feedback_age = static_cast<int>(std::max(1.0, std::floor(kMaxFeedbackDelay * rate)));
+  }
   const double k = scenario.controller.nominal().spring_stiffness;
   if (is_finite(k) && k > 0.0) c.max_deflection = 1.5 * c.torque_limit / k;
   // A law without a re-initialisation threshold (SM) keeps the default, 20 times the preset's.
@@ -75,6 +86,9 @@ SupervisorConfig supervisor_config_for(const Scenario& scenario, const EncoderSp
 void SafetySupervisor::configure(const SupervisorConfig& config, double period) {
   if (auto error = config.validate()) throw ConfigError(*error);
   Validator("supervisor").positive("period", period, 1.0, "s").throw_if_invalid();
+  Validator("supervisor")
+      .in_range("limit_cycle_frequency", config.limit_cycle_frequency, 0.0, 0.45 / period, "Hz")
+      .throw_if_invalid();
   config_ = config;
   period_ = period;
   rad_per_count_ = 2.0 * kPi / config.encoders.counts_per_revolution;
@@ -84,6 +98,8 @@ void SafetySupervisor::configure(const SupervisorConfig& config, double period) 
   oscillation_.configure({config.torque_limit, config.saturation_level, config.oscillation_window,
                           config.oscillation_duty, config.oscillation_reversals,
                           config.growth_half_cycles, config.growth_floor});
+  limit_cycle_.configure(
+      {config.limit_cycle_frequency, config.limit_cycle_rms, config.limit_cycle_time}, period);
   reset();
 }
 
@@ -101,9 +117,10 @@ void SafetySupervisor::reset() noexcept {
   drive_status_ = 0;
   measurement_ = {};
   periods_since_accept_ = 0;
-  missing_run_ = repeat_run_ = stale_run_ = spike_run_ = overrun_run_ = 0;
+  missing_run_ = repeat_run_ = stale_run_ = spike_run_ = late_run_ = overrun_run_ = 0;
   not_enabled_run_ = anomaly_run_ = saturation_run_ = slew_run_ = 0;
   oscillation_.reset();
+  limit_cycle_.reset();
   fault_periods_ = 0;
   clean_run_ = enabling_clean_ = 0;
   last_torque_ = 0.0;
@@ -175,17 +192,19 @@ void SafetySupervisor::accept_sample(const SensorSample& sample) noexcept {
     return;
   }
 
-  // Spike rejection: the bound is what the velocity limit allows in the time since the last
-  // accepted sample, with a margin, plus a few counts for quantisation.
+  // Plausibility of the step: a count change is motion only if it implies a speed within the
+  // velocity limit over the time since the last accepted sample (plus a few counts for
+  // quantisation). A larger one is a spike or an offset, rejected however long it lasts: the
+  // bound grows with the elapsed time, but an offset of any size trips on the spike_limit + 1st
+  // rejection in a row before the bound reaches it (at 100 rad/s, 106 counts of 20000 per
+  // period). The spring's deflection rate is then within the sum of the two limits.
   constexpr double kQuantisationCounts = 4.0;
   const double elapsed = period_ * static_cast<double>(periods_since_accept_ + 1);
   const double counts_per_rad = 1.0 / rad_per_count_;
   const double motor_bound =
-      config_.spike_margin * config_.max_motor_velocity * elapsed * counts_per_rad +
-      kQuantisationCounts;
+      config_.max_motor_velocity * elapsed * counts_per_rad + kQuantisationCounts;
   const double link_bound =
-      config_.spike_margin * config_.max_link_velocity * elapsed * counts_per_rad +
-      kQuantisationCounts;
+      config_.max_link_velocity * elapsed * counts_per_rad + kQuantisationCounts;
   const auto motor_step = static_cast<double>(motor_encoder_.peek_difference(sample.motor_counts));
   const auto link_step = static_cast<double>(link_encoder_.peek_difference(sample.link_counts));
   if (std::abs(motor_step) > motor_bound || std::abs(link_step) > link_bound) {
@@ -253,7 +272,15 @@ const SupervisedMeasurement& SafetySupervisor::check_input(ReadStatus status,
           flag(SafetyFault::kSequenceJump);
         }
       }
-      accept_sample(sample);
+      if (sample.command_age > static_cast<std::uint32_t>(config_.max_feedback_age)) {
+        // It answers a command too old: the loop it closes has more delay than the controller
+        // tolerates. Not used (zero torque this period), like a missing sample.
+        ++counters_.late;
+        if (++late_run_ > config_.latency_limit) flag(SafetyFault::kFeedbackLatency);
+      } else {
+        late_run_ = 0;
+        accept_sample(sample);
+      }
     }
   }
   periods_since_accept_ = measurement_.fresh ? 0 : periods_since_accept_ + 1;
@@ -277,6 +304,7 @@ const SupervisedMeasurement& SafetySupervisor::check_input(ReadStatus status,
       just_activated_ = true;
       anomaly_run_ = saturation_run_ = slew_run_ = 0;
       oscillation_.reset();
+      limit_cycle_.reset();
     }
   }
   return measurement_;
@@ -348,6 +376,7 @@ SupervisedCommand SafetySupervisor::check_output(const ControllerOutput& output,
       }
       command = {clamp_symmetric(torque, config_.torque_limit), true};
       if (oscillation_.update(command.torque, tracking_error)) flag(SafetyFault::kOscillation);
+      if (limit_cycle_.update(command.torque)) flag(SafetyFault::kLimitCycle);
       if (!(conditions_ == before)) {
         clean_run_ = 0;
         latch_conditions();

@@ -1,6 +1,7 @@
 #include "seaforce/rt/sample_fault_injector.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 #include "seaforce/core/config_error.hpp"
@@ -30,12 +31,14 @@ std::string_view to_string(SampleFaultKind kind) noexcept {
       return "sequence_jump";
     case SampleFaultKind::kDriveFault:
       return "drive_fault";
+    case SampleFaultKind::kFeedbackDelay:
+      return "feedback_delay";
   }
   return "unknown";
 }
 
 std::optional<SampleFaultKind> parse_sample_fault_kind(std::string_view name) noexcept {
-  for (int i = 0; i <= static_cast<int>(SampleFaultKind::kDriveFault); ++i) {
+  for (int i = 0; i <= static_cast<int>(SampleFaultKind::kFeedbackDelay); ++i) {
     const auto kind = static_cast<SampleFaultKind>(i);
     if (to_string(kind) == name) return kind;
   }
@@ -55,7 +58,8 @@ SampleFaultEvent parse_sample_fault(const std::string& text, const std::string& 
     throw ConfigError(field + " = '" + text + "': " + why +
                       " (expected KIND@START[+LENGTH][=MAGNITUDE], e.g. encoder_spike@3000+5=8000;"
                       " kinds: drop, repeat, freeze_timestamp, encoder_spike, encoder_drift, "
-                      "not_finite, motor_velocity, link_velocity, sequence_jump, drive_fault)");
+                      "not_finite, motor_velocity, link_velocity, sequence_jump, drive_fault, "
+                      "feedback_delay)");
   };
   SampleFaultEvent event;
   std::string_view rest = text;
@@ -82,6 +86,12 @@ SampleFaultEvent parse_sample_fault(const std::string& text, const std::string& 
     rest = rest.substr(0, plus);
   }
   if (!parse_unsigned(rest, event.start)) return fail("start is not a non-negative integer");
+  if (event.kind == SampleFaultKind::kFeedbackDelay &&
+      (event.magnitude < 1.0 ||
+       event.magnitude > static_cast<double>(SampleFaultInjector::kMaxFeedbackDelay) ||
+       event.magnitude != std::floor(event.magnitude))) {
+    return fail("a feedback_delay needs a whole number of samples in [1, 63] as its magnitude");
+  }
   return event;
 }
 

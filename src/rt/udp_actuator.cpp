@@ -161,6 +161,11 @@ ReadStatus UdpActuator::read(SensorSample& out) noexcept {
   out.link_velocity = chosen.link_velocity;
   out.applied_torque = chosen.applied_torque;
   out.drive_status = chosen.status;
+  // The age of the sample in commands: how many this side sent after the one the drive applied
+  // when it latched the encoders. An acknowledgement of a command never sent is no answer to
+  // anything this side said: the largest age, so that it is never used.
+  const std::uint32_t newest = session_.newest_command();
+  out.command_age = chosen.command_ack <= newest ? newest - chosen.command_ack : UINT32_MAX;
   return ReadStatus::kSample;
 }
 

@@ -146,7 +146,7 @@ TEST(CliRealtimeSettings, TheReferenceIsUpToDate) {
   ScratchDir dir("rt_settings_doc");
   const CommandResult r = run_seaforce({"config-doc", "--realtime"}, dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("| `missing_limit` | integer | samples | [0, 100000000] | `3` |"),
+  EXPECT_NE(r.out.find("| `missing_limit` | integer | samples | [0, 100000000] | `30` |"),
             std::string::npos)
       << r.out;
   EXPECT_EQ(read_file(kRepository / "docs" / "realtime_settings.md"), r.out)

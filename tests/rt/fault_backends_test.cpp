@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "rt_rig.hpp"
+#include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/rt/safety_fault.hpp"
 
 namespace seaforce::rt {
@@ -85,7 +86,7 @@ FaultCase supervisor_fault(SafetyFault fault, std::function<void(SupervisorConfi
 FaultCase case_for(SafetyFault fault) {
   switch (fault) {
     case SafetyFault::kSampleMissing:
-      return within(sample_fault(fault, SampleFaultKind::kDrop, 20, 0.0), 3);
+      return within(sample_fault(fault, SampleFaultKind::kDrop, 40, 0.0), 30);
     case SafetyFault::kSampleRepeated:
       return within(sample_fault(fault, SampleFaultKind::kRepeat, 20, 0.0), 3);
     case SafetyFault::kSampleStale:
@@ -137,6 +138,18 @@ FaultCase case_for(SafetyFault fault) {
       return {fault, nullptr, nullptr, [](Scenario& s) {
                 s.controller.set_kind(ControllerKind::kPid);
                 s.controller.parameters<PassivePidController::Parameters>().p_gain = 1000.0;
+              }};
+    case SafetyFault::kFeedbackLatency: {
+      // The feedback suddenly 5 datagrams late: 5 periods without a sample (within
+      // missing_limit), then samples answering a command 5 periods old.
+      return within(sample_fault(fault, SampleFaultKind::kFeedbackDelay, 1000, 5.0), 5 + 3 + 1);
+    }
+    case SafetyFault::kLimitCycle:
+      // STW with alpha = 1 on a held joint chatters at 339 Hz (issue 21).
+      return {fault, nullptr, nullptr, [](Scenario& s) {
+                s.controller.set_kind(ControllerKind::kStw);
+                apply_override(s, "human.schedule=held");
+                apply_override(s, "controller.proportional_gain=1");
               }};
   }
   return {fault, nullptr, nullptr};

@@ -54,7 +54,7 @@ TEST(RealtimeSettings, RefusesUnknownKeysAndBadTextNamingThem) {
 TEST(RealtimeSettings, EveryFieldPrintsAndSetsBackTheSameValue) {
   SupervisorConfig c;
   c.reaction = SafeReaction::kZeroTorque;
-  c.spike_margin = 3.5;
+  c.limit_cycle_rms = 0.35;
   c.oscillation_window = 900;
   SupervisorConfig d;
   for (const SettingValue& v : setting_values(c)) set_setting(d, "supervisor", v.path, v.text);

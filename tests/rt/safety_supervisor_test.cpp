@@ -226,6 +226,68 @@ TEST_F(Supervisor, ASingleEncoderSpikeIsRejectedAndTheAngleHeld) {
   EXPECT_NEAR(supervisor.measurement().theta_m, held, 1e-3);
 }
 
+// A sustained offset (the 1200 counts of 20000: 0.377 rad) used to pass on the third
+// sample, when the bound (4 times the velocity limit times the elapsed time) had grown past it:
+// 377 rad/s of implied motion, accepted. Now no elapsed time makes it plausible before the 4th
+// rejection in a row trips encoder_spike, and the angle is held until then.
+TEST_F(Supervisor, AnEncoderOffsetIsNeverTakenAsMotionAndTripsOnTheFourthRejection) {
+  supervisor.request_enable();
+  run_clean(10);
+  ASSERT_EQ(supervisor.state(), SupervisorState::kActive);
+  const double held = supervisor.measurement().theta_m;
+  const int limit = supervisor.config().spike_limit;
+  for (int i = 0; i <= limit; ++i) {
+    SensorSample s = drive.next();
+    s.motor_counts += 1200;
+    const SupervisedCommand out = cycle_with(s);
+    EXPECT_FALSE(supervisor.measurement().fresh) << "sample " << i << " taken as motion";
+    EXPECT_DOUBLE_EQ(supervisor.measurement().theta_m, held);
+    if (i < limit) {
+      EXPECT_EQ(supervisor.state(), SupervisorState::kActive) << "sample " << i;
+      EXPECT_EQ(out.torque, 0.0);
+    }
+  }
+  EXPECT_EQ(supervisor.state(), SupervisorState::kFault);
+  EXPECT_EQ(supervisor.first_fault(), SafetyFault::kEncoderSpike);
+  EXPECT_EQ(supervisor.counters().spikes_rejected, static_cast<std::uint64_t>(limit) + 1);
+}
+
+// A step within the velocity limit is motion: 100 rad/s for one period is 106 counts.
+TEST_F(Supervisor, AStepWithinTheVelocityLimitIsAccepted) {
+  supervisor.request_enable();
+  run_clean(10);
+  SensorSample s = drive.next();
+  const double counts_per_rad = 20000.0 / (2.0 * kPi);
+  s.motor_counts += static_cast<std::uint32_t>(0.9 * 100.0 * kPeriod * counts_per_rad);
+  cycle_with(s);
+  EXPECT_TRUE(supervisor.measurement().fresh);
+  EXPECT_EQ(supervisor.counters().spikes_rejected, 0u);
+}
+
+// The feedback answers a command older than max_feedback_age: not used (zero torque), and
+// feedback_latency on the latency_limit + 1st such sample in a row. A sample within the bound
+// is used, and resets the count.
+TEST_F(Supervisor, ASampleAnsweringAnOldCommandIsNotUsedAndTripsAfterTheDebounce) {
+  supervisor.request_enable();
+  run_clean(10);
+  const int age = supervisor.config().max_feedback_age;
+  SensorSample within_bound = drive.next();
+  within_bound.command_age = static_cast<std::uint32_t>(age);
+  EXPECT_NE(cycle_with(within_bound).torque, 0.0);
+  EXPECT_TRUE(supervisor.measurement().fresh);
+  const int limit = supervisor.config().latency_limit;
+  for (int i = 0; i <= limit; ++i) {
+    SensorSample s = drive.next();
+    s.command_age = static_cast<std::uint32_t>(age + 1);
+    const SupervisedCommand out = cycle_with(s);
+    EXPECT_FALSE(supervisor.measurement().fresh);
+    EXPECT_EQ(out.torque, 0.0) << "sample " << i;
+    if (i < limit) EXPECT_EQ(supervisor.state(), SupervisorState::kActive) << "sample " << i;
+  }
+  EXPECT_EQ(supervisor.first_fault(), SafetyFault::kFeedbackLatency);
+  EXPECT_EQ(supervisor.counters().late, static_cast<std::uint64_t>(limit) + 1);
+}
+
 TEST_F(Supervisor, RepeatedSequenceNumbersAreNotNewData) {
   supervisor.request_enable();
   run_clean(10);

@@ -140,6 +140,7 @@ nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
         {"missing", r.supervisor.missing},
         {"repeated", r.supervisor.repeated},
         {"stale", r.supervisor.stale},
+        {"late", r.supervisor.late},
         {"lost", r.supervisor.lost},
         {"spikes_rejected", r.supervisor.spikes_rejected},
         {"torque_clamped", r.supervisor.torque_clamped},

@@ -35,6 +35,11 @@ struct SensorSample {
   double link_velocity = 0.0;      ///< [rad/s]
   double applied_torque = 0.0;     ///< torque the drive applies [Nm]
   std::uint16_t drive_status = 0;  ///< kFeedback* bits (drive_protocol.hpp)
+  /// Commands the backend sent after the one this sample answers [commands]: 0 when it answers
+  /// the newest. The udp backend compares the feedback's command_ack with its newest command's
+  /// sequence; the in-process `sim` answers every command at once; a backend without
+  /// acknowledgements reports 0.
+  std::uint32_t command_age = 0;
 };
 
 enum class ReadStatus : std::uint8_t {

@@ -40,6 +40,8 @@ class ControllerSession {
                    ReplayVerdict& verdict) noexcept;
 
   [[nodiscard]] const ReplayWindow& window() const noexcept { return window_; }
+  /// The sequence number of the newest command sealed (0 before the first).
+  [[nodiscard]] std::uint32_t newest_command() const noexcept { return sequence_; }
 
  private:
   ProtocolKey key_;

@@ -27,8 +27,10 @@ enum class SafetyFault : std::uint8_t {
   kSlewSaturation,     ///< command rate-limited for more than slew_saturation_limit samples
   kDriveFault,         ///< the drive reports a fault or watchdog, or did not enable in time
   kOscillation,        ///< bang-bang saturation or a growing error oscillation (unstable loop)
+  kFeedbackLatency,    ///< samples answering a command older than max_feedback_age, in a row
+  kLimitCycle,         ///< sustained command power above limit_cycle_frequency (chatter)
 };
-inline constexpr std::size_t kSafetyFaultCount = 16;
+inline constexpr std::size_t kSafetyFaultCount = 18;
 
 /// Every fault, in declaration order (for tables, loops and tests).
 inline constexpr std::array<SafetyFault, kSafetyFaultCount> kAllSafetyFaults = {
@@ -37,7 +39,7 @@ inline constexpr std::array<SafetyFault, kSafetyFaultCount> kAllSafetyFaults = {
     SafetyFault::kMotorVelocity,    SafetyFault::kLinkVelocity,      SafetyFault::kSpringDeflection,
     SafetyFault::kDeadlineMissed,   SafetyFault::kControllerAnomaly, SafetyFault::kOutputNotFinite,
     SafetyFault::kTorqueSaturation, SafetyFault::kSlewSaturation,    SafetyFault::kDriveFault,
-    SafetyFault::kOscillation,
+    SafetyFault::kOscillation,      SafetyFault::kFeedbackLatency,   SafetyFault::kLimitCycle,
 };
 
 /// "sample_missing", "encoder_spike", ...

@@ -4,13 +4,15 @@
 ///   sample --check_input()--> held/fresh measurement --controller.update()--> output
 ///          --check_output()--> limited torque or the safe reaction --> hardware
 ///
-/// Input path: sequence numbers (missing, repeated, stale, jumps), drive status, NaN/Inf,
-/// encoder unwrapping at 2^bits in both directions and spike rejection (a jump beyond what the
-/// velocity limit allows in the elapsed periods is rejected and the previous angles held), then
-/// velocity and spring-deflection limits. Output path: the controller's anomaly (|w| far past
-/// its threshold, alarming status flags), NaN/Inf torque, the torque limit and the slew limit
-/// (both always enforced; a fault when they stay engaged). Timing: a watchdog on wake-up
-/// lateness and on overruns in a row. Each check is a named SafetyFault.
+/// Input path: sequence numbers (missing, repeated, stale, jumps), the sample's age (a sample
+/// answering a command older than max_feedback_age is not used), drive status, NaN/Inf,
+/// encoder unwrapping at 2^bits in both directions and spike rejection (a jump that implies a
+/// speed above the velocity limit over the elapsed periods is rejected and the previous angles
+/// held), then velocity and spring-deflection limits. Output path: the controller's anomaly (|w|
+/// far past its threshold, alarming status flags), NaN/Inf torque, the torque limit and the slew
+/// limit (both always enforced; a fault when they stay engaged), bang-bang or growing oscillation,
+/// and sustained command power above the loop's bandwidth (limit cycle). Timing: a watchdog on
+/// wake-up lateness and on overruns in a row. Each check is a named SafetyFault.
 ///
 /// Lifecycle (docs/realtime.md):
 ///   disabled --request_enable--> enabling --clean_samples clean, drive enabled--> active
@@ -37,6 +39,7 @@
 #include "seaforce/control/controller.hpp"
 #include "seaforce/core/field_spec.hpp"
 #include "seaforce/rt/actuator_interface.hpp"
+#include "seaforce/rt/limit_cycle_detector.hpp"
 #include "seaforce/rt/oscillation_detector.hpp"
 #include "seaforce/rt/safety_fault.hpp"
 #include "seaforce/rt/sequence_tracker.hpp"
@@ -82,13 +85,27 @@ struct SupervisorConfig {
   int growth_half_cycles = 4;     ///< growing error half-cycles in a row; 0 = off
   double growth_floor = 0.2;      ///< peak |tau_s - tau_d| of a counted half-cycle [Nm]
 
-  int missing_limit = 3;  ///< periods in a row without a sample [samples]
-  int repeat_limit = 3;   ///< periods in a row with only old/repeated sequence numbers [samples]
-  int stale_limit = 3;    ///< samples in a row whose timestamp does not advance [samples]
-  int max_sequence_gap = 30;  ///< samples lost at once [samples]
+  // Limit cycle (limit_cycle_detector.hpp): power of the command above the loop's bandwidth.
+  double limit_cycle_frequency = 100.0;  ///< high-pass corner [Hz], below half the loop rate
+  double limit_cycle_rms = 1.0;          ///< RMS of the command above it that trips [Nm]
+  double limit_cycle_time = 0.05;        ///< time constant of the power average [s]
 
-  int spike_limit = 3;        ///< rejected encoder spikes in a row before the fault [samples]
-  double spike_margin = 4.0;  ///< spike bound = margin * max velocity * elapsed time [-]
+  /// Periods in a row without a sample [samples]. Each commands 0 Nm; 30 (10 ms at 3 kHz, the
+  /// drive's max_feedback_lag) keeps loopback runs on a loaded machine from false trips
+  /// (bench/missing_limit_availability.sh, docs/realtime.md).
+  int missing_limit = 30;
+  int repeat_limit = 3;  ///< periods in a row with only old/repeated sequence numbers [samples]
+  int stale_limit = 3;   ///< samples in a row whose timestamp does not advance [samples]
+  int max_sequence_gap = 30;  ///< samples lost at once [samples]
+  /// A sample that answers a command older than this is stale: not used [commands = periods].
+  /// supervisor_config_for(): 1 ms of periods (3 at 3 kHz).
+  int max_feedback_age = 3;
+  int latency_limit = 3;  ///< stale-by-age samples in a row before the fault [samples]
+
+  /// Rejected encoder samples in a row before the fault [samples]. A sample is rejected when its
+  /// count change implies a speed above max_motor_velocity / max_link_velocity over the time
+  /// since the last accepted sample (4 counts of quantisation allowed).
+  int spike_limit = 3;
 
   double max_motor_velocity = 100.0;  ///< |omega_m| [rad/s]
   double max_link_velocity = 100.0;   ///< |omega_h| [rad/s]
@@ -152,6 +169,14 @@ struct SupervisorConfig {
             {.range = closed(0, 1000), .doc = "growing error half-cycles in a row; 0 = off"});
     v.field("growth_floor", growth_floor,
             {.unit = "Nm", .range = positive(1e3), .doc = "smallest peak of a counted half-cycle"});
+    v.field("limit_cycle_frequency", limit_cycle_frequency,
+            {.unit = "Hz",
+             .range = positive(1e6),
+             .doc = "corner of the limit-cycle high-pass (below half the loop rate)"});
+    v.field("limit_cycle_rms", limit_cycle_rms,
+            {.unit = "Nm", .range = positive(1e3), .doc = "RMS above that corner that trips"});
+    v.field("limit_cycle_time", limit_cycle_time,
+            {.unit = "s", .range = positive(10.0), .doc = "averaging time of that RMS"});
     v.field("missing_limit", missing_limit,
             {.unit = "samples", .range = samples, .doc = "periods in a row without a sample"});
     v.field("repeat_limit", repeat_limit,
@@ -160,10 +185,16 @@ struct SupervisorConfig {
             {.unit = "samples", .range = samples, .doc = "samples in a row whose time stands"});
     v.field("max_sequence_gap", max_sequence_gap,
             {.unit = "samples", .range = closed(0, 1 << 20), .doc = "samples lost at once"});
+    v.field("max_feedback_age", max_feedback_age,
+            {.unit = "periods",
+             .range = closed(0, 1 << 20),
+             .doc = "oldest command a used sample may answer"});
+    v.field("latency_limit", latency_limit,
+            {.unit = "samples", .range = samples, .doc = "samples in a row older than that"});
     v.field("spike_limit", spike_limit,
-            {.unit = "samples", .range = samples, .doc = "rejected encoder spikes in a row"});
-    v.field("spike_margin", spike_margin,
-            {.range = closed(1.0, 1e3), .doc = "spike bound = margin x max velocity x time"});
+            {.unit = "samples",
+             .range = samples,
+             .doc = "rejected encoder samples in a row (a step faster than the velocity limits)"});
     v.field("max_motor_velocity", max_motor_velocity,
             {.unit = "rad/s", .range = positive(1e6), .doc = "largest motor speed"});
     v.field("max_link_velocity", max_link_velocity,
@@ -199,8 +230,9 @@ struct SupervisorConfig {
 };
 
 /// Defaults that follow a scenario: the controller's torque limit, 1.5 times its deflection at
-/// the nominal stiffness, w limit at 20 w_th, the growth floor at 0.1 torque_limit, and the
-/// backend's encoders.
+/// the nominal stiffness, w limit at 20 w_th, the growth floor at 0.1 torque_limit, the
+/// limit-cycle RMS at 0.5 torque_limit, the feedback age at 1 ms of the loop's periods, and
+/// the backend's encoders.
 [[nodiscard]] SupervisorConfig supervisor_config_for(const Scenario& scenario,
                                                      const EncoderSpec& encoders);
 
@@ -232,6 +264,7 @@ struct SupervisorCounters {
   std::uint64_t missing = 0;   ///< periods without a sample
   std::uint64_t repeated = 0;  ///< samples with an old or repeated sequence number
   std::uint64_t stale = 0;     ///< samples whose timestamp did not advance
+  std::uint64_t late = 0;      ///< samples answering a command older than max_feedback_age
   std::uint64_t lost = 0;      ///< sequence numbers skipped
   std::uint64_t spikes_rejected = 0;
   std::uint64_t torque_clamped = 0;
@@ -288,6 +321,8 @@ class SafetySupervisor {
   [[nodiscard]] std::uint64_t clean_run() const noexcept { return clean_run_; }
   /// The oscillation check's running counts (for tests and diagnostics).
   [[nodiscard]] const OscillationDetector& oscillation() const noexcept { return oscillation_; }
+  /// The limit-cycle check's running RMS (for tests and diagnostics).
+  [[nodiscard]] const LimitCycleDetector& limit_cycle() const noexcept { return limit_cycle_; }
   /// Periods since the latest trip into kFault (0 in the tripping period).
   [[nodiscard]] std::uint64_t periods_in_fault() const noexcept { return fault_periods_; }
 
@@ -321,12 +356,14 @@ class SafetySupervisor {
   int repeat_run_ = 0;
   int stale_run_ = 0;
   int spike_run_ = 0;
+  int late_run_ = 0;
   int overrun_run_ = 0;
   int not_enabled_run_ = 0;
   int anomaly_run_ = 0;
   int saturation_run_ = 0;
   int slew_run_ = 0;
   OscillationDetector oscillation_;
+  LimitCycleDetector limit_cycle_;
   std::uint64_t damping_periods_ = 0;  // reaction_damping_time in periods
   std::uint64_t fault_periods_ = 0;
   std::uint64_t clean_run_ = 0;

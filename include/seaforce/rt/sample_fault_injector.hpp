@@ -3,7 +3,7 @@
 /// `seaforce drive-sim`, so that every supervisor fault can be provoked through either backend:
 /// a sample dropped, repeated whole (sequence number included), with a frozen timestamp, an
 /// encoder spike or drift, a NaN velocity, an excessive velocity, a jump of the sequence
-/// counter, or the drive's fault bit.
+/// counter, the drive's fault bit, or a sudden feedback latency.
 ///
 ///   SampleFaultInjector faults;
 ///   faults.add({SampleFaultKind::kEncoderSpike, 1000, 1, 5000.0});  // sample 1000: +5000 counts
@@ -34,6 +34,10 @@ enum class SampleFaultKind : std::uint8_t {
   kLinkVelocity,     ///< link velocity = magnitude [rad/s]
   kSequenceJump,     ///< sequence + magnitude from the event on
   kDriveFault,       ///< drive status fault bit set
+  /// The feedback arrives magnitude samples late (at most kMaxFeedbackDelay): from the event's
+  /// start, nothing for magnitude samples, then each sample latched during the event, answering
+  /// the command of its time (command_age = magnitude), as a link whose latency grows at once.
+  kFeedbackDelay,
 };
 
 [[nodiscard]] std::string_view to_string(SampleFaultKind kind) noexcept;
@@ -55,6 +59,7 @@ struct SampleFaultEvent {
 class SampleFaultInjector {
  public:
   static constexpr std::size_t kMaxEvents = 8;
+  static constexpr std::uint64_t kMaxFeedbackDelay = 63;  ///< [samples]
 
   /// Adds an event; false when the table is full. Not for the real-time thread (not needed
   /// there, but safe).
@@ -67,7 +72,7 @@ class SampleFaultInjector {
 
   /// Applies the events active at sample `index` to `sample`; false when it must be dropped.
   bool apply(std::uint64_t index, SensorSample& sample) noexcept {
-    bool deliver = true;
+    bool deliver = delay(index, sample);
     for (std::size_t i = 0; i < count_; ++i) {
       const SampleFaultEvent& e = events_[i];
       const bool active = index >= e.start && index - e.start < e.length;
@@ -107,6 +112,8 @@ class SampleFaultInjector {
         case SampleFaultKind::kDriveFault:
           if (active) sample.drive_status |= kFeedbackFault;
           break;
+        case SampleFaultKind::kFeedbackDelay:
+          break;  // delay(), first
       }
     }
     if (deliver) {
@@ -117,6 +124,25 @@ class SampleFaultInjector {
   }
 
  private:
+  // Keeps the sample as latched; during a kFeedbackDelay event replaces it by the one latched
+  // `magnitude` samples before, once that one was latched inside the event (false before).
+  bool delay(std::uint64_t index, SensorSample& sample) noexcept {
+    history_[index % history_.size()] = sample;
+    for (std::size_t i = 0; i < count_; ++i) {
+      const SampleFaultEvent& e = events_[i];
+      if (e.kind != SampleFaultKind::kFeedbackDelay) continue;
+      if (index < e.start || index - e.start >= e.length) continue;
+      const double clamped = e.magnitude < 0.0 ? 0.0 : e.magnitude;
+      const auto lag = static_cast<std::uint64_t>(
+          clamped > static_cast<double>(kMaxFeedbackDelay) ? kMaxFeedbackDelay : clamped);
+      if (index - e.start < lag) return false;
+      sample = history_[(index - lag) % history_.size()];
+      sample.command_age += static_cast<std::uint32_t>(lag);
+      return true;
+    }
+    return true;
+  }
+
   // A signed amount as a wrapping counter increment (negative values wrap backwards).
   static std::uint32_t counts(double amount) noexcept {
     return static_cast<std::uint32_t>(static_cast<std::int64_t>(amount));
@@ -127,6 +153,7 @@ class SampleFaultInjector {
   SensorSample last_delivered_{};
   bool has_last_ = false;
   std::uint64_t frozen_timestamp_ = 0;
+  std::array<SensorSample, kMaxFeedbackDelay + 1> history_{};
 };
 
 }  // namespace seaforce::rt
