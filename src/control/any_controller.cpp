@@ -44,6 +44,10 @@ AnyController::State AnyController::state() const noexcept {
   return std::visit([](const auto& law) noexcept -> State { return law.state(); }, law_);
 }
 
+LawImage AnyController::image() const noexcept {
+  return visit_law(law_, [](const auto& law) noexcept { return save_image(law); });
+}
+
 AnyController make_controller(const ControllerConfig& config, double dt) {
   return AnyController(config, dt);
 }

@@ -213,5 +213,28 @@ TEST(AnyController, DispatchesToTheSameLawAsTheConcreteType) {
   EXPECT_EQ(std::get<IntegralSlidingModeController::State>(state).w, direct.state().w);
 }
 
+TEST(AnyController, ImageIsTheActiveLawsAndRestoresItForEveryKind) {
+  for (const ControllerRow& row : kControllerRegistry) {
+    SCOPED_TRACE(std::string(row.name));
+    AnyController any = make_controller(config_of(row.kind), 1.0 / 4000.0);
+    const LawImage image = any.image();
+    visit_law(any.law(), [&](const auto& law) {
+      using C = std::decay_t<decltype(law)>;
+      const LawImage direct = save_image(law);
+      EXPECT_EQ(image.layout, direct.layout);
+      EXPECT_EQ(image.checksum, direct.checksum);
+      EXPECT_EQ(image.count, direct.count);
+      C restored{kUnconfigured};
+      ASSERT_EQ(restore_image(restored, image), ImageStatus::kOk);
+      EXPECT_EQ(restored.dt(), 1.0 / 4000.0);
+      testing::PlausibleInputs inputs(2);
+      for (int i = 0; i < 300; ++i) {
+        const ControllerInput in = inputs.next();
+        ASSERT_EQ(any.update(in).tau_m, restored.update(in).tau_m) << i;
+      }
+    });
+  }
+}
+
 }  // namespace
 }  // namespace seaforce

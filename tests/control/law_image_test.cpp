@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "seaforce/control/controller_registry.hpp"
 
@@ -66,7 +68,8 @@ void for_each_kind(Body body) {
                   }
                 }(),
                 ...);
-          }(std::make_index_sequence<ControllerLaws::size>{});
+          }
+          (std::make_index_sequence<ControllerLaws::size>{});
         },
         row.preset());
   }
@@ -91,8 +94,8 @@ TEST(LawImage, ARestoredControllerIsBitForBitTheConfiguredOneForEveryKind) {
       const ControllerInput in = random_input(rng, n);
       const ControllerOutput a = source.update(in);
       const ControllerOutput b = target.update(in);
-      ASSERT_TRUE(same_bits(a.tau_m, b.tau_m)) << "sample " << n << ": " << a.tau_m << " vs "
-                                              << b.tau_m;
+      ASSERT_TRUE(same_bits(a.tau_m, b.tau_m))
+          << "sample " << n << ": " << a.tau_m << " vs " << b.tau_m;
       ASSERT_TRUE(same_bits(a.w, b.w)) << "sample " << n;
       ASSERT_TRUE(same_bits(a.tau_r, b.tau_r)) << "sample " << n;
       ASSERT_EQ(a.status.flags, b.status.flags) << "sample " << n;
@@ -142,6 +145,54 @@ TEST(LawImage, ACorruptedImageIsRefused) {
   image.values[0] = std::nan("");
   image.checksum = law_image_detail::checksum(image);
   EXPECT_EQ(restore_image(target, image), ImageStatus::kNotFinite);
+}
+
+TEST(LawImage, DescribeImageNamesEveryNumberOfTheImageInItsOrder) {
+  for_each_kind([]<class C>(const std::string& kind, typename C::Parameters p) {
+    SCOPED_TRACE(kind);
+    const C host(p, 1.0 / 3000.0);
+    const LawImage image = save_image(host);
+    std::vector<std::string> paths;
+    const std::uint32_t count = describe_image(host, [&](const ImageField& field) {
+      ASSERT_EQ(field.index, paths.size());
+      ASSERT_LT(field.index, image.count);
+      EXPECT_TRUE(same_bits(field.value, image.values[field.index])) << field.index;
+      std::string path;
+      for (const std::string_view part : field.path) path += std::string(part) + ".";
+      paths.push_back(path);
+    });
+    EXPECT_EQ(count, image.count);
+    ASSERT_EQ(paths.size(), image.count);
+    // Every number has its own path, under the controller's three sections.
+    std::vector<std::string> sorted = paths;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+    EXPECT_EQ(paths.front().rfind("parameters.", 0), 0u) << paths.front();
+    EXPECT_NE(std::find(paths.begin(), paths.end(), "dt."), paths.end());
+  });
+}
+
+TEST(LawImage, DescribeImageGivesUnitsAndMeanings) {
+  IntegralSlidingModeController::Parameters p;
+  p.boundary = BoundaryKind::kLinearResonator;
+  const IntegralSlidingModeController ilar(p, 1.0 / 3000.0);
+  bool saw_stiffness = false;
+  bool saw_boundary = false;
+  (void)describe_image(ilar, [&](const ImageField& field) {
+    const std::string_view name = field.path.back();
+    if (field.path.size() == 3 && field.path[1] == "nominal" && name == "spring_stiffness") {
+      saw_stiffness = true;
+      EXPECT_EQ(field.spec->unit, "Nm/rad");
+      EXPECT_FALSE(field.spec->doc.empty());
+    }
+    if (name == "boundary") {
+      saw_boundary = true;
+      EXPECT_EQ(field.value, static_cast<double>(BoundaryKind::kLinearResonator));
+      EXPECT_NE(field.spec->doc.find("LINEAR_RESONATOR"), std::string_view::npos);
+    }
+  });
+  EXPECT_TRUE(saw_stiffness);
+  EXPECT_TRUE(saw_boundary);
 }
 
 TEST(LawImage, RestoreResetsTheState) {

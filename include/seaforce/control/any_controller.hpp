@@ -15,6 +15,7 @@
 #include "seaforce/control/controller.hpp"
 #include "seaforce/control/controller_config.hpp"
 #include "seaforce/control/controller_registry.hpp"
+#include "seaforce/control/law_image.hpp"
 
 namespace seaforce {
 
@@ -42,6 +43,11 @@ class AnyController {
   [[nodiscard]] const ControllerConfig& parameters() const noexcept { return config_; }
   [[nodiscard]] ControllerKind kind() const noexcept { return config_.kind(); }
   [[nodiscard]] double dt() const noexcept { return dt_; }
+
+  /// The active law's image (law_image.hpp): every number its configure() left, which
+  /// restore_image() on a controller of the same law class, or sf_controller_init() with
+  /// kind(), turns back into this controller (reset).
+  [[nodiscard]] LawImage image() const noexcept;
 
   /// The active law, for typed access: std::get_if<IntegralSlidingModeController>(&c.law()).
   [[nodiscard]] const Law& law() const noexcept { return law_; }

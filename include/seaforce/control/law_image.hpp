@@ -23,6 +23,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <type_traits>
 
@@ -89,10 +90,22 @@ template <class T>
   }
 }
 
-/// Walks a controller's visit_configuration(): a section is a building block (its own
+/// The walk of one section of a controller's visit_configuration(), shared by every walker so
+/// that they all see the numbers in the same order: a building block (its own
 /// visit_configuration()) or a parameter struct (its visit_preset(), then its visit(), the order
-/// in which a kind's preset decides which fields the rest declares). `Store` writes each
-/// field's number into the image or reads it back.
+/// in which a kind's preset decides which fields the rest declares).
+template <class Walker, class T>
+void walk_section(Walker& walker, T& object) {
+  if constexpr (requires { object.visit_configuration(walker); }) {
+    object.visit_configuration(walker);
+  } else {
+    if constexpr (requires { object.visit_preset(walker); }) object.visit_preset(walker);
+    object.visit(walker);
+  }
+}
+
+/// Walks a controller's visit_configuration() (walk_section()). `Store` writes each field's
+/// number into the image or reads it back.
 template <bool Store>
 class Walker {
  public:
@@ -119,12 +132,7 @@ class Walker {
   template <class T>
   void section(std::string_view name, T& object) noexcept {
     layout_ = mix_name(layout_, name);
-    if constexpr (requires { object.visit_configuration(*this); }) {
-      object.visit_configuration(*this);
-    } else {
-      if constexpr (requires { object.visit_preset(*this); }) object.visit_preset(*this);
-      object.visit(*this);
-    }
+    walk_section(*this, object);
     layout_ = mix_name(layout_, "..");
   }
 
@@ -139,7 +147,73 @@ class Walker {
   bool overflow_ = false;
 };
 
+/// One number of a law's image, as describe_image() reports it.
+struct ImageField {
+  std::uint32_t index = 0;                 ///< its place in LawImage::values
+  std::span<const std::string_view> path;  ///< enclosing sections, then its name
+  double value = 0.0;                      ///< the number the image stores
+  const FieldSpec* spec = nullptr;         ///< unit, range and meaning as declared
+};
+
+/// Walks visit_configuration() as Walker does, reporting each field to on_field(ImageField).
+template <class OnField>
+class Describer {
+ public:
+  static constexpr std::size_t kMaxDepth = 8;
+  explicit Describer(OnField& on_field) noexcept : on_field_(on_field) {}
+
+  template <class T>
+  void field(std::string_view name, T& value, const FieldSpec& spec = {}) {
+    if (depth_ >= kMaxDepth) {
+      overflow_ = true;
+      return;
+    }
+    path_[depth_] = name;
+    ImageField described;
+    described.index = next_++;
+    described.path = std::span<const std::string_view>(path_, depth_ + 1);
+    described.value = to_number(value);
+    described.spec = &spec;
+    on_field_(static_cast<const ImageField&>(described));
+  }
+
+  template <class T>
+  void section(std::string_view name, T& object) {
+    if (depth_ >= kMaxDepth) {
+      overflow_ = true;
+      return;
+    }
+    path_[depth_++] = name;
+    walk_section(*this, object);
+    --depth_;
+  }
+
+  [[nodiscard]] std::uint32_t count() const noexcept { return next_; }
+  [[nodiscard]] bool overflow() const noexcept { return overflow_; }
+
+ private:
+  OnField& on_field_;
+  std::string_view path_[kMaxDepth] = {};
+  std::size_t depth_ = 0;
+  std::uint32_t next_ = 0;
+  bool overflow_ = false;
+};
+
 }  // namespace law_image_detail
+
+using law_image_detail::ImageField;
+
+/// Calls on_field(const ImageField&) for every number of the controller's image, in image
+/// order, with its field path, unit and meaning: what a generated header comments each value
+/// with. Returns the count, which is save_image(controller).count (0 if a section nests deeper
+/// than Describer::kMaxDepth).
+template <class C, class OnField>
+std::uint32_t describe_image(const C& controller, OnField&& on_field) {
+  C copy = controller;
+  law_image_detail::Describer<std::remove_reference_t<OnField>> describer(on_field);
+  copy.visit_configuration(describer);
+  return describer.overflow() ? 0 : describer.count();
+}
 
 /// Why an image was not restored.
 enum class ImageStatus : std::uint8_t {
