@@ -103,7 +103,14 @@ void ScenarioBuilder::merge_file(const std::filesystem::path& file) {
 }
 
 void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_name) {
+  merge_section_yaml("", yaml, source_name);
+}
+
+void ScenarioBuilder::merge_section_yaml(std::string_view section_path, std::string_view yaml,
+                                         std::string_view source_name) {
   const std::string source(source_name);
+  const std::string top(section_path);
+  if (!top.empty() && !is_section(top)) fail(source, unknown_key_message(top));
   check_config_text(yaml, source);
   YAML::Node root;
   DocumentStarts documents;
@@ -132,8 +139,10 @@ void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_
          "a second YAML document ('---'): a scenario file holds exactly one");
   }
   if (!root.IsMap()) {
-    fail(at_line(source, root.Mark()), "the top level must be a map of sections (" +
-                                           join_children("") + "), got " + describe_node(root));
+    fail(at_line(source, root.Mark()),
+         (top.empty() ? std::string("the top level must be a map of sections (")
+                      : "the section " + top + " must be a map of its keys (") +
+             join_children(top) + "), got " + describe_node(root));
   }
 
   // The line where each field was set, over the whole file: `plant: {spring_stiffness: 1}` and
@@ -214,15 +223,20 @@ void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_
   };
   // The kind first, wherever the file writes it: it decides which controller fields exist.
   const YAML::Node& document = root;
-  const YAML::Node section = document["controller"];
-  const bool nested = section.IsDefined() && section.IsMap();
-  for (const YAML::Node& kind :
-       {nested ? section["kind"] : YAML::Node(), document["controller.kind"]}) {
+  std::vector<YAML::Node> kinds;
+  if (top.empty()) {
+    const YAML::Node section = document["controller"];
+    if (section.IsDefined() && section.IsMap()) kinds.push_back(section["kind"]);
+    kinds.push_back(document["controller.kind"]);
+  } else if (top == "controller") {
+    kinds.push_back(document["kind"]);
+  }
+  for (const YAML::Node& kind : kinds) {
     if (kind.IsDefined() && kind.IsScalar()) {
       set("controller.kind", kind.Scalar(), at_line(source, kind.Mark()));
     }
   }
-  walk(walk, root, "");
+  walk(walk, root, top);
   last_source_ = source;
 }
 

@@ -41,6 +41,10 @@ class ScenarioBuilder {
   void merge_file(const std::filesystem::path& file);
   /// The same for YAML text; source_name stands for the file in messages.
   void merge_yaml(std::string_view yaml, std::string_view source_name);
+  /// The same for the content of one section ("controller"): yaml is the map a scenario file
+  /// writes under `section:`, and messages give its lines and the fields' full paths.
+  void merge_section_yaml(std::string_view section, std::string_view yaml,
+                          std::string_view source_name);
   /// "dotted.key=value"; the value is read as a YAML scalar would be.
   void apply_override(std::string_view assignment);
   /// Sets one field from text; origin names the source in messages (e.g. "python").
