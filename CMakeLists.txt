@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
+# C: the C ABI's tests and users (include/seaforce/c/, tests/c/).
 project(seaforce VERSION 0.1.0 DESCRIPTION "Robust force control of series elastic actuators"
-        LANGUAGES CXX)
+        LANGUAGES CXX C)
 
 option(SEAFORCE_BUILD_APPS "Build the seaforce command-line tool" ON)
 option(SEAFORCE_BUILD_RT "Build the real-time runner and hardware backends" ON)
@@ -91,6 +92,11 @@ if(SEAFORCE_TUNE_SOURCES AND TARGET seaforce_sweep)
 endif()
 
 add_subdirectory(src/io)
+if(TARGET seaforce_config)
+  # The headers of `seaforce export-firmware`, and the C ABI's shared library.
+  add_subdirectory(src/embedded)
+  add_subdirectory(src/c)
+endif()
 # Identification from logged runs (Ceres): needs the field table of seaforce_config.
 if(TARGET seaforce_config)
   add_subdirectory(src/identification)
@@ -128,12 +134,14 @@ if(SEAFORCE_BUILD_EXAMPLES)
 endif()
 
 # Installation and package export (cmake/seaforceConfig.cmake.in): find_package(seaforce) gives
-# seaforce::seaforce, seaforce::config, seaforce::io, seaforce::sweep, seaforce::build_info and, when built,
+# seaforce::seaforce, seaforce::config, seaforce::io, seaforce::sweep, seaforce::build_info,
+# seaforce::embedded, seaforce::control (the C ABI, libseaforce_control.so) and, when built,
 # seaforce::rt; find_package(seaforce COMPONENTS mujoco) adds seaforce::mujoco. Every library
 # whose headers are installed is exported. pkg-config users get the same libraries from seaforce.pc.
 include(CMakePackageConfigHelpers)
 set(seaforce_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/seaforce)
-install(TARGETS seaforce seaforce_build_info seaforce_config seaforce_io seaforce_sweep EXPORT seaforceTargets
+install(TARGETS seaforce seaforce_build_info seaforce_config seaforce_io seaforce_sweep
+                seaforce_embedded seaforce_control EXPORT seaforceTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT seaforceTargets NAMESPACE seaforce:: DESTINATION ${seaforce_package_dir})

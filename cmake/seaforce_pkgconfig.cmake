@@ -22,3 +22,11 @@ file(RELATIVE_PATH SEAFORCE_PC_UP /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
 set(SEAFORCE_PC_PREFIX "\${pcfiledir}/${SEAFORCE_PC_UP}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/seaforce.pc.in ${PROJECT_BINARY_DIR}/seaforce.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/seaforce.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# seaforce_control.pc: the C ABI's shared library (`pkg-config --cflags --libs seaforce_control`).
+# It links the control core and the YAML loader into itself, so a C program needs nothing else.
+if(TARGET seaforce_control)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/seaforce_control.pc.in
+                 ${PROJECT_BINARY_DIR}/seaforce_control.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/seaforce_control.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

@@ -15,6 +15,7 @@ add_executable(seaforce_cli ${SEAFORCE_CLI_SOURCES})
 set_target_properties(seaforce_cli PROPERTIES OUTPUT_NAME seaforce)
 target_include_directories(seaforce_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seaforce_cli PRIVATE seaforce::seaforce seaforce::build_info seaforce_config seaforce_sweep seaforce_tune seaforce_io
+                                           seaforce_embedded
                                            nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt
                                            Threads::Threads seaforce_warnings)
 foreach(optional_target seaforce_rt seaforce_mujoco seaforce_identification seaforce_calibration)

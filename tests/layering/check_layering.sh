@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The library's folders are layers: a folder includes only itself and the folders below it.
 #   core  <-  model  <-  control  <-  analysis  <-  sim
+#                          control  <-  embedded  (with config/ and the C ABI's header c/: the
+#                                       exported firmware headers; never sim/ or rt/)
 # (model is the plant and the human; control the laws, which see only nominal models; analysis
 # studies signals, transfer functions and loops; sim runs scenarios and judges their runs with
 # analysis' metrics.) Fails listing every include that points upwards or sideways,
@@ -14,6 +16,7 @@ declare -A allowed=(
   [control]="core model control"
   [sim]="core model control analysis sim"
   [analysis]="core model control analysis"
+  [embedded]="core control config c embedded"
 )
 status=0
 for area in "${!allowed[@]}"; do
