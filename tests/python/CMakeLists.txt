@@ -15,6 +15,11 @@ foreach(test_file ${SEAFORCE_PYTHON_TEST_FILES})
     PROPERTIES LABELS python
                ENVIRONMENT "PYTHONPATH=${SEAFORCE_PYTHON_BUILD_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;SEAFORCE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SEAFORCE_BUILD_DIR=${PROJECT_BINARY_DIR};SEAFORCE_CMAKE=${CMAKE_COMMAND}")
 endforeach()
+# The ctypes test loads the C ABI's shared library by its path.
+if(TEST python.test_c_abi_ctypes AND TARGET seaforce_control)
+  set_property(TEST python.test_c_abi_ctypes APPEND PROPERTY ENVIRONMENT
+               "SEAFORCE_CONTROL_LIBRARY=$<TARGET_FILE:seaforce_control>")
+endif()
 # The pip route compiles the extension in a fresh copy of the tree: with a cold compiler cache
 # that is minutes of work, more than the suite's default per-test timeout allows.
 if(TEST python.test_pip_install)
