@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The library's folders are layers: a folder includes only itself and the folders below it.
 #   core  <-  model  <-  control  <-  analysis  <-  sim   (<- config, rt <- monitor)
+#                          control  <-  embedded  (with config/ and the C ABI's header c/: the
+#                                       exported firmware headers; never sim/ or rt/)
+#   sim, c  <-  pil   (the processor-in-the-loop runs)
 # (model is the plant and the human; control the laws, which see only nominal models; analysis
 # studies signals, transfer functions and loops; sim runs scenarios and judges their runs with
 # analysis' metrics.) Fails listing every include that points upwards or sideways,
@@ -22,6 +25,7 @@ declare -A allowed=(
   [c]="core model control config c"
   # Processor-in-the-loop runs: the simulator on the host, the C ABI's frames to the firmware.
   [pil]="core model control analysis sim c pil"
+  [embedded]="core control config c embedded"
 )
 status=0
 for area in "${!allowed[@]}"; do
