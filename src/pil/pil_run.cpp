@@ -3,7 +3,6 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <variant>
 #include <vector>
 
 #include "seaforce/c/seaforce_pil_frame.h"
@@ -53,8 +52,7 @@ void compare(const Trace& host, const Trace& target, PilReport& report) {
 }  // namespace
 
 sf_image image_of(const AnyController& controller) noexcept {
-  const LawImage law =
-      std::visit([](const auto& c) noexcept { return save_image(c); }, controller.law());
+  const LawImage law = controller.image();
   sf_image image{};
   image.kind = static_cast<std::uint32_t>(controller.kind());
   image.count = law.count;
