@@ -4,9 +4,11 @@ measured table between its markers (<!-- pil-table --> ... <!-- /pil-table -->),
 pil.json files the runs wrote: nothing in the table is typed by hand.
 
     /usr/bin/python3 scripts/pil_table.py [--seaforce build/apps/seaforce/seaforce]
-                                          [--duration 3] [--out out/pil-table]
+                                          [--duration 3] [--m4-duration 1] [--out out/pil-table]
 
-Each kind runs on configs/sine_hold_release.yaml, the adaptive law on configs/impact.yaml."""
+Each kind runs on configs/sine_hold_release.yaml, the adaptive law on configs/impact.yaml: the
+whole 3 s on the Cortex-M7, 1 s on the Cortex-M4 (its software doubles make no difference to the
+comparison, and each PIL period costs about 4 ms of wall-clock time through the emulated UART)."""
 import argparse
 import json
 import pathlib
@@ -26,7 +28,11 @@ def run(seaforce, kind, target, duration, out):
     config = ROOT / "configs" / ("impact.yaml" if kind == "adaptive" else "sine_hold_release.yaml")
     folder = out / f"{kind}-{target}"
     cmd = [seaforce, "pil", "--config", str(config), "--controller", kind, "--target", target,
-           "--set", f"sim.duration={duration}", "--out", str(folder), "--quiet"]
+           "--out", str(folder), "--quiet"]
+    if float(duration) < 3.0:
+        # The hand lets go at 1.4 s of the 3 s scenarios: earlier in a shorter run.
+        cmd += ["--set", f"human.release_time={float(duration) / 2}"]
+    cmd += ["--set", f"sim.duration={duration}"]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode not in (0, 5):
         sys.exit(f"pil_table: {' '.join(cmd)} failed ({done.returncode}): {done.stderr}")
@@ -52,6 +58,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seaforce", default=str(ROOT / "build/apps/seaforce/seaforce"))
     parser.add_argument("--duration", default="3")
+    parser.add_argument("--m4-duration", default="1")
     parser.add_argument("--out", default=str(ROOT / "out/pil-table"))
     parser.add_argument("--doc", default=str(ROOT / "docs/embedded.md"))
     args = parser.parse_args()
@@ -59,7 +66,8 @@ def main():
     rows = []
     for target in ("m7", "m4"):
         for kind in kinds(args.seaforce):
-            p, config = run(args.seaforce, kind, target, args.duration, out)
+            duration = args.duration if target == "m7" else args.m4_duration
+            p, config = run(args.seaforce, kind, target, duration, out)
             rows.append((kind, target, config, p))
             print(f"{kind} {target}: identical {p['bit_identical']}, "
                   f"{p['update_instructions']['mean']:.0f} instructions", flush=True)
