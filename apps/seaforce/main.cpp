@@ -9,6 +9,7 @@
 
 #include "command_registry.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "seaforce/core/build_info.hpp"
 #include "seaforce/core/config_error.hpp"
 #ifdef SEAFORCE_MUJOCO_AVAILABLE
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   for (const seaforce::cli::RegisteredCommand& command : seaforce::cli::registered_commands()) {
     command.add(app);
   }
+  seaforce::cli::check_every_option(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

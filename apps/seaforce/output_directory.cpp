@@ -79,6 +79,7 @@ OutputDirectory::OutputDirectory(fs::path target, std::string_view verb) {
                              std::strerror(errno));
   }
   staging_ = name.data();
+  on_interrupt_.arm(staging_);
   // mkdtemp() makes the directory private (0700); outputs are as readable as any other file.
   ::chmod(staging_.c_str(), 0755);
   write_text_file(staging_ / kOutputMarker, "written by seaforce " + std::string(verb) + "\n");
@@ -95,6 +96,7 @@ void OutputDirectory::commit() {
   if (!fs::exists(target_, error)) {
     if (::rename(staging_.c_str(), target_.c_str()) != 0) cannot_write(target_, errno);
     committed_ = true;
+    on_interrupt_.release();
     return;
   }
   // Checked again: something may have been put there while the verb ran.
@@ -107,7 +109,9 @@ void OutputDirectory::commit() {
   // Swap the two directories in one step; the staging path then holds the previous output.
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
     committed_ = true;
+    // The staging path now holds the previous output: a signal still removes it.
     fs::remove_all(staging_, error);
+    on_interrupt_.release();
     return;
   }
   if (errno != EINVAL && errno != ENOSYS) cannot_write(target_, errno);
@@ -120,10 +124,12 @@ void OutputDirectory::commit() {
     cannot_write(target_, failure);
   }
   committed_ = true;
+  on_interrupt_.release();
   fs::remove_all(previous, error);
 }
 
-OutputFile::OutputFile(const fs::path& file) : file_(file) {
+OutputFile::OutputFile(const fs::path& file, fs::path shown)
+    : file_(shown.empty() ? file : std::move(shown)) {
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) cannot_write(file_, errno);
 }
@@ -156,31 +162,40 @@ void write_text_file(const fs::path& file, std::string_view text) {
   out.close();
 }
 
-void replace_file(const fs::path& file, std::string_view text) {
+StagedFile::StagedFile(const fs::path& target) : target_(fs::absolute(target)) {
   std::error_code error;
-  const fs::file_status status = fs::status(file, error);
+  const fs::file_status status = fs::status(target, error);
   if (fs::exists(status) && !fs::is_regular_file(status)) {
     // A device or a pipe (/dev/null, /dev/stdout): there is nothing to replace, write to it.
-    write_text_file(file, text);
+    staging_ = target;
     return;
   }
-  const fs::path absolute = fs::absolute(file);
-  std::vector<char> name = temporary_template(absolute);
+  std::vector<char> name = temporary_template(target_);
   const int fd = ::mkstemp(name.data());
-  if (fd < 0) cannot_write(file, errno);
-  const fs::path temporary = name.data();
-  int open_fd = fd;
-  try {
-    ::fchmod(fd, 0644);
-    write_all(fd, file, text);
-    open_fd = -1;
-    if (::close(fd) != 0) cannot_write(file, errno);
-    if (::rename(temporary.c_str(), absolute.c_str()) != 0) cannot_write(file, errno);
-  } catch (...) {
-    if (open_fd >= 0) ::close(open_fd);
-    ::unlink(temporary.c_str());
-    throw;
-  }
+  if (fd < 0) cannot_write(target, errno);
+  staging_ = name.data();
+  staged_ = true;
+  on_interrupt_.arm(staging_);
+  ::fchmod(fd, 0644);  // mkstemp() makes it private; outputs are as readable as any other file
+  ::close(fd);
+}
+
+StagedFile::~StagedFile() {
+  if (staged_ && !committed_) ::unlink(staging_.c_str());
+}
+
+void StagedFile::commit() {
+  if (staged_ && ::rename(staging_.c_str(), target_.c_str()) != 0) cannot_write(target_, errno);
+  committed_ = true;
+  on_interrupt_.release();
+}
+
+void replace_file(const fs::path& file, std::string_view text) {
+  StagedFile staged(file);
+  OutputFile out(staged.path(), file);
+  out.write(text);
+  out.close();
+  staged.commit();
 }
 
 void write_standard_output(std::string_view text) {

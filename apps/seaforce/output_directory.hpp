@@ -13,11 +13,14 @@
 /// removes it and the target is left as it was. An existing target is replaced only when it is
 /// an empty directory or an earlier seaforce output (it holds the kOutputMarker file): a
 /// directory holding anything else is refused before any work, so that `--out ~` can never
-/// delete a home directory.
+/// delete a home directory. A SIGINT or SIGTERM removes the staging directory (or file) before
+/// the process ends (interrupt_cleanup.hpp).
 
 #include <filesystem>
 #include <string>
 #include <string_view>
+
+#include "interrupt_cleanup.hpp"
 
 namespace seaforce::cli {
 
@@ -48,14 +51,16 @@ class OutputDirectory {
   std::filesystem::path target_;
   std::filesystem::path staging_;
   bool committed_ = false;
+  InterruptCleanup on_interrupt_;  // SIGINT/SIGTERM remove the staging directory
 };
 
 /// A file written in pieces (a trace CSV): buffered, and every error names the file and says
 /// why. close() must be called to know that everything reached the file.
 class OutputFile {
  public:
-  /// Creates or truncates the file; throws std::runtime_error "<file>: cannot write: <why>".
-  explicit OutputFile(const std::filesystem::path& file);
+  /// Creates or truncates the file; throws std::runtime_error "<shown>: cannot write: <why>",
+  /// where `shown` is the name messages give (default: the file; a StagedFile's target).
+  explicit OutputFile(const std::filesystem::path& file, std::filesystem::path shown = {});
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
   ~OutputFile();
@@ -70,6 +75,32 @@ class OutputFile {
   std::filesystem::path file_;
   int fd_ = -1;
   std::string buffer_;
+};
+
+/// A single output file (`run --out trace.csv`, --json FILE) written under a temporary name
+/// beside it (`.NAME.seaforce-XXXXXX`) and renamed onto it by commit(): a reader, and a run that
+/// fails, never leave a part where the target was. A target that exists and is not a regular
+/// file (/dev/null, a pipe) has nothing to replace: path() is the target itself.
+class StagedFile {
+ public:
+  /// Creates the temporary file; throws std::runtime_error "<file>: cannot write: <why>".
+  explicit StagedFile(const std::filesystem::path& target);
+  StagedFile(const StagedFile&) = delete;
+  StagedFile& operator=(const StagedFile&) = delete;
+  /// Removes the temporary file unless commit() moved it.
+  ~StagedFile();
+
+  /// Where to write until commit().
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return staging_; }
+  /// Renames the temporary file onto the target; throws std::runtime_error with the errno text.
+  void commit();
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path staging_;
+  bool staged_ = false;  // false: the target is written in place
+  bool committed_ = false;
+  InterruptCleanup on_interrupt_;  // SIGINT/SIGTERM remove the temporary file
 };
 
 /// Creates or truncates the file and writes text to it; throws std::runtime_error

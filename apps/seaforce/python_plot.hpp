@@ -19,8 +19,9 @@ namespace seaforce::cli {
 [[nodiscard]] std::string python_interpreter();
 
 /// Throws std::runtime_error with the reason when the plot script is missing or the interpreter
-/// cannot import matplotlib and numpy. `opt_out` names what the user can do instead (e.g.
-/// "pass --no-plots"), for the message.
+/// cannot import matplotlib and numpy, or does not finish importing them within
+/// $SEAFORCE_PLOT_CHECK_TIMEOUT seconds (default 10). `opt_out` names what the user can do instead
+/// (e.g. "pass --no-plots"), for the message.
 void require_plotting(const std::string& opt_out);
 
 /// Runs `python plot_commands.py COMMAND DIR ARGS...`; throws std::runtime_error when it fails

@@ -17,12 +17,14 @@ from __future__ import annotations
 
 import collections.abc
 import csv
+import io
 import json
 import os
 from typing import Dict, Iterator, List, Mapping, Optional, Sequence
 
 import numpy as np
 
+from ._files import read_text
 from ._optional import require
 
 # The fixed columns of sweep.csv around the swept, perturbed and metric columns.
@@ -68,7 +70,8 @@ class SweepTable(collections.abc.Mapping):
     @classmethod
     def from_csv(cls, path: str, units: Optional[Mapping[str, str]] = None) -> "SweepTable":
         """Reads a sweep.csv; units as in the constructor."""
-        with open(path, newline="") as f:
+        # A FIFO, a device, a binary file or one larger than the memory: a ValueError naming it.
+        with io.StringIO(read_text(path, "a sweep table"), newline="") as f:
             reader = csv.reader(f)
             try:
                 header = next(reader)
@@ -149,6 +152,5 @@ def load_sweep(path: str) -> SweepTable:
     units = None
     described = os.path.join(os.path.dirname(table), "sweep.json")
     if os.path.isfile(described):
-        with open(described) as f:
-            units = json.load(f).get("metric_units")
+        units = json.loads(read_text(described, "the sweep's description")).get("metric_units")
     return SweepTable.from_csv(table, units)

@@ -13,9 +13,15 @@ import the compiled extension, so that plot.py, run as a script, can use it too.
 from __future__ import annotations
 
 import collections.abc
+import io
 from typing import Dict, Iterator
 
 import numpy as np
+
+try:
+    from ._files import decode_text, open_regular
+except ImportError:  # run as a script (plot.py): _files.py is beside this file
+    from _files import decode_text, open_regular
 
 _HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
 _STATUS = "status"  # the one integer column (uint16 flag bits)
@@ -53,11 +59,11 @@ class TraceFile(collections.abc.Mapping):
         return pd.DataFrame(dict(self._columns))
 
 
-def _load_csv(path: str) -> TraceFile:
+def _load_csv(path: str, text: str) -> TraceFile:
     units_list = None
     defined_flags = None
     scenario_lines = []
-    with open(path, "r", encoding="utf-8") as f:
+    with io.StringIO(text) as f:
         line = f.readline()
         while line.startswith("#"):
             text = line.rstrip("\n")
@@ -111,6 +117,12 @@ def load_trace(path) -> TraceFile:
     """Reads a trace file written by seaforce (simulate, reproduce), CSV or HDF5: the format is
     recognised from the file's first bytes, not its name."""
     path = str(path)
-    with open(path, "rb") as f:
+    # A FIFO, a device (/dev/zero), a file larger than the memory or a binary file that is not
+    # HDF5 is refused with a ValueError naming it.
+    with open_regular(path, "a trace") as f:
         signature = f.read(len(_HDF5_SIGNATURE))
-    return _load_hdf5(path) if signature == _HDF5_SIGNATURE else _load_csv(path)
+        if signature == _HDF5_SIGNATURE:
+            text = None
+        else:
+            text = decode_text(signature + f.read(), path, "a trace")
+    return _load_hdf5(path) if text is None else _load_csv(path, text)

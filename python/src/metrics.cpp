@@ -11,8 +11,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <string>
+
 #include "bindings.hpp"
 #include "numpy_convert.hpp"
+#include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
 #include "struct_binder.hpp"
 
 namespace py = pybind11;
@@ -20,11 +25,29 @@ namespace py = pybind11;
 namespace seaforce::python {
 namespace {
 
+// A window from Python must be one: NaN ends or begin after end select nothing, and the metric
+// would be NaN or 0 without saying why. (Windows the library derives itself may be empty.)
+const TimeWindow& checked(const TimeWindow& window) {
+  const std::string text =
+      "the time window [" + format_number(window.begin) + ", " + format_number(window.end) + ") s";
+  if (std::isnan(window.begin) || std::isnan(window.end)) {
+    throw ConfigError(text +
+                      " is not a number: begin and end are times [s], or -inf and inf "
+                      "for an open end");
+  }
+  if (window.begin > window.end) {
+    throw ConfigError(text + " is reversed: begin must not be after end");
+  }
+  return window;
+}
+
 TimeWindow window_from_sequence(const py::sequence& pair) {
   if (py::len(pair) != 2) {
     throw py::value_error("a time window is (begin, end) [s], got " +
                           py::repr(pair).cast<std::string>());
   }
+  // Not checked here: this is also the implicit conversion of a (begin, end) tuple, where an
+  // error would read as "incompatible function arguments". The functions check.
   return TimeWindow{pair[0].cast<double>(), pair[1].cast<double>()};
 }
 
@@ -197,7 +220,7 @@ void bind_metrics(py::module_& m) {
       [](const DoubleArray& t, const DoubleArray& tau_d, const DoubleArray& tau_s,
          const TimeWindow& window) {
         return error_summary(as_span(t, "t"), as_span(tau_d, "tau_d"), as_span(tau_s, "tau_s"),
-                             window);
+                             checked(window));
       },
       py::arg("t"), py::arg("tau_d"), py::arg("tau_s"), py::arg("window") = TimeWindow{});
   m.def(
@@ -205,7 +228,7 @@ void bind_metrics(py::module_& m) {
       [](const DoubleArray& t, const DoubleArray& tau_d, const DoubleArray& tau_s, double frequency,
          const TimeWindow& window) {
         return periodic_error_statistics(as_span(t, "t"), as_span(tau_d, "tau_d"),
-                                         as_span(tau_s, "tau_s"), frequency, window);
+                                         as_span(tau_s, "tau_s"), frequency, checked(window));
       },
       py::arg("t"), py::arg("tau_d"), py::arg("tau_s"), py::arg("frequency"),
       py::arg("window") = TimeWindow{},
@@ -213,6 +236,7 @@ void bind_metrics(py::module_& m) {
   m.def(
       "chattering_index",
       [](const DoubleArray& t, const DoubleArray& tau_m, const ChatteringSettings& settings) {
+        checked(settings.window);
         return chattering_index(as_span(t, "t"), as_span(tau_m, "tau_m"), settings);
       },
       py::arg("t"), py::arg("tau_m"), py::arg("settings") = ChatteringSettings{});
@@ -220,6 +244,7 @@ void bind_metrics(py::module_& m) {
       "step_metrics",
       [](const DoubleArray& t, const DoubleArray& tau_d, const DoubleArray& tau_s,
          const StepMetricsSettings& settings) {
+        checked(settings.window);
         return step_metrics(as_span(t, "t"), as_span(tau_d, "tau_d"), as_span(tau_s, "tau_s"),
                             settings);
       },
@@ -227,7 +252,7 @@ void bind_metrics(py::module_& m) {
   m.def(
       "fit_sine",
       [](const DoubleArray& t, const DoubleArray& y, double frequency, const TimeWindow& window) {
-        return fit_sine(as_span(t, "t"), as_span(y, "y"), frequency, window);
+        return fit_sine(as_span(t, "t"), as_span(y, "y"), frequency, checked(window));
       },
       py::arg("t"), py::arg("y"), py::arg("frequency"), py::arg("window") = TimeWindow{});
   m.def(
@@ -235,7 +260,7 @@ void bind_metrics(py::module_& m) {
       [](const DoubleArray& t, const DoubleArray& tau_d, const DoubleArray& tau_s, double frequency,
          const TimeWindow& window) {
         return tracking_response(as_span(t, "t"), as_span(tau_d, "tau_d"), as_span(tau_s, "tau_s"),
-                                 frequency, window);
+                                 frequency, checked(window));
       },
       py::arg("t"), py::arg("tau_d"), py::arg("tau_s"), py::arg("frequency"),
       py::arg("window") = TimeWindow{});
@@ -244,14 +269,14 @@ void bind_metrics(py::module_& m) {
       [](const DoubleArray& t, const DoubleArray& tau_contact, double zero_threshold,
          const TimeWindow& window) {
         return contact_peaks(as_span(t, "t"), as_span(tau_contact, "tau_contact"), zero_threshold,
-                             window);
+                             checked(window));
       },
       py::arg("t"), py::arg("tau_contact"), py::arg("zero_threshold") = 0.0,
       py::arg("window") = TimeWindow{});
   m.def(
       "control_effort",
       [](const DoubleArray& t, const DoubleArray& tau_m, const TimeWindow& window) {
-        return control_effort(as_span(t, "t"), as_span(tau_m, "tau_m"), window);
+        return control_effort(as_span(t, "t"), as_span(tau_m, "tau_m"), checked(window));
       },
       py::arg("t"), py::arg("tau_m"), py::arg("window") = TimeWindow{});
   m.def(

@@ -26,6 +26,7 @@
 #include "numpy_convert.hpp"
 #include "scenario_access.hpp"
 #include "seaforce/analysis/metrics.hpp"
+#include "seaforce/config/run_memory.hpp"
 #include "seaforce/config/scenario_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
 #include "seaforce/control/controller_registry.hpp"
@@ -299,6 +300,9 @@ void bind_result(py::module_& m) {
       "simulate",
       [](const py::object& config, const py::object& controller) {
         const Scenario scenario = scenario_argument(config);
+        // As `seaforce simulate`: a trace too large for the memory (ulimit -v included) is a
+        // ConfigError with the numbers, not a MemoryError halfway through the run.
+        check_memory_for_runs(scenario, 1, "the simulation");
         return PySimulationResult{simulate_with(scenario, controller), std::nullopt};
       },
       py::arg("config"), py::arg("controller") = py::none(),

@@ -6,7 +6,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <optional>
 
+#include "seaforce/config/run_memory.hpp"
 #include "seaforce/core/config_error.hpp"
 
 namespace seaforce {
@@ -33,12 +35,14 @@ std::string limit_text() {
          std::to_string(kMaxConfigFileBytes) + " bytes)";
 }
 
-// Closes the descriptor on every path out of read_config_file().
+// Closes the descriptor on every path out of the readers.
 class FileDescriptor {
  public:
   explicit FileDescriptor(int fd) noexcept : fd_(fd) {}
+  FileDescriptor(FileDescriptor&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
   FileDescriptor(const FileDescriptor&) = delete;
   FileDescriptor& operator=(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(FileDescriptor&&) = delete;
   ~FileDescriptor() {
     if (fd_ >= 0) ::close(fd_);
   }
@@ -106,35 +110,81 @@ void check_config_text(std::string_view text, std::string_view source) {
   }
 }
 
-std::string read_config_file(const std::filesystem::path& file) {
-  // O_NONBLOCK: opening a FIFO without a writer returns at once instead of blocking; the kind
-  // check below then refuses it. It changes nothing for a regular file.
-  const FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
-  if (fd.get() < 0) cannot_read(file, system_error_text(errno));
+namespace {
+
+// Opens a regular file for reading, or calls fail(why) with its kind or the errno text.
+// O_NONBLOCK: opening a FIFO without a writer returns at once instead of blocking; the kind
+// check then refuses it. It changes nothing for a regular file.
+template <class Fail>
+FileDescriptor open_regular_file(const std::filesystem::path& file, std::uintmax_t& size,
+                                 Fail fail) {
+  FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
+  if (fd.get() < 0) fail(system_error_text(errno));
   struct stat status {};
-  if (::fstat(fd.get(), &status) != 0) cannot_read(file, system_error_text(errno));
-  if (!S_ISREG(status.st_mode))
-    cannot_read(file, "it is " + kind_of(status.st_mode) + ", not a regular file");
-  const auto size = static_cast<std::uintmax_t>(status.st_size);
+  if (::fstat(fd.get(), &status) != 0) fail(system_error_text(errno));
+  if (!S_ISREG(status.st_mode)) fail("it is " + kind_of(status.st_mode) + ", not a regular file");
+  size = static_cast<std::uintmax_t>(status.st_size);
+  return fd;
+}
+
+// Reads up to `limit` bytes; fail(why) on a read error.
+template <class Fail>
+std::string read_at_most(const FileDescriptor& fd, std::uintmax_t limit, Fail fail) {
+  std::string text(static_cast<std::size_t>(limit), '\0');
+  std::size_t used = 0;
+  while (used < text.size()) {
+    const ssize_t got = ::read(fd.get(), text.data() + used, text.size() - used);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) fail(system_error_text(errno));
+    if (got == 0) break;
+    used += static_cast<std::size_t>(got);
+  }
+  text.resize(used);
+  return text;
+}
+
+constexpr std::string_view kHdf5Signature = "\x89HDF\r\n\x1a\n";
+
+}  // namespace
+
+std::string read_csv_data_file(const std::filesystem::path& file, std::string_view what) {
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(file.string() + ": cannot read " + std::string(what) + ": " + why);
+  };
+  std::uintmax_t size = 0;
+  const FileDescriptor fd = open_regular_file(file, size, fail);
+  if (const std::optional<std::uint64_t> available = available_memory_bytes();
+      available && size > *available) {
+    fail("it is " + memory_size_text(size) + ", more than the " + memory_size_text(*available) +
+         " of memory available");
+  }
+  // One byte more than fstat() said, in case the file grew since: then it is refused.
+  std::string text = read_at_most(fd, size + 1, fail);
+  if (text.size() > size) fail("it grew while it was read");
+  if (text.starts_with(kHdf5Signature)) {
+    fail("it is an HDF5 file, and this reads CSV text (write the trace with --trace-format csv)");
+  }
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    fail("a NUL byte at offset " + std::to_string(nul) + ": this is a binary file, not CSV text");
+  }
+  return text;
+}
+
+std::string read_config_file(const std::filesystem::path& file) {
+  std::uintmax_t size = 0;
+  const FileDescriptor fd =
+      open_regular_file(file, size, [&](const std::string& why) { cannot_read(file, why); });
   if (size > kMaxConfigFileBytes) {
     cannot_read(file, "it is " + std::to_string(size) + " bytes, more than the " + limit_text() +
                           " a configuration file may have");
   }
   // Read one byte more than the limit, in case the file grew since fstat().
-  std::string text(static_cast<std::size_t>(kMaxConfigFileBytes) + 1, '\0');
-  std::size_t used = 0;
-  while (used < text.size()) {
-    const ssize_t got = ::read(fd.get(), text.data() + used, text.size() - used);
-    if (got < 0 && errno == EINTR) continue;
-    if (got < 0) cannot_read(file, system_error_text(errno));
-    if (got == 0) break;
-    used += static_cast<std::size_t>(got);
-  }
-  if (used > kMaxConfigFileBytes) {
+  std::string text = read_at_most(fd, kMaxConfigFileBytes + 1,
+                                  [&](const std::string& why) { cannot_read(file, why); });
+  if (text.size() > kMaxConfigFileBytes) {
     cannot_read(file, "it grew beyond the " + limit_text() +
                           " a configuration file may have while it was read");
   }
-  text.resize(used);
   check_config_text(text, file.string());
   return text;
 }

@@ -1,7 +1,9 @@
 #include "seaforce/config/run_memory.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -19,7 +21,10 @@ std::uint64_t trace_bytes(const Scenario& scenario) noexcept {
   return static_cast<std::uint64_t>(scenario.sim.control_steps()) * trace_row_bytes();
 }
 
-std::optional<std::uint64_t> available_memory_bytes() {
+namespace {
+
+// What the physical memory can give: MemAvailable, else the free pages.
+std::optional<std::uint64_t> available_physical_bytes() {
   std::ifstream meminfo("/proc/meminfo");
   std::string line;
   while (std::getline(meminfo, line)) {
@@ -34,6 +39,28 @@ std::optional<std::uint64_t> available_memory_bytes() {
     return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
   }
   return std::nullopt;
+}
+
+// What the address-space limit (`ulimit -v`, RLIMIT_AS) leaves this process: the limit less the
+// virtual memory it maps now (/proc/self/statm); nullopt without a limit.
+std::optional<std::uint64_t> address_space_headroom_bytes() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return std::nullopt;
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t mapped_pages = 0;
+  const long page_size = ::sysconf(_SC_PAGESIZE);
+  if (!(statm >> mapped_pages) || page_size <= 0) return std::uint64_t{limit.rlim_cur};
+  const std::uint64_t mapped = mapped_pages * static_cast<std::uint64_t>(page_size);
+  return limit.rlim_cur > mapped ? limit.rlim_cur - mapped : 0;
+}
+
+}  // namespace
+
+std::optional<std::uint64_t> available_memory_bytes() {
+  const std::optional<std::uint64_t> physical = available_physical_bytes();
+  const std::optional<std::uint64_t> headroom = address_space_headroom_bytes();
+  if (physical && headroom) return std::min(*physical, *headroom);
+  return physical ? physical : headroom;
 }
 
 std::string memory_size_text(std::uint64_t bytes) {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <system_error>
 
 #include "edit_distance.hpp"
@@ -38,6 +39,13 @@ bool spells_non_finite(std::string_view text) {
   return t == "nan" || t == "inf" || t == "infinity";
 }
 
+// True when a number that std::from_chars found out of range is so because it is too close to
+// zero: strtod() then returns a magnitude below 1 (0 or a subnormal) instead of HUGE_VAL.
+bool underflows(std::string_view number) {
+  const std::string text(number);
+  return std::fabs(std::strtod(text.c_str(), nullptr)) < 1.0;
+}
+
 }  // namespace
 
 std::string quoted(std::string_view text) {
@@ -69,7 +77,12 @@ double parse_number(std::string_view path, std::string_view text, std::string_vi
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value,
                                             std::chars_format::general);
   if (error == std::errc::result_out_of_range) {
-    reject(path, text, "is too large to represent: " + expected_number(unit));
+    // from_chars says the same for a magnitude too small (1e-400) as for one too large (1e400).
+    reject(path, text,
+           underflows(digits) ? "is too small to represent as a double: write 0 if you mean 0, "
+                                "else " +
+                                    expected_number(unit)
+                              : "is too large to represent: " + expected_number(unit));
   }
   if (error != std::errc{} || end != digits.data() + digits.size()) {
     reject(path, text, "is not a number: " + expected_number(unit));

@@ -1,5 +1,6 @@
 #include "seaforce/config/scenario_builder.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -116,6 +117,11 @@ void ScenarioBuilder::merge_yaml(std::string_view yaml, std::string_view source_
     YAML::Parser parser(stream);
     while (documents.starts.size() < 3 && parser.HandleNextDocument(documents)) {
     }
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file".
+    fail(at_line(source, e.mark), "malformed YAML: nested " + std::to_string(e.depth()) +
+                                      " levels deep, more than the parser takes (a scenario "
+                                      "needs a few: section, field, list)");
   } catch (const YAML::Exception& e) {
     fail(at_line(source, e.mark), "malformed YAML: " + e.msg);
   }

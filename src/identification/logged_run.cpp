@@ -3,11 +3,12 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "seaforce/config/config_file.hpp"
 
 namespace seaforce {
 
@@ -57,6 +58,22 @@ std::optional<double> parse_cell(std::string_view cell) {
   return value;
 }
 
+// The lines of a text, without their '\n'.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : rest_(text) {}
+  bool next(std::string_view& line) {
+    if (rest_.empty()) return false;
+    const std::size_t end = rest_.find('\n');
+    line = rest_.substr(0, end);
+    rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end + 1);
+    return true;
+  }
+
+ private:
+  std::string_view rest_;
+};
+
 }  // namespace
 
 std::span<const LoggedColumn> logged_run_columns() noexcept { return kColumns; }
@@ -93,14 +110,15 @@ void check_logged_run(const LoggedRun& run) {
 }
 
 LoggedRun read_logged_run_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open the trace");
-  std::string line;
+  // A FIFO, a device, a binary (HDF5) file or one larger than the memory: refused by name.
+  const std::string text = read_csv_data_file(file, "the logged run");
+  LineReader in(text);
+  std::string_view line;
   // seaforce's traces open with '#' lines (format, units, the scenario): not data.
-  while (std::getline(in, line) && line.starts_with('#')) {
+  while (in.next(line) && line.starts_with('#')) {
   }
   if (line.empty()) throw std::runtime_error(file.string() + ": no header line");
-  const std::string header_text = line;
+  const std::string header_text(line);
   std::vector<std::string> header;
   for (const std::string_view name : split(header_text)) header.emplace_back(name);
 
@@ -129,7 +147,7 @@ LoggedRun read_logged_run_csv(const std::filesystem::path& file) {
 
   LoggedRun run;
   std::size_t row = 0;
-  while (std::getline(in, line)) {
+  while (in.next(line)) {
     ++row;
     if (line.empty() || line == "\r" || line.starts_with('#')) continue;
     const std::vector<std::string_view> cells = split(line);

@@ -196,8 +196,11 @@ void DriveSimulator::step_now(std::int64_t now_ns) noexcept {
 
 void DriveSimulator::run(double duration, const std::atomic<bool>& stop) noexcept {
   const std::int64_t start = monotonic_now_ns();
-  const std::int64_t end =
-      duration > 0.0 ? start + static_cast<std::int64_t>(duration * 1e9) : INT64_MAX;
+  // Up to 1e9 s (32 years) converts to nanoseconds without overflow; longer, and NaN, is
+  // "until stopped", as 0 is.
+  const std::int64_t end = duration > 0.0 && duration < 1e9
+                               ? start + static_cast<std::int64_t>(duration * 1e9)
+                               : INT64_MAX;
   while (!stop.load(std::memory_order_relaxed)) {
     const std::int64_t now = monotonic_now_ns();
     if (now >= end) break;

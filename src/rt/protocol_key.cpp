@@ -24,6 +24,15 @@ std::string octal_mode(mode_t mode) {
   return text;
 }
 
+// What a file that is not a regular file is, for the message.
+std::string file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "a special file";
+}
+
 // Closes the descriptor on every path out of read_key_file().
 struct Descriptor {
   int fd;
@@ -52,14 +61,20 @@ ProtocolKey ProtocolKey::generate() {
 ProtocolKey read_key_file(const std::string& path, const std::string& field) {
   initialize_crypto();
   const std::string where = field + " = '" + path + "'";
-  const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY)};
+  // O_NONBLOCK: a FIFO without a writer opens at once (and is refused by its kind below)
+  // instead of blocking the verb until something writes to it. A regular file reads as ever.
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
   if (file.fd < 0) {
     throw ConfigError(where + ": cannot open the key file: " + std::strerror(errno) +
                       " (make one with `seaforce keygen " + path + "`)");
   }
   struct stat info {};
-  if (::fstat(file.fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-    throw ConfigError(where + " is not a regular file");
+  if (::fstat(file.fd, &info) != 0) {
+    throw ConfigError(where + ": cannot read the key file: " + std::strerror(errno));
+  }
+  if (!S_ISREG(info.st_mode)) {
+    throw ConfigError(where + " is " + file_kind(info.st_mode) +
+                      ", not a regular file (a key file is the file `seaforce keygen` writes)");
   }
   if ((info.st_mode & 077) != 0) {
     throw ConfigError(where + " has mode " + octal_mode(info.st_mode) +
@@ -118,12 +133,22 @@ void write_new_key_file(const std::string& path) {
   std::array<char, kHexDigits + 1> text{};
   sodium_bin2hex(text.data(), text.size(), key.bytes().data(), key.bytes().size());
   text[kHexDigits] = '\n';
-  const ssize_t written = ::write(fd, text.data(), text.size());
+  // A short write is retried: it ends in an error with its errno (a file-size limit gives
+  // EFBIG, a full disk ENOSPC), never in a message that says "Success".
+  int error = 0;
+  for (std::size_t done = 0; done < text.size() && error == 0;) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) error = errno;
+    if (n == 0) error = ENOSPC;
+    if (n > 0) done += static_cast<std::size_t>(n);
+  }
   sodium_memzero(text.data(), text.size());
-  if (written != static_cast<ssize_t>(text.size()) || ::fsync(fd) != 0) {
-    const int error = errno;
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (error != 0) {
     ::unlink(path.c_str());
-    throw std::system_error(error, std::generic_category(), "write key file " + path);
+    throw std::runtime_error(path + ": cannot write the key file: " + std::strerror(error) +
+                             " (nothing is left behind)");
   }
 }
 

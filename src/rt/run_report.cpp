@@ -26,7 +26,8 @@ void print_report(std::ostream& out, const RunReport& r) {
       << ", memory locked " << (r.realtime.memory_locked ? "yes" : "no") << "\n";
   for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
   out << "  overruns " << r.overruns << ", skipped periods " << r.skipped_periods
-      << ", trace records " << r.trace_records << " (dropped " << r.trace_dropped << ")"
+      << ", trace records " << r.trace_records << " (dropped " << r.trace_dropped
+      << ", lost to write errors " << r.trace_write_lost << ")"
       << ", parameter updates " << r.parameter_updates << "\n";
   out << "  [us]                   mean        p50        p99      p99.9        max      count\n";
   out << row("wake-up latency", r.wakeup_latency) << row("period jitter", r.period_jitter)

@@ -10,13 +10,13 @@ namespace seaforce::rt {
 
 TraceLogger::TraceLogger(SpscRing<TraceRecord>& ring, const std::string& csv_path,
                          RecordedTrace* keep)
-    : ring_(ring), keep_(keep) {
+    : ring_(ring), csv_path_(csv_path), keep_(keep) {
   if (csv_path.empty()) return;
   file_ = std::fopen(csv_path.c_str(), "w");
   if (file_ == nullptr) {
-    throw std::runtime_error("cannot write trace '" + csv_path + "': " + std::strerror(errno));
+    throw std::runtime_error(csv_path + ": cannot write the trace: " + std::strerror(errno));
   }
-  if (std::fputs(trace_csv_header(), file_) < 0) write_failed_ = true;
+  if (std::fputs(trace_csv_header(), file_) < 0) fail_file(errno);
 }
 
 TraceLogger::~TraceLogger() { finish(); }
@@ -30,16 +30,51 @@ void TraceLogger::finish() {
   if (thread_.joinable()) thread_.join();
   drain();
   if (file_ != nullptr) {
-    if (std::fclose(file_) != 0) write_failed_ = true;
+    // fclose() flushes what is left: a failure there loses the records still buffered.
+    errno = 0;
+    if (std::fclose(file_) != 0 && !file_failed_) fail_file(errno);
     file_ = nullptr;
   }
 }
 
+std::string TraceLogger::failure() const {
+  std::string why;
+  if (const int error = file_error_.load(std::memory_order_relaxed); error != 0) {
+    why = "cannot write " + csv_path_ + ": " + std::strerror(error);
+  } else if (file_failed_) {
+    why = "cannot write " + csv_path_ + " (no error code)";
+  }
+  if (memory_failed_) {
+    why += std::string(why.empty() ? "" : "; ") + "out of memory keeping the trace";
+  }
+  return why;
+}
+
+void TraceLogger::fail_file(int error) noexcept {
+  file_failed_ = true;
+  file_error_.store(error, std::memory_order_relaxed);
+  lost_.fetch_add(unflushed_, std::memory_order_relaxed);
+  unflushed_ = 0;
+  write_failed_.store(true, std::memory_order_relaxed);
+}
+
+void TraceLogger::write_row(const TraceRecord& record) noexcept {
+  if (file_failed_) {
+    lost_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  ++unflushed_;
+  errno = 0;
+  if (!write_csv_row(file_, record)) fail_file(errno);
+}
+
 void TraceLogger::drain() noexcept {
+  bool wrote = false;
   while (auto record = ring_.try_pop()) {
     records_.fetch_add(1, std::memory_order_relaxed);
-    if (file_ != nullptr && !write_csv_row(file_, *record)) {
-      write_failed_.store(true, std::memory_order_relaxed);
+    if (file_ != nullptr) {
+      write_row(*record);
+      wrote = true;
     }
     if (keep_ != nullptr) {
       try {
@@ -47,9 +82,20 @@ void TraceLogger::drain() noexcept {
       } catch (const std::bad_alloc&) {
         // An incomplete trace is never written as if whole: write_failed() says so, and no
         // further records are kept (the columns would no longer be the same length).
+        memory_failed_ = true;
         write_failed_.store(true, std::memory_order_relaxed);
         keep_ = nullptr;
       }
+    }
+  }
+  // One flush per drain (every millisecond): a failure is seen within a millisecond, and the
+  // records it loses are those written since the last flush that succeeded.
+  if (wrote && !file_failed_) {
+    errno = 0;
+    if (std::fflush(file_) != 0) {
+      fail_file(errno);
+    } else {
+      unflushed_ = 0;
     }
   }
 }

@@ -23,6 +23,7 @@
 #include "output_directory.hpp"
 #include "realtime_options.hpp"
 #include "seaforce/core/config_error.hpp"
+#include "seaforce/core/validation.hpp"
 #include "seaforce/rt/drive_simulator.hpp"
 #include "seaforce/rt/periodic_timer.hpp"
 #include "seaforce/rt/protocol_key.hpp"
@@ -108,10 +109,8 @@ void run(DriveSimOptions o) {
   d.drive.sequence_bits = settings.link.sequence_bits;
   d.drive.sequence_offset = settings.drive_sim.sequence_offset;
   d.drive.faults = settings.sensor_faults;
-  if (o.duration < 0.0) {
-    throw ConfigError("--duration = " + std::to_string(o.duration) +
-                      " is out of range: allowed [0, inf) s");
-  }
+  // The runner's range: a NaN or a huge value would otherwise run for ever.
+  Validator("drive-sim").in_range("--duration", o.duration, 0.0, 1e7, "s").throw_if_invalid();
   DriveSimulator drive(scenario, d);
 
   RealtimeStatus status;

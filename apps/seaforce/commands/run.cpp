@@ -166,7 +166,13 @@ nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {
           {"motor_inertia", r.final_controller.nominal().motor_inertia},
           {"link_inertia", r.final_controller.nominal().link_inertia},
           {"torque_constant", r.final_controller.nominal().torque_constant}}}}},
-      {"trace", {{"records", r.trace_records}, {"dropped", r.trace_dropped}}},
+      {"trace",
+       {{"records", r.trace_records},
+        {"dropped", r.trace_dropped},
+        {"write_lost", r.trace_write_lost},
+        {"complete", !r.trace_write_failed && r.trace_dropped == 0},
+        {"error",
+         r.trace_write_error.empty() ? nlohmann::json() : nlohmann::json(r.trace_write_error)}}},
       {"parameter_updates", r.parameter_updates},
       {"requests_rejected", r.requests_rejected},
   };
@@ -310,6 +316,10 @@ void run(const RunOptions& o) {
   std::unique_ptr<ActuatorInterface> hardware = make_hardware(o, settings);
   const SupervisorConfig supervisor = supervisor_for(settings, hardware->encoders());
 
+  // The trace goes to a temporary file beside --out, renamed onto it only when it is whole.
+  std::optional<StagedFile> trace_file;
+  if (!o.out.empty()) trace_file.emplace(o.out);
+
   RunnerOptions options;
   options.duration = o.duration.value_or(scenario.sim.duration);
   options.realtime.priority = settings.runner.priority;
@@ -317,8 +327,8 @@ void run(const RunOptions& o) {
   options.realtime.lock_memory = settings.runner.lock_memory;
   if (hdf5) {
     options.keep_trace = true;
-  } else {
-    options.trace_csv = o.out;
+  } else if (trace_file) {
+    options.trace_csv = trace_file->path();
   }
   options.trace_decimation = settings.runner.trace_every;
   options.auto_enable = settings.runner.enable;
@@ -421,13 +431,10 @@ void run(const RunOptions& o) {
   std::signal(SIGTERM, SIG_DFL);
   if (failure) std::rethrow_exception(failure);
 
-  if (hdf5 && !o.out.empty()) {
+  if (hdf5 && trace_file && !report.trace_write_failed) {
     // The loop and the logging thread have ended: this thread is the only one using HDF5.
-    if (report.trace_write_failed) {
-      throw std::runtime_error(o.out +
-                               ": not written: the trace could not be kept whole in memory");
-    }
-    io::write_columns_hdf5(o.out, runner.recorded_trace().columns(), {to_yaml(scenario)});
+    io::write_columns_hdf5(trace_file->path(), runner.recorded_trace().columns(),
+                           {to_yaml(scenario)});
   }
   print_report(std::cout, report);
   if (!o.json.empty()) {
@@ -435,6 +442,14 @@ void run(const RunOptions& o) {
     j["build"] = build_info_json();
     replace_file(o.json, j.dump(2) + "\n");
   }
+  if (trace_file && report.trace_write_failed) {
+    // The staged file is removed: --out keeps what it held before this run.
+    throw std::runtime_error(
+        "--out " + o.out + ": the trace is incomplete, not written: " + report.trace_write_error +
+        "; " + std::to_string(hdf5 ? report.trace_records : report.trace_write_lost) + " of " +
+        std::to_string(report.trace_records) + " records lost");
+  }
+  if (trace_file) trace_file->commit();
   if (report.final_state == SupervisorState::kFault && !o.allow_fault_exit_zero) {
     throw ExitFailure("the run ended in fault: first " +
                           std::string(report.first_fault ? to_string(*report.first_fault)

@@ -30,4 +30,14 @@ inline constexpr std::uintmax_t kMaxConfigFileBytes = std::uintmax_t{1} << 20;
 /// Throws ConfigError "<source>:<line>: ..." when text holds a NUL byte or is not valid UTF-8.
 void check_config_text(std::string_view text, std::string_view source);
 
+/// The whole content of a data file (a logged run, a trace) read as CSV text, with the same
+/// guards as a configuration file except the size: only a regular file is read (opened without
+/// blocking, so a FIFO is refused by its kind instead of waited on), and one larger than the
+/// memory available now (available_memory_bytes(), which honours `ulimit -v`) is refused with both
+/// sizes before it is read. An HDF5 file and any other file holding a NUL byte are refused as
+/// binary, naming the format when it is HDF5. Throws ConfigError
+/// "<file>: cannot read <what>: <why>".
+[[nodiscard]] std::string read_csv_data_file(const std::filesystem::path& file,
+                                             std::string_view what);
+
 }  // namespace seaforce

@@ -23,8 +23,9 @@ namespace seaforce {
 /// Bytes of the trace of one run of the scenario: control_steps() rows.
 [[nodiscard]] std::uint64_t trace_bytes(const Scenario& scenario) noexcept;
 
-/// The memory the system can give without swapping: MemAvailable of /proc/meminfo, else the
-/// free physical pages (sysconf); nullopt when neither can be read.
+/// The memory this process can get without swapping: MemAvailable of /proc/meminfo (else the
+/// free physical pages, sysconf), and no more than what the address-space limit (`ulimit -v`)
+/// leaves beside what the process maps already; nullopt when none of these can be read.
 [[nodiscard]] std::optional<std::uint64_t> available_memory_bytes();
 
 /// The refusal for `runs_at_once` simultaneous runs of the scenario when they need more than

@@ -50,8 +50,9 @@ void check_logged_run(const LoggedRun& run);
 
 /// Reads a CSV trace (a header line of column names, then one row per period; lines starting
 /// with '#' are comments, as in seaforce's traces; `nan` and empty cells read as NaN). Throws
-/// std::runtime_error naming the file, and the row and column, when it cannot be read, lacks a
-/// required column or holds a non-finite value in one.
+/// ConfigError (read_csv_data_file(): "<file>: cannot read the logged run: <why>") when it is not
+/// a regular file, is binary (HDF5) or larger than the memory; std::runtime_error naming the
+/// file, and the row and column, when it lacks a required column or holds a non-finite value.
 [[nodiscard]] LoggedRun read_logged_run_csv(const std::filesystem::path& file);
 
 }  // namespace seaforce

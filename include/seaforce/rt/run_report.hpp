@@ -54,9 +54,11 @@ struct RunReport {
   ControllerConfig final_controller;          ///< the configuration in use at the end
   std::uint64_t final_parameter_version = 0;  ///< its version (0: the initial one)
 
-  std::uint64_t trace_records = 0;  ///< records taken by the logging thread
-  std::uint64_t trace_dropped = 0;  ///< records lost to a full ring
-  bool trace_write_failed = false;  ///< a record could not be written or kept
+  std::uint64_t trace_records = 0;     ///< records taken by the logging thread
+  std::uint64_t trace_dropped = 0;     ///< records lost to a full ring
+  bool trace_write_failed = false;     ///< a record could not be written or kept
+  std::uint64_t trace_write_lost = 0;  ///< records taken but not in the file (a write failed)
+  std::string trace_write_error;       ///< why the trace is incomplete; empty when whole
   std::uint64_t parameter_updates = 0;
   std::uint64_t requests_rejected = 0;  ///< enable/disable/clear refused by the supervisor
 

@@ -116,7 +116,11 @@ class Runner {
     running_.store(false);
     logger.finish();
     hardware_.stop();
-    if (logger.write_failed()) realtime_.warnings.push_back("writing the trace failed");
+    if (logger.write_failed()) {
+      realtime_.warnings.push_back("writing the trace failed: " + logger.failure() + "; " +
+                                   std::to_string(logger.records_lost()) + " of " +
+                                   std::to_string(logger.records()) + " records lost");
+    }
     report.realtime = realtime_;  // before unlocking, so that it says what the loop ran with
     unlock_process_memory(realtime_);
 
@@ -150,6 +154,8 @@ class Runner {
     report.trace_records = logger.records();
     report.trace_dropped = trace_dropped_;
     report.trace_write_failed = logger.write_failed();
+    report.trace_write_lost = logger.records_lost();
+    report.trace_write_error = logger.failure();
     report.parameter_updates = cycle_.counters().parameter_updates;
     report.requests_rejected = requests_rejected_;
     return report;

@@ -38,13 +38,29 @@ class TraceLogger {
   [[nodiscard]] bool write_failed() const noexcept {
     return write_failed_.load(std::memory_order_relaxed);
   }
+  /// Records taken from the ring that are not in the CSV file: those buffered when a write
+  /// failed and every one after it (the file is not written again after a failure).
+  [[nodiscard]] std::uint64_t records_lost() const noexcept {
+    return lost_.load(std::memory_order_relaxed);
+  }
+  /// After finish(): why the trace is incomplete ("cannot write <file>: <errno text>", or that
+  /// memory ran out); empty when it is whole.
+  [[nodiscard]] std::string failure() const;
 
  private:
   void run() noexcept;
   void drain() noexcept;
+  void write_row(const TraceRecord& record) noexcept;
+  void fail_file(int error) noexcept;
 
   SpscRing<TraceRecord>& ring_;
+  std::string csv_path_;
   std::FILE* file_ = nullptr;
+  bool file_failed_ = false;        // logging thread (then finish()) only
+  std::uint64_t unflushed_ = 0;     // records written since the last successful flush
+  std::atomic<int> file_error_{0};  // errno of the first failed write
+  bool memory_failed_ = false;
+  std::atomic<std::uint64_t> lost_{0};
   RecordedTrace* keep_;
   std::thread thread_;
   std::atomic<bool> done_{false};
