@@ -11,10 +11,12 @@
 
 #include "identifiability.hpp"
 #include "output_error.hpp"
+#include "residual_outliers.hpp"
 #include "seaforce/config/field_table.hpp"
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/numeric.hpp"
 #include "seaforce/core/validation.hpp"
+#include "seaforce/identification/log_plausibility.hpp"
 
 namespace seaforce {
 
@@ -79,6 +81,37 @@ void check_log(const Scenario& scenario, const LoggedRun& log) {
   }
 }
 
+// Finds the glitches of each signal's residual at `values` (residual_outliers.hpp), leaves them
+// out of the model's residuals, and weights each signal by the inverse RMS of what is left.
+std::vector<ResidualOutlier> exclude_outliers(OutputError& model, const std::vector<double>& values,
+                                              std::vector<double>& weights) {
+  std::vector<ResidualOutlier> outliers;
+  std::vector<std::vector<double>> signals;
+  if (!model.predict(values, signals)) return outliers;
+  for (std::size_t s = 0; s < signals.size(); ++s) {
+    const identification_detail::OutlierScan scan = identification_detail::residual_outliers(
+        signals[s], model.measured(s), model.resolution(s));
+    if (scan.rows.empty()) continue;
+    double sum = 0.0;
+    std::size_t kept = 0;
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < signals[s].size(); ++i) {
+      const double r = signals[s][i] - model.measured(s)[i];
+      if (next < scan.rows.size() && scan.rows[next] == i) {
+        ++next;
+        model.exclude(s, i);
+        outliers.push_back({model.name(s), i, model.measured(s)[i], signals[s][i], scan.spread});
+        continue;
+      }
+      sum += r * r;
+      ++kept;
+    }
+    const double rms_kept = kept > 0 ? std::sqrt(sum / static_cast<double>(kept)) : 0.0;
+    if (rms_kept > 0.0 && std::isfinite(rms_kept)) weights[s] = 1.0 / rms_kept;
+  }
+  return outliers;
+}
+
 }  // namespace
 
 std::string_view to_string(IdentificationOutput output) noexcept {
@@ -113,6 +146,11 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
                               const IdentificationOptions& options) {
   if (parameters.empty()) throw ConfigError("identify: no parameter to fit (give --param FIELD)");
   check_log(scenario, log);
+  if (const auto refused = implausible_rows(scenario, log); !refused.empty()) {
+    throw ConfigError("the log: " + describe_implausible_rows(refused, log.size()) +
+                      ": no actuator of this scenario produced them, and a replay would fit "
+                      "them as measured (remove or repair those rows)");
+  }
   OutputError model(scenario, log, parameters, options.output);
   const std::size_t n = parameters.size();
   const std::size_t m = model.residual_count();
@@ -184,12 +222,22 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
   model.set_weights(weights);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
+  int iterations = static_cast<int>(first.iterations.size() + summary.iterations.size());
+
+  // Pass 3, only when the residual has glitches: without them, reweighted, from pass 2's optimum.
+  for (std::size_t i = 0; i < n; ++i) values[i] = u[i] * scales[i];
+  result.outliers = exclude_outliers(model, values, weights);
+  if (!result.outliers.empty()) {
+    model.set_weights(weights);
+    ceres::Solve(solver, &problem, &summary);
+    iterations += static_cast<int>(summary.iterations.size());
+  }
   FLAGS_minloglevel = log_level;
 
   SolverReport& report = result.solver;
   report.termination = ceres::TerminationTypeToString(summary.termination_type);
   report.message = summary.message;
-  report.iterations = static_cast<int>(first.iterations.size() + summary.iterations.size());
+  report.iterations = iterations;
   report.initial_cost = summary.initial_cost;
   report.final_cost = summary.final_cost;
   report.residuals = m;

@@ -35,6 +35,7 @@ OutputError::OutputError(const Scenario& scenario, const LoggedRun& log,
     resolutions_ = {nominal_stiffness_ * count};
   }
   weights_.assign(measured_.size(), 1.0);
+  excluded_.assign(measured_.size(), std::vector<bool>(rows_, false));
 }
 
 Scenario OutputError::with_values(std::span<const double> values) const {
@@ -75,7 +76,7 @@ bool OutputError::residuals(std::span<const double> values, double* out) const {
   if (!predict(values, signals)) return false;
   for (std::size_t s = 0; s < signals.size(); ++s) {
     for (std::size_t i = 0; i < rows_; ++i) {
-      *out++ = weights_[s] * (signals[s][i] - measured_[s][i]);
+      *out++ = excluded_[s][i] ? 0.0 : weights_[s] * (signals[s][i] - measured_[s][i]);
     }
   }
   return true;

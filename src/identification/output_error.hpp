@@ -30,6 +30,8 @@ class OutputError {
   [[nodiscard]] double resolution(std::size_t signal) const { return resolutions_[signal]; }
 
   void set_weights(std::vector<double> weights) { weights_ = std::move(weights); }
+  /// Leaves a row of a signal out of the fit: its residual is 0 whatever the values.
+  void exclude(std::size_t signal, std::size_t row) { excluded_[signal][row] = true; }
   [[nodiscard]] const std::vector<double>& weights() const noexcept { return weights_; }
 
   /// The scenario with these values of the parameters (in their units).
@@ -56,6 +58,7 @@ class OutputError {
   std::vector<std::string> units_;
   std::vector<double> resolutions_;
   std::vector<double> weights_;
+  std::vector<std::vector<bool>> excluded_;  // per signal, per row
   mutable std::size_t simulations_ = 0;
 };
 

@@ -186,5 +186,59 @@ TEST(Identification, RejectsALogOfAnotherRate) {
   EXPECT_THROW((void)identify(other, log, p), ConfigError);
 }
 
+TEST(Identification, RefusesALogWithAnAbsurdSampleNamingTheRow) {
+  const Scenario real = truth();
+  const auto p = parameters(real, {"plant.spring_stiffness"});
+  // One command of 1e308 Nm among 6000 sane ones; one encoder that jumps a radian.
+  for (const auto& [quantity, spoil] : std::vector<std::pair<std::string, void (*)(LoggedRun&)>>{
+           {"row 1234 tau_m = 1e+308 Nm, beyond +-25 Nm",
+            [](LoggedRun& log) { log.tau_m[1234] = 1e308; }},
+           {"row 1234 theta_h = ", [](LoggedRun& log) { log.theta_h[1234] += 1.0; }}}) {
+    LoggedRun log = simulate_logged_run(real);
+    spoil(log);
+    try {
+      (void)identify(real, log, p);
+      ADD_FAILURE() << "accepted a log with " << quantity;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(quantity), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("of 6000 refused"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Identification, LeavesAnEncoderGlitchOutOfTheFitInsteadOfFittingIt) {
+  const Scenario real = truth();
+  LoggedRun log = simulate_logged_run(real);
+  // Two glitched readings of 0.02 rad (64 counts): plausible as steps, absurd as residuals.
+  log.theta_h[2000] += 0.02;
+  log.theta_m[4000] -= 0.02;
+  const Scenario start =
+      perturbed(real, {{"plant.spring_stiffness", 1.3}, {"human.stiffness", 0.7}});
+  const auto p = parameters(start, {"plant.spring_stiffness", "human.stiffness"});
+  const IdentificationResult r = identify(start, log, p);
+  ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  ASSERT_EQ(r.outliers.size(), 2u);
+  EXPECT_EQ(r.outliers[0].signal, "theta_m");
+  EXPECT_EQ(r.outliers[0].row, 4000u);
+  EXPECT_EQ(r.outliers[1].signal, "theta_h");
+  EXPECT_EQ(r.outliers[1].row, 2000u);
+  ASSERT_EQ(r.estimates.size(), 2u);
+  for (const ParameterEstimate& e : r.estimates) {
+    const double truth_value = value(real, e.parameter.path);
+    // The truth lies inside the 95 % interval, as without the glitches.
+    EXPECT_LE(e.interval_lower, truth_value) << e.parameter.path;
+    EXPECT_GE(e.interval_upper, truth_value) << e.parameter.path;
+  }
+}
+
+TEST(Identification, AGlitchFreeLogLeavesNothingOut) {
+  const Scenario real = truth();
+  const auto p = parameters(real, {"plant.spring_stiffness", "human.stiffness"});
+  const IdentificationResult r = identify(real, simulate_logged_run(real), p);
+  ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  EXPECT_TRUE(r.outliers.empty()) << r.outliers.size() << " left out, first row "
+                                  << r.outliers.front().row;
+}
+
 }  // namespace
 }  // namespace seaforce

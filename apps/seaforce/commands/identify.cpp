@@ -72,6 +72,15 @@ nlohmann::json report_json(const IdentifyOptions& options, const IdentificationR
                          {"rms_initial", number_or_null(s.rms_initial)},
                          {"rms_fitted", number_or_null(s.rms_fitted)}});
   }
+  nlohmann::json outliers = nlohmann::json::array();
+  for (const ResidualOutlier& o : r.outliers) {
+    outliers.push_back({{"signal", o.signal},
+                        {"row", o.row},
+                        {"t", r.t[o.row]},
+                        {"measured", number_or_null(o.measured)},
+                        {"predicted", number_or_null(o.predicted)},
+                        {"residual_spread", number_or_null(o.spread)}});
+  }
   const SolverReport& solver = r.solver;
   return {
       {"trace", options.trace},
@@ -79,6 +88,7 @@ nlohmann::json report_json(const IdentifyOptions& options, const IdentificationR
       {"output", options.output},
       {"parameters", parameters},
       {"residuals", residuals},
+      {"outliers_left_out", outliers},
       {"solver",
        {{"library", "ceres"},
         {"method", "levenberg_marquardt, central numeric differences"},
@@ -94,6 +104,18 @@ nlohmann::json report_json(const IdentifyOptions& options, const IdentificationR
       {"nominal_model_updated", nominal_set},
       {"build", build_info_json()},
   };
+}
+
+// "  3 outlying samples left out of the fit: theta_h row 1234, ... (identify.json lists them)".
+std::string outliers_line(const IdentificationResult& r) {
+  if (r.outliers.empty()) return {};
+  std::string line = "  " + std::to_string(r.outliers.size()) + " outlying sample" +
+                     (r.outliers.size() == 1 ? "" : "s") + " left out of the fit:";
+  for (std::size_t k = 0; k < r.outliers.size() && k < 5; ++k) {
+    line +=
+        (k == 0 ? " " : ", ") + r.outliers[k].signal + " row " + std::to_string(r.outliers[k].row);
+  }
+  return line + (r.outliers.size() > 5 ? ", ..." : "") + " (identify.json lists them)";
 }
 
 std::string replay_csv(const IdentificationResult& r) {
@@ -189,6 +211,7 @@ void run(const IdentifyOptions& options) {
     std::cout << "  residual RMS " << s.name << ": " << rounded(s.rms_initial) << " -> "
               << rounded(s.rms_fitted) << " " << s.unit << "\n";
   }
+  if (!outliers_line(result).empty()) std::cout << outliers_line(result) << "\n";
   for (const std::string& path : nominal_set) std::cout << "  updated " << path << "\n";
   std::cout << "  wrote " << (output.target() / "").string() << "{" << files << "}\n";
 }

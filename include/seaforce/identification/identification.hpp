@@ -14,6 +14,13 @@
 /// the inverse RMS of the first's residual, so that encoders of different resolution count by
 /// their noise and not by their unit.
 ///
+/// Plausibility and outliers. A log no actuator of the scenario could have produced (a command
+/// far beyond its torque limit, an encoder step faster than any joint turns;
+/// log_plausibility.hpp) is refused before the fit, naming the rows. After the second pass, a
+/// residual sample more than 10 robust spreads (1.4826 MAD) from its signal's median, in a run of
+/// at most 3 such samples, is a glitch: it is left out and a third pass refits without it
+/// (IdentificationResult::outliers lists them). A longer run is model error and stays in.
+///
 /// Intervals. The covariance is Ceres' (DENSE_SVD) at the optimum, scaled by the residual
 /// variance per degree of freedom; the 95 % interval is the estimate +- 1.96 standard errors. It
 /// treats the residuals as independent: model error that is correlated in time makes the true
@@ -118,10 +125,20 @@ struct SolverReport {
   double jacobian_condition = 0.0;
 };
 
+/// A sample left out of the fit: its residual was an isolated glitch (see Outliers above).
+struct ResidualOutlier {
+  std::string signal;      ///< "theta_m", "theta_h" or "spring_torque"
+  std::size_t row = 0;     ///< index into the log (0 = the first data row)
+  double measured = 0.0;   ///< [the signal's unit]
+  double predicted = 0.0;  ///< by the fit before it was left out
+  double spread = 0.0;     ///< the residual's robust spread it was measured against
+};
+
 struct IdentificationResult {
   std::vector<ParameterEstimate> estimates;  ///< in the order of the parameters
   std::vector<SignalFit> signals;
-  std::vector<double> t;  ///< the log's time [s]
+  std::vector<ResidualOutlier> outliers;  ///< samples left out of the final pass
+  std::vector<double> t;                  ///< the log's time [s]
   SolverReport solver;
   /// The scenario with the kIdentified estimates; every other field as given.
   Scenario identified;
@@ -130,7 +147,8 @@ struct IdentificationResult {
 /// One call at a time per process: glog's level is raised during the solve so that Ceres' report
 /// of a failed evaluation goes into SolverReport instead of stderr.
 /// Throws ConfigError when the log does not fit the scenario (its period is not the scenario's
-/// control period, it does not start at t = 0) or when no parameter is given; the fit itself does
+/// control period, it does not start at t = 0, it holds implausible rows) or when no parameter
+/// is given; the fit itself does
 /// not throw: see SolverReport::converged.
 [[nodiscard]] IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
                                             std::span<const FittedParameter> parameters,
