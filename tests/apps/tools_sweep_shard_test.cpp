@@ -151,5 +151,58 @@ TEST(ToolsSweepShard, MergeRefusesPartsThatAreNotOneCompleteSweep) {
   EXPECT_NE(r.err.find("--shard '3/2': K = 3 is out of range"), std::string::npos) << r.err;
 }
 
+TEST(ToolsSweepShard, MergeRefusesAPartWhoseCsvAndJsonDisagreeNamingTheCell) {
+  ScratchDir dir("shard_disagree");
+  std::vector<std::string> parts;
+  for (const char* shard : {"1/2", "2/2"}) {
+    const auto out = dir.path() / (std::string("part") + shard[0]);
+    const CommandResult r = sweep(dir.path(), out, kGrid, shard);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    parts.push_back(out.string());
+  }
+  const auto out = dir.path() / "merged";
+  ASSERT_EQ(merge(dir.path(), parts, out).exit_code, 0);
+  std::filesystem::remove_all(out);
+
+  // A metric of shard 2's second run edited in sweep.csv: line 3, column whole_run.rms.
+  const auto csv_file = std::filesystem::path(parts[1]) / "sweep.csv";
+  const std::string csv = read_file(csv_file);
+  const Csv table = read_csv(csv_file);
+  const std::size_t column = table.column("whole_run.rms");
+  ASSERT_LT(column, table.header.size());
+  const std::string cell = table.rows[1][column];
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, nl; (nl = csv.find('\n', at)) != std::string::npos; at = nl + 1) {
+    lines.push_back(csv.substr(at, nl - at));
+  }
+  std::vector<std::string> cells = table.rows[1];
+  cells[column] = "0.5";
+  std::string edited_line;
+  for (const std::string& c : cells) edited_line += (edited_line.empty() ? "" : ",") + c;
+  lines[2] = edited_line;
+  std::string edited;
+  for (const std::string& l : lines) edited += l + "\n";
+  write_file(csv_file, edited);
+  CommandResult r = merge(dir.path(), parts, out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(csv_file.string() + ": row 3 (run "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("column 'whole_run.rms': '0.5', but " + parts[1] + "/sweep.json says '" +
+                       cell + "'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // The same cell NaN in sweep.json instead: the files disagree again.
+  write_file(csv_file, csv);
+  const auto json_file = std::filesystem::path(parts[1]) / "sweep.json";
+  json j = json::parse(read_file(json_file));
+  j["runs"][1]["metrics"]["whole_run.rms"] = "nan";
+  write_file(json_file, j.dump(2) + "\n");
+  r = merge(dir.path(), parts, out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("column 'whole_run.rms': '" + cell + "'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace seaforce::testing

@@ -5,14 +5,18 @@
 /// statistics recomputed from the runs (statistics.csv with --monte-carlo), and the summary on
 /// stdout. The result equals, byte for byte, what the sweep writes when it runs unsplit. Refuses
 /// parts of different sweeps (plan fingerprint, shard count or build differ), a shard given
-/// twice and a missing one, naming the directories.
+/// twice and a missing one, naming the directories, and a part whose sweep.csv and sweep.json
+/// disagree (an edited or NaN cell), naming the file, the row and the column.
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <span>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "exit_codes.hpp"
@@ -183,6 +187,53 @@ SweepRow row_of(const SweepLayout& layout, const json& run) {
   return row;
 }
 
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> split_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (std::size_t comma = line.find(','); comma != std::string::npos;
+       start = comma + 1, comma = line.find(',', start)) {
+    cells.push_back(line.substr(start, comma - start));
+  }
+  cells.push_back(line.substr(start));
+  return cells;
+}
+
+// A part's sweep.csv must be exactly what its sweep.json formats to, as the sweep wrote both:
+// an edited, truncated or NaN cell in either one is refused, naming the file, the row (its line
+// in sweep.csv) and the column, with both values.
+void check_csv_matches_json(const Part& part, const SweepLayout& layout,
+                            std::span<const SweepRow> rows) {
+  const std::filesystem::path csv = part.dir / "sweep.csv";
+  if (part.csv_header != sweep_csv_header(layout)) {
+    throw UsageError(csv.string() + ": its header does not name the columns sweep.json describes");
+  }
+  const std::vector<std::string> header =
+      split_cells(part.csv_header.substr(0, part.csv_header.size() - 1));
+  const std::vector<std::string> expected = split_lines(sweep_csv_rows(layout, rows));
+  const std::vector<std::string> found = split_lines(part.csv_rows);
+  for (std::size_t i = 0; i < expected.size() && i < found.size(); ++i) {
+    if (expected[i] == found[i]) continue;
+    const std::vector<std::string> want = split_cells(expected[i]);
+    const std::vector<std::string> got = split_cells(found[i]);
+    std::size_t c = 0;
+    while (c < want.size() && c < got.size() && want[c] == got[c]) ++c;
+    const std::string column = c < header.size() ? header[c] : "#" + std::to_string(c + 1);
+    throw UsageError(csv.string() + ": row " + std::to_string(i + 2) + " (run " +
+                     std::to_string(rows[i].run) + "), column '" + column + "': '" +
+                     (c < got.size() ? got[c] : std::string()) + "', but " +
+                     (part.dir / "sweep.json").string() + " says '" +
+                     (c < want.size() ? want[c] : std::string()) +
+                     "': the two files of this part disagree (edited?); run the shard again");
+  }
+}
+
 void run(const MergeOptions& o) {
   std::vector<Part> parts;
   for (const std::string& dir : o.parts) parts.push_back(read_part(dir));
@@ -206,6 +257,12 @@ void run(const MergeOptions& o) {
   try {
     layout = layout_of(merged);
     for (const json& r : merged["runs"]) rows.push_back(row_of(layout, r));
+    std::size_t first = 0;
+    for (const Part& p : parts) {
+      const std::size_t count = p.sweep["runs"].size();
+      check_csv_matches_json(p, layout, std::span<const SweepRow>(rows).subspan(first, count));
+      first += count;
+    }
     for (const json& name : merged.at("shown_metrics")) {
       shown.push_back(layout.metric_index(name.get<std::string>()));
       if (shown.back() == layout.metrics.size()) throw UsageError("unknown metric " + name.dump());
