@@ -81,13 +81,12 @@ void check_log(const Scenario& scenario, const LoggedRun& log) {
   }
 }
 
-// Finds the glitches of each signal's residual at `values` (residual_outliers.hpp), leaves them
-// out of the model's residuals, and weights each signal by the inverse RMS of what is left.
-std::vector<ResidualOutlier> exclude_outliers(OutputError& model, const std::vector<double>& values,
+// Finds the glitches of each predicted signal's residual (residual_outliers.hpp), leaves them out
+// of the model's residuals, and weights each signal by the inverse RMS of what is left.
+std::vector<ResidualOutlier> exclude_outliers(OutputError& model,
+                                              const std::vector<std::vector<double>>& signals,
                                               std::vector<double>& weights) {
   std::vector<ResidualOutlier> outliers;
-  std::vector<std::vector<double>> signals;
-  if (!model.predict(values, signals)) return outliers;
   for (std::size_t s = 0; s < signals.size(); ++s) {
     const identification_detail::OutlierScan scan = identification_detail::residual_outliers(
         signals[s], model.measured(s), model.resolution(s));
@@ -226,11 +225,14 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
 
   // Pass 3, only when the residual has glitches: without them, reweighted, from pass 2's optimum.
   for (std::size_t i = 0; i < n; ++i) values[i] = u[i] * scales[i];
-  result.outliers = exclude_outliers(model, values, weights);
+  bool optimum_runs = model.predict(values, signals);
+  if (optimum_runs) result.outliers = exclude_outliers(model, signals, weights);
   if (!result.outliers.empty()) {
     model.set_weights(weights);
     ceres::Solve(solver, &problem, &summary);
     iterations += static_cast<int>(summary.iterations.size());
+    for (std::size_t i = 0; i < n; ++i) values[i] = u[i] * scales[i];
+    optimum_runs = model.predict(values, signals);
   }
   FLAGS_minloglevel = log_level;
 
@@ -245,8 +247,6 @@ IdentificationResult identify(const Scenario& scenario, const LoggedRun& log,
                      std::isfinite(summary.final_cost) && start_runs;
   if (!start_runs) report.message = "the model cannot be simulated at the starting values";
 
-  for (std::size_t i = 0; i < n; ++i) values[i] = u[i] * scales[i];
-  const bool optimum_runs = model.predict(values, signals);
   for (std::size_t s = 0; s < model.signal_count(); ++s) {
     SignalFit fit;
     fit.name = model.name(s);
