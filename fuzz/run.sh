@@ -33,7 +33,8 @@ done
 # metrics of analysis/), and yaml-cpp.
 cd "$root"
 rt_sources=(src/rt/drive_protocol.cpp src/rt/safety_supervisor.cpp src/rt/settings.cpp src/rt/safety_fault.cpp
-            src/rt/oscillation_detector.cpp src/core/validation.cpp src/core/field_checks.cpp
+            src/rt/oscillation_detector.cpp src/rt/limit_cycle_detector.cpp src/core/validation.cpp
+            src/core/field_checks.cpp
             src/rt/packet_authenticator.cpp src/rt/session_key.cpp src/rt/protocol_key.cpp
             src/rt/drive_session.cpp src/rt/controller_session.cpp src/rt/udp_socket.cpp)
 config_sources=(src/core/*.cpp src/model/*.cpp src/control/*.cpp src/sim/*.cpp src/analysis/*.cpp
