@@ -109,8 +109,20 @@ TEST(ConfigFile, OverlongAndSurrogateEncodingsAreNotUtf8) {
   EXPECT_NO_THROW(check_config_text("a: \xf4\x8f\xbf\xbf", "x"));            // U+10FFFF
 }
 
+// The system's reason, for any user: root included (as CI runs), for whom no permission bits
+// deny a read, the path itself can: one that goes through a regular file as if it were a
+// directory cannot be opened by anybody, and a directory opens but is not a file.
 TEST(ConfigFile, AnUnreadableFileSaysWhy) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads any file";
+  const ScratchFile plain("plain.yaml");
+  plain.write("{}");
+  const fs::path through = plain.path() / "scenario.yaml";
+  EXPECT_EQ(rejection(through),
+            through.string() + ": cannot read the configuration: Not a directory");
+  const fs::path directory = fs::temp_directory_path();
+  EXPECT_EQ(rejection(directory), directory.string() +
+                                      ": cannot read the configuration: it is a directory, not a "
+                                      "regular file");
+  if (::geteuid() == 0) return;  // root reads a file without read permission
   const ScratchFile locked("locked.yaml");
   locked.write("{}");
   fs::permissions(locked.path(), fs::perms::none);

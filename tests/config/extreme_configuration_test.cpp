@@ -71,7 +71,57 @@ struct Outcome {
   std::size_t refused = 0;
   std::size_t finite = 0;
   std::vector<std::string> non_finite;  // "path=value with kind: where"
+  // A refusal counts only for a reason that fits the field set to its extreme: its message names
+  // that field, or it is one of the two refusals below, which name what to change instead. Any
+  // other (an unrelated check firing on a valid configuration) is listed here.
+  std::vector<std::string> refused_for_another_reason;  // "path=value with kind: message"
+  std::size_t unstable_integrator = 0;
+  // A run that ended finite but commanded more than the controller's torque limit.
+  std::vector<std::string> unbounded;
 };
+
+// "path=value with kind"
+std::string describe(const FieldInfo& f, const std::string& value, const std::string& kind) {
+  return f.path + "=" + value + " with " + kind;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// The RK4 plant integrator's stability check refuses a stiff or heavily damped plant and names
+// the remedy: the same configuration with sim.integrator = exact must then run, finite.
+bool remedy_runs(ScenarioBuilder builder) {
+  builder.set("sim.integrator", "exact", "test");
+  try {
+    return !simulate(builder.build()).trace.first_non_finite().has_value();
+  } catch (const ConfigError&) {
+    return false;
+  }
+}
+
+void count_refusal(Outcome& outcome, const FieldInfo& f, const std::string& value,
+                   const std::string& kind, const ScenarioBuilder& builder, const ConfigError& e) {
+  ++outcome.refused;
+  const std::string message = e.what();
+  if (contains(message, f.path)) return;
+  if (contains(message, "the RK4 plant integrator (sim.integrator) is unstable") &&
+      contains(message, "sim.integrator = exact")) {
+    ++outcome.unstable_integrator;
+    if (remedy_runs(builder)) return;
+    outcome.refused_for_another_reason.push_back(describe(f, value, kind) +
+                                                 ": the remedy named does not run: " + message);
+    return;
+  }
+  // The adaptive law's feedback is too weak for the nominal model the plant field gave it
+  // (controller.nominal.* follows plant.*); the message names both.
+  const std::string leaf = f.path.substr(f.path.rfind('.') + 1);
+  if (kind == "adaptive" && contains(message, "controller.tracking_bandwidth") &&
+      contains(message, "controller.nominal." + leaf)) {
+    return;
+  }
+  outcome.refused_for_another_reason.push_back(describe(f, value, kind) + ": " + message);
+}
 
 Outcome run_all_extremes() {
   Outcome outcome;
@@ -94,23 +144,31 @@ Outcome run_all_extremes() {
         try {
           builder.set(f.path, value, "test");
           scenario = builder.build();
-        } catch (const ConfigError&) {
-          ++outcome.refused;
+        } catch (const ConfigError& e) {
+          count_refusal(outcome, f, value, kind, builder, e);
           continue;
         }
         std::optional<SimulationResult> result;
         try {
           result.emplace(simulate(scenario));
-        } catch (const ConfigError&) {
-          ++outcome.refused;
+        } catch (const ConfigError& e) {
+          count_refusal(outcome, f, value, kind, builder, e);
           continue;
         }
         if (const auto bad = result->trace.first_non_finite()) {
-          outcome.non_finite.push_back(f.path + "=" + value + " with " + kind + ": " +
+          outcome.non_finite.push_back(describe(f, value, kind) + ": " +
                                        std::string(Trace::column_names()[bad->column]) +
                                        " at row " + std::to_string(bad->row));
-        } else {
-          ++outcome.finite;
+          continue;
+        }
+        ++outcome.finite;
+        const double limit = scenario.controller.torque_limit();
+        for (const double tau : result->trace.column("tau_m")) {
+          if (std::abs(tau) > limit) {
+            outcome.unbounded.push_back(describe(f, value, kind) +
+                                        ": tau_m = " + format_number(tau) + " Nm");
+            break;
+          }
         }
       }
     }
@@ -124,12 +182,23 @@ TEST(ExtremeConfigurations, EveryOneRunsFiniteOrIsRefused) {
   for (const std::string& s : o.non_finite) list += "\n  " + s;
   EXPECT_TRUE(o.non_finite.empty()) << o.non_finite.size() << " of " << o.configurations
                                     << " valid extreme configurations ended non-finite:" << list;
+  std::string wrong;
+  for (const std::string& r : o.refused_for_another_reason) wrong += "\n  " + r;
+  EXPECT_TRUE(o.refused_for_another_reason.empty())
+      << o.refused_for_another_reason.size() << " of " << o.refused
+      << " refusals do not name the field set to its extreme:" << wrong;
+  std::string unbounded;
+  for (const std::string& u : o.unbounded) unbounded += "\n  " + u;
+  EXPECT_TRUE(o.unbounded.empty()) << "commanded beyond the torque limit:" << unbounded;
+  EXPECT_GT(o.unstable_integrator, 0u);
   // The sweep is broad, and both outcomes occur (k = 1e6 with RK4 is refused).
   EXPECT_GT(o.configurations, 200u);
   EXPECT_GT(o.refused, 0u);
   EXPECT_GT(o.finite, o.refused);
   std::cout << "[ extremes ] " << o.configurations << " configurations: " << o.finite << " finite, "
-            << o.refused << " refused, " << o.non_finite.size() << " non-finite\n";
+            << o.refused << " refused (" << o.unstable_integrator
+            << " by the RK4 stability check, each running with its remedy), " << o.non_finite.size()
+            << " non-finite\n";
 }
 
 TEST(ExtremeConfigurations, TheIssuesStiffSpringIsRefusedWithRk4AndRunsWithTheRemedies) {

@@ -247,14 +247,80 @@ TEST(FieldTable, CrossFieldRulesNameTheirField) {
 
 TEST(FieldTable, DefaultScenarioIsValid) { EXPECT_EQ(Scenario{}.validate(), std::nullopt); }
 
+// Whether two texts of the field are one value: get() writes a number in the YAML form
+// ("1.0e-04"), which may differ from the text that was set ("1e-04").
+bool same_value(const FieldInfo& f, const std::string& a, const std::string& b) {
+  const bool number = f.type == FieldType::kNumber || f.type == FieldType::kNumberOrAuto;
+  if (!number || a == "auto" || b == "auto") return a == b;
+  return std::stod(a) == std::stod(b);
+}
+
+// A value of the field other than `current` that its declared range allows, as set() takes it:
+// writing back the value a scenario already holds would pass with a set() that does nothing.
+std::string another_allowed_value(const FieldInfo& f, const std::string& current) {
+  switch (f.type) {
+    case FieldType::kNumber:
+    case FieldType::kNumberOrAuto: {
+      const double x = current == "auto" ? 1.0 : std::stod(current);
+      const Range& r = f.range;
+      const double middle = std::isfinite(r.lo) && std::isfinite(r.hi) ? 0.5 * (r.lo + r.hi) : 1.0;
+      for (const double candidate : {0.5 * x, 2.0 * x, x + 1.0, x - 1.0, middle, r.lo, r.hi}) {
+        if (r.contains(candidate) && !same_value(f, format_number(candidate), current)) {
+          return format_number(candidate);
+        }
+      }
+      break;
+    }
+    case FieldType::kInteger: {
+      const long long n = std::stoll(current);
+      for (const long long candidate : {n + 1, n - 1}) {
+        if (f.range.contains(static_cast<double>(candidate))) return std::to_string(candidate);
+      }
+      break;
+    }
+    case FieldType::kUnsigned:
+      return std::to_string(std::stoull(current) + 1);
+    case FieldType::kBoolean:
+      return current == "true" ? "false" : "true";
+    case FieldType::kEnum:
+      for (const std::string& choice : f.choices) {
+        if (choice != current) return choice;
+      }
+      break;
+    case FieldType::kString:
+      return current + " (edited)";
+  }
+  ADD_FAILURE() << f.path << " = " << current << ": no other allowed value";
+  return current;
+}
+
+// Every row's set() stores a new value where its get() reads it, and touches no other field:
+// a no-op set(), or one that writes a neighbour, fails here.
 TEST(FieldTable, EveryFieldReadsBackWhatItWrites) {
+  std::size_t checked = 0;
   for (const FieldInfo& f : scenario_fields()) {
     const Scenario s = default_scenario_for(f);
-    const std::string text = f.get(s);
+    const std::string before = f.get(s);
+    const std::string written = another_allowed_value(f, before);
+    ASSERT_FALSE(same_value(f, written, before)) << f.path << " = " << before;
     Scenario copy = s;
-    f.set(copy, text);
-    EXPECT_EQ(f.get(copy), text) << f.path;
+    f.set(copy, written);
+    EXPECT_TRUE(same_value(f, f.get(copy), written))
+        << f.path << " = " << f.get(copy) << " after writing " << written << " (was " << before
+        << ")";
+    // The declared range accepts it (a rule of another field may not: a MuJoCo name is an error
+    // unless sim.engine = mujoco).
+    if (const auto error = copy.field_error(); error && error->rule.empty()) {
+      EXPECT_NE(error->path, f.path) << error->message();
+    }
+    if (f.path == "controller.kind") continue;  // the kind decides which fields exist
+    for (const FieldInfo& other : scenario_fields()) {
+      if (other.path == f.path || !field_applies(other, s)) continue;
+      EXPECT_EQ(other.get(copy), other.get(s)) << "setting " << f.path << " changed " << other.path;
+    }
+    ++checked;
   }
+  EXPECT_EQ(checked + 1, scenario_fields().size());
 }
 
 TEST(FieldTable, ControllerNamesMatchTheControlLibrary) {

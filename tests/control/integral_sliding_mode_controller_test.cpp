@@ -70,6 +70,10 @@ TEST(IntegralSlidingModeController, FirstUpdateIsOnTheSurfaceAndAppliesOnlyTauEq
   EXPECT_NEAR(out.tau_m, kHandTauEq - 0.5 * sign(out.w), 1e-9);
 }
 
+// Eq. (21) computed here from the inputs alone: the surface w = e' + lambda1 e + lambda2 I with
+// I the forward-Euler integral of the previous samples' errors (Eq. 18), the resonator driven by
+// that w, and tau = tau_eq - g (w / Phi + k_r r). The controller's own w is never used, so a
+// wrong integrator step (a doubled dt) fails.
 TEST(IntegralSlidingModeController, IlarInsideTheBoundaryIsEq21) {
   auto p = hand_parameters(BoundaryKind::kLinearResonator);
   p.resonator = {4.0, 0.9, 0.2};
@@ -77,13 +81,20 @@ TEST(IntegralSlidingModeController, IlarInsideTheBoundaryIsEq21) {
   Resonator reference;
   reference.configure(4.0, 0.9, kDt);
   Resonator::State rs;
-  // Constant inputs: w grows by lambda2 e dt each sample and stays inside Phi = 20.
+  const double e = -0.05;  // tau_s - tau_d of hand_case() [Nm]
+  const double e_dot = 1.0;
+  double integral = 0.0;
+  // Constant inputs: w grows by lambda2 e dt = -1/30 Nm/s each sample and stays inside Phi = 20.
   for (int i = 0; i < 50; ++i) {
+    const double w = e_dot + 100.0 * e + 2000.0 * integral;
     const ControllerOutput out = ilar.update(hand_case());
-    ASSERT_LT(std::abs(out.w), 20.0);
-    const double r = reference.step(rs, out.w);
-    ASSERT_NEAR(out.tau_m, kHandTauEq - 0.5 * (out.w / 20.0 + 0.2 * r), 1e-9) << i;
+    ASSERT_NEAR(out.w, w, 1e-9) << i;
+    ASSERT_LT(std::abs(w), 20.0);
+    const double r = reference.step(rs, w);
+    ASSERT_NEAR(out.tau_m, kHandTauEq - 0.5 * (w / 20.0 + 0.2 * r), 1e-9) << i;
     ASSERT_NEAR(ilar.state().resonator_output, r, 1e-12);
+    integral += e * kDt;
+    ASSERT_NEAR(ilar.state().surface.integral, integral, 1e-15) << i;
   }
 }
 

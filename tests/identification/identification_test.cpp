@@ -61,6 +61,20 @@ std::vector<FittedParameter> parameters(const Scenario& start,
   return p;
 }
 
+// The loops below assert on every estimate and every fitted signal: a result with none would
+// pass them all. One estimate per fitted parameter, in their order, and the two angles the
+// default output compares.
+void expect_complete(const IdentificationResult& r, const std::vector<FittedParameter>& p) {
+  ASSERT_EQ(r.estimates.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(r.estimates[i].parameter.path, p[i].path) << i;
+  }
+  ASSERT_EQ(r.signals.size(), 2u);
+  EXPECT_EQ(r.signals[0].name, "theta_m");
+  EXPECT_EQ(r.signals[1].name, "theta_h");
+  for (const SignalFit& s : r.signals) EXPECT_FALSE(s.fitted.empty()) << s.name;
+}
+
 TEST(Identification, RecoversThePlantFromAQuantisedNoisyLog) {
   const Scenario real = truth();
   const LoggedRun log = simulate_logged_run(real);
@@ -72,6 +86,7 @@ TEST(Identification, RecoversThePlantFromAQuantisedNoisyLog) {
                                     "plant.motor_friction=0:0.5", "plant.torque_constant"});
   const IdentificationResult r = identify(start, log, p);
   ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  ASSERT_NO_FATAL_FAILURE(expect_complete(r, p));
   for (const ParameterEstimate& e : r.estimates) {
     const double truth_value = value(real, e.parameter.path);
     EXPECT_EQ(e.identifiability, Identifiability::kIdentified) << e.parameter.path << e.reason;
@@ -96,6 +111,7 @@ TEST(Identification, RecoversTheHandFromAQuantisedNoisyLog) {
   const auto p = parameters(start, {"human.stiffness", "human.damping", "human.inertia"});
   const IdentificationResult r = identify(start, log, p);
   ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  ASSERT_NO_FATAL_FAILURE(expect_complete(r, p));
   for (const ParameterEstimate& e : r.estimates) {
     const double truth_value = value(real, e.parameter.path);
     EXPECT_EQ(e.identifiability, Identifiability::kIdentified) << e.parameter.path << e.reason;
@@ -119,10 +135,12 @@ TEST(Identification, EncodersThatReadTheNearestCountAreFitWhenTheScenarioSaysSo)
   const Scenario told = perturbed(real, off);
   const IdentificationResult right = identify(told, log, parameters(told, specs));
   ASSERT_TRUE(right.solver.converged) << right.solver.message;
+  ASSERT_NO_FATAL_FAILURE(expect_complete(right, parameters(told, specs)));
   Scenario assumed = told;
   set_field(assumed, "sensors.encoder_reading", "floor");
   const IdentificationResult wrong = identify(assumed, log, parameters(assumed, specs));
   ASSERT_TRUE(wrong.solver.converged) << wrong.solver.message;
+  ASSERT_NO_FATAL_FAILURE(expect_complete(wrong, parameters(assumed, specs)));
 
   // Measured when this was written: K 7.99975 in [7.99903, 8.00047] told, 7.99286 in
   // [7.99143, 7.99429] assuming floor; B and J alike; residual 9.2e-5 against 1.8e-4 rad.
@@ -154,6 +172,7 @@ TEST(Identification, HandInertiaOfALinkThatNeverMovesIsNotGivenANumber) {
   const auto p = parameters(start, {"plant.spring_stiffness", "human.inertia"});
   const IdentificationResult r = identify(start, log, p);
   ASSERT_TRUE(r.solver.converged) << r.solver.message;
+  ASSERT_NO_FATAL_FAILURE(expect_complete(r, p));
   EXPECT_EQ(r.estimates[0].identifiability, Identifiability::kIdentified) << r.estimates[0].reason;
   EXPECT_NEAR(r.estimates[0].estimate, 1.2, 0.012);
   EXPECT_EQ(r.estimates[1].identifiability, Identifiability::kBelowResolution)
@@ -171,6 +190,7 @@ TEST(Identification, ARunWithoutMotionIdentifiesNothing) {
   const LoggedRun log = simulate_logged_run(real);
   const auto p = parameters(real, {"human.inertia", "plant.motor_inertia"});
   const IdentificationResult r = identify(real, log, p);
+  ASSERT_NO_FATAL_FAILURE(expect_complete(r, p));
   for (const ParameterEstimate& e : r.estimates) {
     EXPECT_EQ(e.identifiability, Identifiability::kNoEffect) << e.parameter.path;
     EXPECT_TRUE(std::isnan(e.standard_error));

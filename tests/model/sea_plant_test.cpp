@@ -147,15 +147,35 @@ TEST(SeaPlant, CoulombFrictionAboveBreakawayLeavesTheNetTorque) {
   EXPECT_NEAR(plant.state().omega_m, (0.3 - 0.1) * t / p.motor_inertia, 1e-3);
 }
 
+// Coulomb friction F_c on a motor sliding at omega_0 with no other torque (no spring twist, the
+// link moving along) removes the impulse F_c h / Jm from its velocity in a sub-step of h, and
+// stops it, never reverses it, when that impulse is larger: omega = max(0, omega_0 - F_c h / Jm).
+// A friction that pushed (the wrong sign) would leave the velocity positive but larger.
 TEST(SeaPlant, FrictionImpulseStopsButNeverReversesAtAnyStepSize) {
   SeaParameters p = lossless();
   p.motor_friction = 1.0;
-  for (const double h : {1e-5, 1e-3, 0.1}) {
-    SeaPlant plant(p);
-    plant.reset({0.0, 0.5, 0.0, 0.5});
-    plant.step(0.0, {}, h);
-    EXPECT_GE(plant.state().omega_m, 0.0) << "h = " << h;
+  const double omega0 = 0.5;
+  for (const PlantIntegrator integrator :
+       {PlantIntegrator::kRk4, PlantIntegrator::kExact, PlantIntegrator::kExactEvents}) {
+    // 1e-5 s slides (the impulse is 0.024 rad/s), 1e-3 s and 0.1 s stop the motor.
+    for (const double h : {1e-5, 1e-3, 0.1}) {
+      SeaPlant plant(p, integrator);
+      plant.reset({0.0, omega0, 0.0, omega0});
+      const double kinetic0 = 0.5 * p.motor_inertia * omega0 * omega0;
+      plant.step(0.0, {}, h);
+      const double omega = plant.state().omega_m;
+      const double expected = std::fmax(0.0, omega0 - p.motor_friction * h / p.motor_inertia);
+      // The spring twist built up within the sub-step changes it by ~1e-9 rad/s at 1e-5 s.
+      EXPECT_NEAR(omega, expected, 1e-6)
+          << "h = " << h << ", integrator " << static_cast<int>(integrator);
+      EXPECT_LE(0.5 * p.motor_inertia * omega * omega, kinetic0) << "friction did work";
+    }
   }
+  // The sliding case is the one a sign error shows in: omega_0 - F_c h / Jm = 0.4756 rad/s.
+  SeaPlant plant(p);
+  plant.reset({0.0, omega0, 0.0, omega0});
+  plant.step(0.0, {}, 1e-5);
+  EXPECT_LT(plant.state().omega_m, omega0 - 0.02);
 }
 
 TEST(SeaPlant, DeliveredTorqueIsSaturatedAndNaNGivesZero) {

@@ -1,7 +1,8 @@
 // The oscillation check: it catches an unstable loop (a PID with P = 1000 on the shipped
 // hold-and-release scenario) within 0.2 s at 3 kHz, on both backends, although the controller
 // clamps its own output so that the supervisor never clamps; and it stays quiet on every shipped
-// scenario with every controller, SM's switching included.
+// scenario with every controller, SM's switching included, while the same runs with an injected
+// sensor fault do trip it.
 
 #include "seaforce/rt/oscillation_detector.hpp"
 
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "rt_rig.hpp"
+#include "seaforce/rt/sample_fault_injector.hpp"
 #ifdef SEAFORCE_CONFIGS_DIR
 #include "seaforce/config/scenario_yaml.hpp"
 #endif
@@ -193,6 +195,65 @@ TEST_P(ShippedScenario, RunsWithoutAFault) {
         << "period " << i << ": " << to_string(rig.supervisor().latched());
   }
   EXPECT_EQ(rig.supervisor().state(), SupervisorState::kActive);
+}
+
+// The pair of RunsWithoutAFault: a supervisor that never tripped would pass it. The same
+// scenario, controller and supervisor, with each sensor fault the drive can inject, must trip
+// that very fault within its stated delay (docs/realtime.md), and then hold the safe reaction's
+// worst case: -b omega_m capped on a fresh velocity, zero on a held one.
+struct InjectedFault {
+  SafetyFault fault;
+  SampleFaultKind kind;
+  std::uint64_t length;
+  double magnitude;
+  int max_delay;  ///< periods from the injection to the trip
+};
+
+constexpr InjectedFault kInjectedFaults[] = {
+    {SafetyFault::kSampleMissing, SampleFaultKind::kDrop, 20, 0.0, 3},
+    {SafetyFault::kSampleRepeated, SampleFaultKind::kRepeat, 20, 0.0, 3},
+    {SafetyFault::kSampleStale, SampleFaultKind::kFreezeTimestamp, 20, 0.0, 3},
+    {SafetyFault::kSequenceJump, SampleFaultKind::kSequenceJump, 1, 1000.0, 0},
+    {SafetyFault::kEncoderSpike, SampleFaultKind::kEncoderSpike, 20, 100000.0, 3},
+    {SafetyFault::kInputNotFinite, SampleFaultKind::kNotFinite, 1, 0.0, 0},
+    {SafetyFault::kMotorVelocity, SampleFaultKind::kMotorVelocity, 1, 500.0, 0},
+    {SafetyFault::kLinkVelocity, SampleFaultKind::kLinkVelocity, 1, -500.0, 0},
+    {SafetyFault::kDriveFault, SampleFaultKind::kDriveFault, 1, 0.0, 0},
+};
+
+TEST_P(ShippedScenario, TripsOnEveryInjectedSensorFault) {
+  constexpr int kInjectAt = 600;  // 0.2 s: active since period 30
+  const HealthyCase& c = GetParam();
+  const Scenario scenario = shipped(c.config, c.kind);
+  for (const InjectedFault& f : kInjectedFaults) {
+    SCOPED_TRACE(std::string(to_string(f.fault)));
+    RigOptions options;
+    options.supervisor = [](SupervisorConfig& s) {
+      s.anomaly_flags = kStatusInvalidInput | kStatusNonFiniteOutput;
+    };
+    options.drive.faults.add({f.kind, kInjectAt, f.length, f.magnitude});
+    Rig<> rig(Backend::kSim, scenario, options);
+    rig.supervisor().request_enable();
+    TraceRecord last;
+    rig.run_until(
+        [&](const TraceRecord& r) {
+          last = r;
+          return r.state == static_cast<std::uint8_t>(SupervisorState::kFault);
+        },
+        kInjectAt + 100);
+    ASSERT_EQ(rig.supervisor().state(), SupervisorState::kFault) << "never tripped";
+    ASSERT_TRUE(rig.supervisor().first_fault().has_value());
+    EXPECT_EQ(*rig.supervisor().first_fault(), f.fault)
+        << "first " << to_string(*rig.supervisor().first_fault());
+    EXPECT_GE(static_cast<int>(last.cycle), kInjectAt) << "tripped before the fault";
+    EXPECT_LE(static_cast<int>(last.cycle) - kInjectAt, f.max_delay) << "detected late";
+    testing::expect_reaction_bounds(last, rig.supervisor(), rig.hardware().enabled());
+    for (int i = 0; i < 200; ++i) {
+      last = rig.step();
+      testing::expect_reaction_bounds(last, rig.supervisor(), rig.hardware().enabled());
+    }
+    EXPECT_EQ(rig.supervisor().state(), SupervisorState::kFault) << "faults latch";
+  }
 }
 
 TEST(UnstableShippedScenario, SmWithZeroGainIsStopped) {

@@ -6,12 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <type_traits>
 
 #include "seaforce/control/any_controller.hpp"
+#include "seaforce/core/numeric.hpp"
 #include "seaforce/rt/control_cycle.hpp"
 #include "seaforce/rt/drive_simulator.hpp"
 #include "seaforce/rt/safety_supervisor.hpp"
@@ -159,5 +162,27 @@ class Rig {
   std::unique_ptr<ControlCycle<C>> cycle_;
   bool feedback_pending_ = false;
 };
+
+/// The safe reaction's stated worst case (docs/realtime.md), checked on one period in fault:
+/// zero torque with the stage off (zero_torque, or damping after reaction_damping_time); zero
+/// on a held velocity; otherwise exactly -b omega_m, capped.
+inline void expect_reaction_bounds(const TraceRecord& r, const SafetySupervisor& supervisor,
+                                   bool stage_enabled) {
+  const SupervisorConfig& cfg = supervisor.config();
+  ASSERT_TRUE(std::isfinite(r.tau_command));
+  const auto damping_periods =
+      static_cast<std::uint64_t>(std::llround(cfg.reaction_damping_time * 3000.0));
+  if (cfg.reaction == SafeReaction::kZeroTorque ||
+      supervisor.periods_in_fault() >= damping_periods) {
+    EXPECT_EQ(r.tau_command, 0.0);
+    EXPECT_FALSE(stage_enabled) << "safe torque off";
+  } else if (r.fresh == 0) {
+    EXPECT_EQ(r.tau_command, 0.0) << "damping on a held velocity";
+  } else {
+    EXPECT_LE(std::abs(r.tau_command), cfg.reaction_torque_cap);
+    EXPECT_EQ(r.tau_command,
+              clamp_symmetric(-cfg.reaction_damping * r.omega_m, cfg.reaction_torque_cap));
+  }
+}
 
 }  // namespace seaforce::rt::testing
