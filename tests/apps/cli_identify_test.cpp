@@ -103,7 +103,7 @@ TEST(CliIdentify, DrawsMeasuredAgainstReSimulated) {
   EXPECT_TRUE(r.out.empty()) << r.out;
   const auto png = bench.dir.path() / "fit" / "identify_fit.png";
   ASSERT_TRUE(std::filesystem::exists(png));
-  EXPECT_GT(std::filesystem::file_size(png), 10000u);
+  EXPECT_TRUE(is_drawn_png(png, bench.dir.path()));
   const Csv replay = read_csv(bench.dir.path() / "fit" / "replay.csv");
   for (const char* column : {"t", "theta_m_measured", "theta_m_initial", "theta_m_fitted",
                              "theta_h_measured", "theta_h_initial", "theta_h_fitted"}) {

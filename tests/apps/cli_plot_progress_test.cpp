@@ -27,11 +27,6 @@ std::vector<std::string> with_short_run(std::vector<std::string> args) {
   return args;
 }
 
-bool is_png(const std::filesystem::path& file) {
-  const std::string bytes = read_file(file);
-  return bytes.size() > 1000 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
@@ -58,7 +53,7 @@ TEST(CliPlot, SimulatePlotWritesTheFourPanelPngBesideTheTrace) {
   const CommandResult r =
       run_seaforce(with_short_run({"simulate", "--out", out.string(), "--plot"}), dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(is_png(out / "four_panel.png"));
+  EXPECT_TRUE(is_drawn_png(out / "four_panel.png", dir.path()));
   EXPECT_TRUE(std::filesystem::exists(out / "trace.csv"));
   EXPECT_NE(r.out.find("four_panel.png"), std::string::npos) << r.out;
 }
@@ -71,8 +66,8 @@ TEST(CliPlot, SweepPlotWritesTheDistributionAndTheGridPngs) {
                       "--controller", "ila,ilar", "--plot", "--quiet"}),
       dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(is_png(out / "sweep_distribution.png"));
-  EXPECT_TRUE(is_png(out / "sweep_grid.png"));
+  EXPECT_TRUE(is_drawn_png(out / "sweep_distribution.png", dir.path()));
+  EXPECT_TRUE(is_drawn_png(out / "sweep_grid.png", dir.path()));
 }
 
 TEST(CliPlot, PlotFailsBeforeSimulatingWhenPythonCannotDraw) {

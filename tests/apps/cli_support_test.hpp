@@ -1,6 +1,7 @@
 #pragma once
 /// Runs the built `seaforce` executable and reads what it wrote: shared by the CLI tests.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -78,6 +79,43 @@ inline CommandResult run_seaforce(const std::vector<std::string>& args,
   r.out = read_file(out);
   r.err = read_file(err);
   return r;
+}
+
+/// What a PNG shows, read back by tests/support/png_content.py: its size in pixels and the
+/// fraction of pixels that are not background. ink < 0 when it could not be read as an image.
+struct PngContent {
+  int width = 0;
+  int height = 0;
+  double ink = -1.0;
+};
+
+inline PngContent png_content(const std::filesystem::path& file,
+                              const std::filesystem::path& scratch) {
+  const auto out = scratch / "png_content.txt";
+  const std::string command =
+      "/usr/bin/python3 " +
+      shell_quote(std::string(SEAFORCE_SOURCE_DIR) + "/tests/support/png_content.py") + " " +
+      shell_quote(file.string()) + " >" + shell_quote(out.string()) + " 2>&1";
+  PngContent content;
+  if (std::system(command.c_str()) != 0) return content;
+  std::istringstream(read_file(out)) >> content.width >> content.height >> content.ink;
+  return content;
+}
+
+/// A PNG of a drawn figure, not only a file: at least 500 x 300 pixels, of which at least 3 %
+/// are drawn (a blank figure of the same size passes a size or magic-bytes check).
+inline ::testing::AssertionResult is_drawn_png(const std::filesystem::path& file,
+                                               const std::filesystem::path& scratch) {
+  const std::string bytes = read_file(file);
+  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) {
+    return ::testing::AssertionFailure() << file << " is not a PNG";
+  }
+  const PngContent c = png_content(file, scratch);
+  if (c.width < 500 || c.height < 300 || c.ink < 0.03) {
+    return ::testing::AssertionFailure() << file << ": " << c.width << " x " << c.height
+                                         << " pixels, " << c.ink << " of them drawn";
+  }
+  return ::testing::AssertionSuccess();
 }
 
 /// A CSV file as a header and rows of cells (no quoting: the trace has none).

@@ -87,9 +87,7 @@ TEST(ToolsTune, PlotAndProgressShowTheBestValueSoFar) {
   args.erase(std::find(args.begin(), args.end(), "--quiet"));
   const CommandResult r = run_seaforce(args, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string png = read_file(out / "tune_convergence.png");
-  EXPECT_GT(png.size(), 1000u);
-  EXPECT_EQ(png.compare(0, 8, "\x89PNG\r\n\x1a\n"), 0);
+  EXPECT_TRUE(is_drawn_png(out / "tune_convergence.png", dir.path()));
   // One line per candidate on stderr, each with the best so far.
   EXPECT_NE(r.err.find("seaforce: tune: [1/12] whole_run.rms mean "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("seaforce: tune: [12/12] "), std::string::npos) << r.err;

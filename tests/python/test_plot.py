@@ -4,15 +4,51 @@ import collections.abc
 import json
 import os
 
+import matplotlib.image
 import numpy as np
 
 import seaforce
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+# The colours seaforce.plot draws the data in: measured, desired, command.
+MEASURED, DESIRED, COMMAND = (0x1f, 0x77, 0xb4), (0xd6, 0x27, 0x28), (0x2c, 0xa0, 0x2c)
 
 
-def is_png(path):
-    return path.exists() and path.stat().st_size > 1000 and path.read_bytes()[:8] == PNG_MAGIC
+def colour_pixels(image, rgb):
+    """How many pixels of an RGB(A) float image show this 8-bit colour on the white background,
+    anti-aliased edges of a thin line included: a pixel p = a c + (1 - a) white with a > 0.3."""
+    ink = 1.0 - image[..., :3].reshape(-1, 3)
+    colour = 1.0 - np.array(rgb) / 255.0
+    a = ink @ colour / (colour @ colour)
+    off = np.linalg.norm(ink - np.outer(a, colour), axis=1)
+    return int(np.count_nonzero((a > 0.3) & (off < 0.06)))
+
+
+def is_png(path, size=None, colours=()):
+    """The file is a PNG that shows a drawing, not only that it exists. Read back as an image:
+    it has the figure's size in pixels (width, height) when given, to the pixel the renderer
+    rounds; at least 3 % of its pixels differ from the background (a blank figure has none,
+    empty axes 4.5 %); and each of `colours` covers at least 200 pixels (data drawn: the
+    four-panel figure has 3175 to 6791 of each, its axes without the data lines 0 to 71)."""
+    if not (path.exists() and path.read_bytes()[:8] == PNG_MAGIC):
+        return False
+    image = matplotlib.image.imread(str(path))
+    height, width = image.shape[:2]
+    if size is not None and (abs(width - size[0]) > 1 or abs(height - size[1]) > 1):
+        print(f"{path.name}: {width} x {height} pixels, expected {size}")
+        return False
+    ink = float(np.any(np.abs(image[..., :3] - image[0, 0, :3]) > 0.05, axis=-1).mean())
+    drawn = {rgb: colour_pixels(image, rgb) for rgb in colours}
+    if ink < 0.03 or any(n < 200 for n in drawn.values()):
+        print(f"{path.name}: {ink:.3f} of the pixels drawn, data colours {drawn}")
+        return False
+    return True
+
+
+def pixels(fig):
+    """The size save() gives the figure, in pixels."""
+    width, height = fig.get_size_inches() * fig.dpi
+    return (round(width), round(height))
 
 
 def test_four_panel_of_a_simulation_result_writes_a_png(tmp_path, short_scenario):
@@ -20,8 +56,16 @@ def test_four_panel_of_a_simulation_result_writes_a_png(tmp_path, short_scenario
     assert isinstance(r, collections.abc.Mapping)
     fig = seaforce.plot.four_panel(r, release_time=short_scenario.human.release_time, title="ILA")
     assert len(fig.axes) == 4
+    # The panels hold the run's own data: tau_s and tau_d on top, the error in 1e-3 Nm, tau_m.
+    top = fig.axes[0].get_lines()
+    assert np.array_equal(top[0].get_xdata(), r["t"]) and np.allclose(top[0].get_ydata(), r["tau_s"])
+    assert np.allclose(top[1].get_ydata(), r["tau_d"])
+    error = np.asarray(r["tau_s"]) - np.asarray(r["tau_d"])
+    assert np.allclose(fig.axes[2].get_lines()[0].get_ydata(), 1e3 * error)
+    assert np.allclose(fig.axes[3].get_lines()[0].get_ydata(), r["tau_m"])
+    size = pixels(fig)
     seaforce.plot.save(fig, str(tmp_path / "four_panel.png"))
-    assert is_png(tmp_path / "four_panel.png")
+    assert is_png(tmp_path / "four_panel.png", size, (MEASURED, DESIRED, COMMAND))
 
 
 def test_result_plot_uses_the_scenarios_release_time(tmp_path, short_scenario):
@@ -34,8 +78,9 @@ def test_result_plot_uses_the_scenarios_release_time(tmp_path, short_scenario):
     held = short_scenario.copy()
     held.human.schedule = "held"
     assert seaforce.results.release_time(held) is None  # no bar without a release
+    size = pixels(fig)
     seaforce.plot.save(fig, str(tmp_path / "result.png"))
-    assert is_png(tmp_path / "result.png")
+    assert is_png(tmp_path / "result.png", size, (MEASURED, DESIRED, COMMAND))
 
 
 def test_step_grid_and_table4_bars_from_results(tmp_path):
@@ -46,8 +91,12 @@ def test_step_grid_and_table4_bars_from_results(tmp_path):
         s.controller.kind = kind
         rows.append([seaforce.simulate(s)])
     fig = seaforce.plot.step_grid(rows, ["SM", "ISM"], ["0.5 Nm"], step_time=0.02)
+    drawn = [line.get_ydata() for ax in fig.axes for line in ax.get_lines()]
+    for row in rows:  # each run's tau_s is on the grid
+        assert any(len(y) == len(row[0]["tau_s"]) and np.allclose(y, row[0]["tau_s"]) for y in drawn)
+    size = pixels(fig)
     seaforce.plot.save(fig, str(tmp_path / "steps.png"))
-    assert is_png(tmp_path / "steps.png")
+    assert is_png(tmp_path / "steps.png", size, (MEASURED, DESIRED))
 
     stats = {}
     for kind in ("ila", "ilar"):
@@ -59,8 +108,13 @@ def test_step_grid_and_table4_bars_from_results(tmp_path):
             runs[condition] = {"rms": (p.rms_mean, p.rms_std), "max": (p.max_mean, p.max_std)}
         stats[kind.upper()] = runs
     fig = seaforce.plot.table4_bars(stats, title="per-period error")
+    # One bar per controller and condition, as tall as its mean in 1e-3 Nm.
+    heights = sorted(round(p.get_height(), 9) for p in fig.axes[0].patches)
+    means = sorted(round(1e3 * stats[c][k]["rms"][0], 9) for c in stats for k in ("high", "low"))
+    assert heights == means
+    size = pixels(fig)
     seaforce.plot.save(fig, str(tmp_path / "table4.png"))
-    assert is_png(tmp_path / "table4.png")
+    assert is_png(tmp_path / "table4.png", size, ((0x2c, 0xa0, 0x2c), (0xe6, 0xb8, 0x00)))
 
 
 def test_bode_of_the_boundary_dynamics(tmp_path):
@@ -69,8 +123,13 @@ def test_bode_of_the_boundary_dynamics(tmp_path):
     w = 2 * np.pi * f
     curves = {"ILAR": seaforce.boundary_transfer(d).frequency_response(w)["magnitude_db"],
               "ILA": seaforce.ila_boundary_transfer(d).frequency_response(w)["magnitude_db"]}
-    seaforce.plot.save(seaforce.plot.bode(f, curves, marker_hz=4.0), str(tmp_path / "bode.png"))
-    assert is_png(tmp_path / "bode.png")
+    fig = seaforce.plot.bode(f, curves, marker_hz=4.0)
+    lines = fig.axes[0].get_lines()
+    assert np.allclose(lines[0].get_ydata(), curves["ILAR"])
+    assert np.allclose(lines[1].get_ydata(), curves["ILA"])
+    size = pixels(fig)
+    seaforce.plot.save(fig, str(tmp_path / "bode.png"))
+    assert is_png(tmp_path / "bode.png", size, (MEASURED,))
 
 
 def _texts(labels):
@@ -178,7 +237,7 @@ def test_simulate_directory_writes_the_four_panel_png(tmp_path, short_scenario):
 
     assert plot_commands.simulate(str(tmp_path), release_time=0.25) == [
         str(tmp_path / "four_panel.png")]
-    assert is_png(tmp_path / "four_panel.png")
+    assert is_png(tmp_path / "four_panel.png", (750, 820), (MEASURED, DESIRED, COMMAND))
 
 
 def _identify_directory(tmp_path, units):
