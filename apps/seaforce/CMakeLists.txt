@@ -36,10 +36,17 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DAT
         FILES_MATCHING PATTERN "*.yaml")
 
 # `cmake --build <build> --target seaforce_config_doc` regenerates docs/configuration.md from the
-# field table (the tests check that the committed file is current).
+# field table, and with the real-time backends docs/realtime_settings.md and docs/drive_protocol.md
+# from their declarations (the tests check that the committed files are current).
+set(SEAFORCE_DOC_COMMANDS COMMAND seaforce_cli config-doc > ${PROJECT_SOURCE_DIR}/docs/configuration.md)
+if(TARGET seaforce_rt)
+  list(APPEND SEAFORCE_DOC_COMMANDS
+       COMMAND seaforce_cli config-doc --realtime > ${PROJECT_SOURCE_DIR}/docs/realtime_settings.md
+       COMMAND seaforce_cli config-doc --protocol > ${PROJECT_SOURCE_DIR}/docs/drive_protocol.md)
+endif()
 add_custom_target(
   seaforce_config_doc
-  COMMAND seaforce_cli config-doc > ${PROJECT_SOURCE_DIR}/docs/configuration.md
+  ${SEAFORCE_DOC_COMMANDS}
   DEPENDS seaforce_cli
-  COMMENT "Generating docs/configuration.md"
+  COMMENT "Generating docs/configuration.md, docs/realtime_settings.md, docs/drive_protocol.md"
   VERBATIM)

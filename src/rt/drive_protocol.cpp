@@ -68,15 +68,72 @@ Nonce get_nonce(const std::uint8_t* p) noexcept {
   return n;
 }
 
+// Every offset, from the one declaration of the layouts (drive_protocol_layout.hpp); a field
+// renamed or retyped there is a compile error here.
+constexpr std::size_t kMagicAt = offset_of(kHeaderLayout, "magic", WireType::kU16);
+constexpr std::size_t kVersionAt = offset_of(kHeaderLayout, "version", WireType::kU8);
+constexpr std::size_t kTypeAt = offset_of(kHeaderLayout, "type", WireType::kU8);
+constexpr std::size_t kSizeAt = offset_of(kHeaderLayout, "size", WireType::kU16);
+constexpr std::size_t kFlagsAt = offset_of(kHeaderLayout, "flags", WireType::kU16);
+constexpr std::size_t kSessionAt = offset_of(kHeaderLayout, "session", WireType::kU32);
+constexpr std::size_t kSequenceAt = offset_of(kHeaderLayout, "sequence", WireType::kU32);
+
+namespace command {
+constexpr std::size_t kHostTime = offset_of(kCommandLayout, "host_time_ns", WireType::kU64);
+constexpr std::size_t kSetpoint = offset_of(kCommandLayout, "setpoint", WireType::kF32);
+constexpr std::size_t kMode = offset_of(kCommandLayout, "mode", WireType::kU8);
+constexpr std::size_t kFeedbackAck = offset_of(kCommandLayout, "feedback_ack", WireType::kU32);
+}  // namespace command
+
+namespace feedback {
+constexpr std::size_t kDriveTime = offset_of(kFeedbackLayout, "drive_time_ns", WireType::kU64);
+constexpr std::size_t kSampleSequence =
+    offset_of(kFeedbackLayout, "sample_sequence", WireType::kU32);
+constexpr std::size_t kMotorCounts = offset_of(kFeedbackLayout, "motor_counts", WireType::kU32);
+constexpr std::size_t kLinkCounts = offset_of(kFeedbackLayout, "link_counts", WireType::kU32);
+constexpr std::size_t kMotorVelocity = offset_of(kFeedbackLayout, "motor_velocity", WireType::kF32);
+constexpr std::size_t kLinkVelocity = offset_of(kFeedbackLayout, "link_velocity", WireType::kF32);
+constexpr std::size_t kAppliedTorque = offset_of(kFeedbackLayout, "applied_torque", WireType::kF32);
+constexpr std::size_t kCommandAck = offset_of(kFeedbackLayout, "command_ack", WireType::kU32);
+}  // namespace feedback
+
+constexpr std::size_t kHelloClientNonce = offset_of(kHelloLayout, "client_nonce", WireType::kBytes);
+constexpr std::size_t kAcceptClientNonce =
+    offset_of(kAcceptLayout, "client_nonce", WireType::kBytes);
+constexpr std::size_t kAcceptDriveNonce = offset_of(kAcceptLayout, "drive_nonce", WireType::kBytes);
+
+// The trailer the code writes at size - kTrailerSize is where the layouts declare it.
+template <std::size_t N>
+constexpr bool trailer_declared(const WireLayout<N>& layout) {
+  const WireField* tag = layout.find("tag");
+  const WireField* crc = layout.find("crc32");
+  return tag != nullptr && crc != nullptr && tag->offset == layout.size - kTrailerSize &&
+         tag->size == kTagSize && crc->offset == layout.size - 4 && crc->type == WireType::kU32;
+}
+static_assert(trailer_declared(kCommandLayout) && trailer_declared(kFeedbackLayout) &&
+              trailer_declared(kHelloLayout) && trailer_declared(kAcceptLayout));
+
+// Every byte a layout declares reserved is zero.
+template <std::size_t N>
+bool reserved_are_zero(const std::uint8_t* p, const WireLayout<N>& layout) noexcept {
+  for (const WireField& f : layout.fields) {
+    if (!f.reserved) continue;
+    for (std::size_t i = 0; i < f.size; ++i) {
+      if (p[f.offset + i] != 0) return false;
+    }
+  }
+  return true;
+}
+
 void put_header(std::uint8_t* p, PacketType type, std::size_t size, std::uint16_t flags,
                 std::uint32_t session, std::uint32_t sequence) noexcept {
-  put_u16(p + 0, kProtocolMagic);
-  p[2] = kProtocolVersion;
-  p[3] = static_cast<std::uint8_t>(type);
-  put_u16(p + 4, static_cast<std::uint16_t>(size));
-  put_u16(p + 6, flags);
-  put_u32(p + 8, session);
-  put_u32(p + 12, sequence);
+  put_u16(p + kMagicAt, kProtocolMagic);
+  p[kVersionAt] = kProtocolVersion;
+  p[kTypeAt] = static_cast<std::uint8_t>(type);
+  put_u16(p + kSizeAt, static_cast<std::uint16_t>(size));
+  put_u16(p + kFlagsAt, flags);
+  put_u32(p + kSessionAt, session);
+  put_u32(p + kSequenceAt, sequence);
 }
 
 void put_trailer(std::uint8_t* p, std::size_t size, const PacketAuthenticator& auth) noexcept {
@@ -91,10 +148,10 @@ ParseStatus check_frame(std::span<const std::uint8_t> bytes, PacketType type,
                         std::size_t size) noexcept {
   if (bytes.size() < kHeaderSize || bytes.size() > kMaxPacketSize) return ParseStatus::kWrongSize;
   const std::uint8_t* p = bytes.data();
-  if (get_u16(p + 0) != kProtocolMagic) return ParseStatus::kBadMagic;
-  if (p[2] != kProtocolVersion) return ParseStatus::kWrongVersion;
-  if (p[3] != static_cast<std::uint8_t>(type)) return ParseStatus::kWrongType;
-  if (bytes.size() != size || get_u16(p + 4) != size) return ParseStatus::kWrongSize;
+  if (get_u16(p + kMagicAt) != kProtocolMagic) return ParseStatus::kBadMagic;
+  if (p[kVersionAt] != kProtocolVersion) return ParseStatus::kWrongVersion;
+  if (p[kTypeAt] != static_cast<std::uint8_t>(type)) return ParseStatus::kWrongType;
+  if (bytes.size() != size || get_u16(p + kSizeAt) != size) return ParseStatus::kWrongSize;
   if (get_u32(p + size - 4) != crc32(bytes.first(size - 4))) return ParseStatus::kBadChecksum;
   return ParseStatus::kOk;
 }
@@ -110,7 +167,7 @@ ParseStatus check_session_datagram(std::span<const std::uint8_t> bytes, PacketTy
                                    std::uint32_t session) noexcept {
   const ParseStatus frame = check_frame(bytes, type, size);
   if (frame != ParseStatus::kOk) return frame;
-  if (get_u32(bytes.data() + 8) != session) return ParseStatus::kWrongSession;
+  if (get_u32(bytes.data() + kSessionAt) != session) return ParseStatus::kWrongSession;
   if (!tag_matches(bytes, auth)) return ParseStatus::kBadTag;
   return ParseStatus::kOk;
 }
@@ -119,18 +176,20 @@ ParseStatus check_session_datagram(std::span<const std::uint8_t> bytes, PacketTy
 
 std::uint8_t peek_type(std::span<const std::uint8_t> bytes) noexcept {
   if (bytes.size() < kHeaderSize) return 0;
-  if (get_u16(bytes.data()) != kProtocolMagic || bytes[2] != kProtocolVersion) return 0;
-  return bytes[3];
+  if (get_u16(bytes.data() + kMagicAt) != kProtocolMagic || bytes[kVersionAt] != kProtocolVersion) {
+    return 0;
+  }
+  return bytes[kTypeAt];
 }
 
 CommandBytes encode(const CommandPacket& packet, const PacketAuthenticator& auth) noexcept {
   CommandBytes b{};
   std::uint8_t* p = b.data();
   put_header(p, PacketType::kCommand, b.size(), packet.flags, packet.session, packet.sequence);
-  put_u64(p + 16, packet.host_time_ns);
-  put_f32(p + 24, packet.setpoint);
-  p[28] = static_cast<std::uint8_t>(packet.mode);
-  put_u32(p + 32, packet.feedback_ack);
+  put_u64(p + command::kHostTime, packet.host_time_ns);
+  put_f32(p + command::kSetpoint, packet.setpoint);
+  p[command::kMode] = static_cast<std::uint8_t>(packet.mode);
+  put_u32(p + command::kFeedbackAck, packet.feedback_ack);
   put_trailer(p, b.size(), auth);
   return b;
 }
@@ -139,14 +198,14 @@ FeedbackBytes encode(const FeedbackPacket& packet, const PacketAuthenticator& au
   FeedbackBytes b{};
   std::uint8_t* p = b.data();
   put_header(p, PacketType::kFeedback, b.size(), packet.status, packet.session, packet.sequence);
-  put_u64(p + 16, packet.drive_time_ns);
-  put_u32(p + 24, packet.sample_sequence);
-  put_u32(p + 28, packet.motor_counts);
-  put_u32(p + 32, packet.link_counts);
-  put_f32(p + 36, packet.motor_velocity);
-  put_f32(p + 40, packet.link_velocity);
-  put_f32(p + 44, packet.applied_torque);
-  put_u32(p + 48, packet.command_ack);
+  put_u64(p + feedback::kDriveTime, packet.drive_time_ns);
+  put_u32(p + feedback::kSampleSequence, packet.sample_sequence);
+  put_u32(p + feedback::kMotorCounts, packet.motor_counts);
+  put_u32(p + feedback::kLinkCounts, packet.link_counts);
+  put_f32(p + feedback::kMotorVelocity, packet.motor_velocity);
+  put_f32(p + feedback::kLinkVelocity, packet.link_velocity);
+  put_f32(p + feedback::kAppliedTorque, packet.applied_torque);
+  put_u32(p + feedback::kCommandAck, packet.command_ack);
   put_trailer(p, b.size(), auth);
   return b;
 }
@@ -155,7 +214,7 @@ HelloBytes encode(const HelloPacket& packet, const PacketAuthenticator& auth) no
   HelloBytes b{};
   std::uint8_t* p = b.data();
   put_header(p, PacketType::kHello, b.size(), 0, 0, 0);
-  put_nonce(p + 16, packet.client_nonce);
+  put_nonce(p + kHelloClientNonce, packet.client_nonce);
   put_trailer(p, b.size(), auth);
   return b;
 }
@@ -164,8 +223,8 @@ AcceptBytes encode(const AcceptPacket& packet, const PacketAuthenticator& auth) 
   AcceptBytes b{};
   std::uint8_t* p = b.data();
   put_header(p, PacketType::kAccept, b.size(), 0, packet.session, 0);
-  put_nonce(p + 16, packet.client_nonce);
-  put_nonce(p + 32, packet.drive_nonce);
+  put_nonce(p + kAcceptClientNonce, packet.client_nonce);
+  put_nonce(p + kAcceptDriveNonce, packet.drive_nonce);
   put_trailer(p, b.size(), auth);
   return b;
 }
@@ -176,20 +235,20 @@ ParseStatus decode(std::span<const std::uint8_t> bytes, const PacketAuthenticato
       check_session_datagram(bytes, PacketType::kCommand, kCommandPacketSize, auth, session);
   if (checked != ParseStatus::kOk) return checked;
   const std::uint8_t* p = bytes.data();
-  const std::uint16_t flags = get_u16(p + 6);
-  const std::uint8_t mode = p[28];
-  if ((flags & ~kCommandFlagsMask) != 0 || p[29] != 0 || p[30] != 0 || p[31] != 0 ||
+  const std::uint16_t flags = get_u16(p + kFlagsAt);
+  const std::uint8_t mode = p[command::kMode];
+  if ((flags & ~kCommandFlagsMask) != 0 || !reserved_are_zero(p, kCommandLayout) ||
       (mode != static_cast<std::uint8_t>(CommandMode::kTorque) &&
        mode != static_cast<std::uint8_t>(CommandMode::kCurrent))) {
     return ParseStatus::kInvalidField;
   }
   out.session = session;
-  out.sequence = get_u32(p + 12);
+  out.sequence = get_u32(p + kSequenceAt);
   out.flags = flags;
-  out.host_time_ns = get_u64(p + 16);
-  out.setpoint = get_f32(p + 24);
+  out.host_time_ns = get_u64(p + command::kHostTime);
+  out.setpoint = get_f32(p + command::kSetpoint);
   out.mode = static_cast<CommandMode>(mode);
-  out.feedback_ack = get_u32(p + 32);
+  out.feedback_ack = get_u32(p + command::kFeedbackAck);
   return ParseStatus::kOk;
 }
 
@@ -199,19 +258,21 @@ ParseStatus decode(std::span<const std::uint8_t> bytes, const PacketAuthenticato
       check_session_datagram(bytes, PacketType::kFeedback, kFeedbackPacketSize, auth, session);
   if (checked != ParseStatus::kOk) return checked;
   const std::uint8_t* p = bytes.data();
-  const std::uint16_t status = get_u16(p + 6);
-  if ((status & ~kFeedbackFlagsMask) != 0) return ParseStatus::kInvalidField;
+  const std::uint16_t status = get_u16(p + kFlagsAt);
+  if ((status & ~kFeedbackFlagsMask) != 0 || !reserved_are_zero(p, kFeedbackLayout)) {
+    return ParseStatus::kInvalidField;
+  }
   out.session = session;
-  out.sequence = get_u32(p + 12);
+  out.sequence = get_u32(p + kSequenceAt);
   out.status = status;
-  out.drive_time_ns = get_u64(p + 16);
-  out.sample_sequence = get_u32(p + 24);
-  out.motor_counts = get_u32(p + 28);
-  out.link_counts = get_u32(p + 32);
-  out.motor_velocity = get_f32(p + 36);
-  out.link_velocity = get_f32(p + 40);
-  out.applied_torque = get_f32(p + 44);
-  out.command_ack = get_u32(p + 48);
+  out.drive_time_ns = get_u64(p + feedback::kDriveTime);
+  out.sample_sequence = get_u32(p + feedback::kSampleSequence);
+  out.motor_counts = get_u32(p + feedback::kMotorCounts);
+  out.link_counts = get_u32(p + feedback::kLinkCounts);
+  out.motor_velocity = get_f32(p + feedback::kMotorVelocity);
+  out.link_velocity = get_f32(p + feedback::kLinkVelocity);
+  out.applied_torque = get_f32(p + feedback::kAppliedTorque);
+  out.command_ack = get_u32(p + feedback::kCommandAck);
   return ParseStatus::kOk;
 }
 
@@ -221,10 +282,10 @@ ParseStatus decode(std::span<const std::uint8_t> bytes, const PacketAuthenticato
   if (frame != ParseStatus::kOk) return frame;
   if (!tag_matches(bytes, auth)) return ParseStatus::kBadTag;
   const std::uint8_t* p = bytes.data();
-  if (get_u16(p + 6) != 0 || get_u32(p + 8) != 0 || get_u32(p + 12) != 0) {
+  if (get_u16(p + kFlagsAt) != 0 || get_u32(p + kSessionAt) != 0 || get_u32(p + kSequenceAt) != 0) {
     return ParseStatus::kInvalidField;
   }
-  out.client_nonce = get_nonce(p + 16);
+  out.client_nonce = get_nonce(p + kHelloClientNonce);
   return ParseStatus::kOk;
 }
 
@@ -234,12 +295,12 @@ ParseStatus decode(std::span<const std::uint8_t> bytes, const PacketAuthenticato
   if (frame != ParseStatus::kOk) return frame;
   if (!tag_matches(bytes, auth)) return ParseStatus::kBadTag;
   const std::uint8_t* p = bytes.data();
-  if (get_u16(p + 6) != 0 || get_u32(p + 8) == 0 || get_u32(p + 12) != 0) {
+  if (get_u16(p + kFlagsAt) != 0 || get_u32(p + kSessionAt) == 0 || get_u32(p + kSequenceAt) != 0) {
     return ParseStatus::kInvalidField;
   }
-  out.session = get_u32(p + 8);
-  out.client_nonce = get_nonce(p + 16);
-  out.drive_nonce = get_nonce(p + 32);
+  out.session = get_u32(p + kSessionAt);
+  out.client_nonce = get_nonce(p + kAcceptClientNonce);
+  out.drive_nonce = get_nonce(p + kAcceptDriveNonce);
   return ParseStatus::kOk;
 }
 

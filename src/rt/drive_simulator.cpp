@@ -1,6 +1,8 @@
 #include "seaforce/rt/drive_simulator.hpp"
 
 #include <array>
+#include <cmath>
+#include <cstdio>
 
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
@@ -8,8 +10,45 @@
 
 namespace seaforce::rt {
 
+int max_safe_timeout_periods(double control_period) noexcept {
+  // The small epsilon keeps 0.1 s / (1/3000 s) at 300 despite rounding.
+  const double periods = std::floor(kMaxSafeHoldTime / control_period + 1e-9);
+  if (!(periods >= 1.0)) return 1;  // NaN too
+  return periods > kMaxUnsafeTimeoutPeriods ? kMaxUnsafeTimeoutPeriods : static_cast<int>(periods);
+}
+
 namespace {
-const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
+std::string format_seconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", seconds);
+  return text;
+}
+
+// A safety timeout beyond kMaxSafeHoldTime needs unsafe_long_timeouts; the message names the
+// setting, its flag, the value, the allowed range and what it means at this rate.
+void check_timeout(std::string_view field, std::string_view flag, int value, double period,
+                   bool unsafe, std::vector<std::string>& warnings) {
+  const int safe_max = max_safe_timeout_periods(period);
+  const int max = unsafe ? kMaxUnsafeTimeoutPeriods : safe_max;
+  const std::string rate = format_seconds(1.0 / period) + " Hz";
+  if (value < 1 || value > max) {
+    throw ConfigError("drive_sim." + std::string(field) + " (--" + std::string(flag) +
+                      ") = " + std::to_string(value) + " is out of range: allowed [1, " +
+                      std::to_string(max) + "] periods" +
+                      (unsafe ? " with --unsafe-long-timeouts"
+                              : " (" + format_seconds(kMaxSafeHoldTime) + " s at " + rate +
+                                    "); a bench that needs more gives --unsafe-long-timeouts"));
+  }
+  if (value > safe_max) {
+    warnings.push_back("UNSAFE: drive_sim." + std::string(field) + " = " + std::to_string(value) +
+                       " periods holds a command for up to " + format_seconds(value * period) +
+                       " s at " + rate + " (safe limit " + std::to_string(safe_max) + " periods, " +
+                       format_seconds(kMaxSafeHoldTime) + " s), allowed by --unsafe-long-timeouts");
+  }
+}
+
+const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options, double period,
+                                       std::vector<std::string>& warnings) {
   if (!options.key) {
     throw ConfigError(
         "drive.key: the drive needs the shared key of its controllers: give --key-file PATH "
@@ -17,9 +56,11 @@ const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
   }
   if (auto e = options.feedback_faults.validate("drive.feedback_faults")) throw ConfigError(*e);
   if (auto e = options.command_faults.validate("drive.command_faults")) throw ConfigError(*e);
+  check_timeout("watchdog_periods", "watchdog-periods", options.watchdog_periods, period,
+                options.unsafe_long_timeouts, warnings);
+  check_timeout("max_feedback_lag", "max-feedback-lag", options.max_feedback_lag, period,
+                options.unsafe_long_timeouts, warnings);
   Validator("drive")
-      .in_range_int("watchdog_periods", options.watchdog_periods, 1, 1'000'000)
-      .in_range_int("max_feedback_lag", options.max_feedback_lag, 1, 1'000'000)
       .in_range_int("max_datagrams_per_service", options.max_datagrams_per_service, 1, 1'000'000)
       .throw_if_invalid();
   return options;
@@ -27,7 +68,7 @@ const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
 }  // namespace
 
 DriveSimulator::DriveSimulator(const Scenario& scenario, const DriveSimulatorOptions& options)
-    : options_(validated(options)),
+    : options_(validated(options, scenario.sim.control_period(), warnings_)),
       drive_(scenario, options.drive),
       socket_(options.bind, options.allow_non_loopback),
       period_ns_(static_cast<std::int64_t>(std::llround(scenario.sim.control_period() * 1e9))),
@@ -55,6 +96,10 @@ void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
     case DriveDatagram::kDropped:
       break;
   }
+}
+
+double DriveSimulator::worst_case_command_hold() const noexcept {
+  return (options_.watchdog_periods + 1.5) * static_cast<double>(period_ns_) * 1e-9;
 }
 
 bool DriveSimulator::drain() noexcept {

@@ -141,6 +141,41 @@ TEST(CliRealtimeSettings, ASettingOfAnotherCommandIsAnError) {
       << r.err;
 }
 
+// The drive's safety timeouts are bounded to 0.1 s of periods; beyond it only with the loud
+// override, which warns and is recorded in the report.
+TEST(CliRealtimeSettings, DriveSafetyTimeoutsAreBoundedUnlessTheUnsafeOverrideIsGiven) {
+  ScratchDir dir("rt_settings_timeouts");
+  const std::string key = (dir.path() / "drive.key").string();
+  ASSERT_EQ(run_seaforce({"keygen", key}, dir.path()).exit_code, 0);
+  const std::vector<std::string> drive = {"drive-sim",   "--key-file", key,   "--bind",
+                                          "127.0.0.1:0", "--duration", "0.05"};
+  for (const std::string flag : {"--watchdog-periods", "--max-feedback-lag"}) {
+    std::vector<std::string> args = drive;
+    args.insert(args.end(), {flag, "1000000"});
+    const CommandResult r = run_seaforce(args, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_NE(r.err.find("(" + flag +
+                         ") = 1000000 is out of range: allowed [1, 300] periods (0.1 s "
+                         "at 3000 Hz); a bench that needs more gives --unsafe-long-timeouts"),
+              std::string::npos)
+        << r.err;
+  }
+  std::vector<std::string> args = drive;
+  const auto report = dir.path() / "drive.json";
+  args.insert(args.end(), {"--watchdog-periods", "1000000", "--unsafe-long-timeouts", "--quiet",
+                           "--json", report.string()});
+  const CommandResult r = run_seaforce(args, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: UNSAFE: drive_sim.watchdog_periods = 1000000 periods holds a "
+                       "command for up to 333.333 s"),
+            std::string::npos)
+      << r.err;
+  const nlohmann::json j = nlohmann::json::parse(read_file(report));
+  EXPECT_EQ(j["safety_timeouts"]["unsafe_long_timeouts"], true);
+  EXPECT_EQ(j["safety_timeouts"]["warnings"].size(), 1u);
+  EXPECT_NEAR(j["safety_timeouts"]["worst_case_command_hold_s"].get<double>(), 333.3338, 1e-3);
+}
+
 // docs/realtime_settings.md is generated from the declarations.
 TEST(CliRealtimeSettings, TheReferenceIsUpToDate) {
   ScratchDir dir("rt_settings_doc");
@@ -151,6 +186,22 @@ TEST(CliRealtimeSettings, TheReferenceIsUpToDate) {
       << r.out;
   EXPECT_EQ(read_file(kRepository / "docs" / "realtime_settings.md"), r.out)
       << "regenerate: seaforce config-doc --realtime > docs/realtime_settings.md";
+}
+
+}  // namespace
+}  // namespace seaforce::testing
+
+namespace seaforce::testing {
+namespace {
+
+// docs/drive_protocol.md is generated from the layout declaration that the encoder uses
+// (tests/rt/drive_protocol_doc_test.cpp checks the committed file against encoded datagrams).
+TEST(CliRealtimeSettings, TheWireFormatReferenceIsUpToDate) {
+  ScratchDir dir("protocol_doc");
+  const CommandResult r = run_seaforce({"config-doc", "--protocol"}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(kRepository / "docs" / "drive_protocol.md"), r.out)
+      << "regenerate: seaforce config-doc --protocol > docs/drive_protocol.md";
 }
 
 }  // namespace

@@ -231,13 +231,15 @@ class HandClockedLink {
  public:
   static constexpr std::int64_t kPeriodNs = 333'333;
 
-  explicit HandClockedLink(int watchdog_periods = 10, int max_feedback_lag = 30) {
+  explicit HandClockedLink(int watchdog_periods = 10, int max_feedback_lag = 30,
+                           bool unsafe_long_timeouts = false) {
     const ProtocolKey key = ProtocolKey::generate();
     DriveSimulatorOptions o;
     o.bind = {"127.0.0.1", 0};
     o.key = key;
     o.watchdog_periods = watchdog_periods;
     o.max_feedback_lag = max_feedback_lag;
+    o.unsafe_long_timeouts = unsafe_long_timeouts;
     drive_ = std::make_unique<DriveSimulator>(testing::rig_scenario(), o);
     UdpActuatorOptions u;
     u.drive = {"127.0.0.1", drive_->port()};
@@ -259,6 +261,13 @@ class HandClockedLink {
     now_ += static_cast<std::int64_t>(periods * kPeriodNs);
     return drive_->service(now_);
   }
+  /// Services the drive once, `ns` later, without waiting for a datagram: the controller is
+  /// gone.
+  bool idle(std::int64_t ns) {
+    now_ += ns;
+    return drive_->service(now_);
+  }
+  [[nodiscard]] std::int64_t now() const { return now_; }
   /// One controller period: read (unless the feedback direction is cut), write, drive period.
   void period(double torque, bool feedback_reaches_controller = true) {
     if (feedback_reaches_controller) {
@@ -351,6 +360,88 @@ TEST(DriveSimulator, AOneWayFeedbackFailureEndsInZeroTorqueWithinTheStatedBound)
   }
   EXPECT_FALSE(link.drive().ack_lag_tripped());
   EXPECT_LE(periods_to_clear, 3000 / 64 + 2);
+}
+
+DriveSimulatorOptions timeouts(int watchdog_periods, int max_feedback_lag, bool unsafe) {
+  DriveSimulatorOptions o;
+  o.bind = {"127.0.0.1", 0};
+  o.key = ProtocolKey::generate();
+  o.watchdog_periods = watchdog_periods;
+  o.max_feedback_lag = max_feedback_lag;
+  o.unsafe_long_timeouts = unsafe;
+  return o;
+}
+
+std::string construction_error(const DriveSimulatorOptions& o) {
+  try {
+    const DriveSimulator drive(testing::rig_scenario(), o);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(DriveSimulator, SafetyTimeoutsBeyondATenthOfASecondAreRefused) {
+  // Before, --watchdog-periods 1000000 was accepted: 333 s of the last command, stage on, after
+  // the controller died. At 3 kHz the bound is 300 periods.
+  ASSERT_EQ(max_safe_timeout_periods(testing::rig_scenario().sim.control_period()), 300);
+  EXPECT_EQ(construction_error(timeouts(1'000'000, 30, false)),
+            "drive_sim.watchdog_periods (--watchdog-periods) = 1000000 is out of range: allowed "
+            "[1, 300] periods (0.1 s at 3000 Hz); a bench that needs more gives "
+            "--unsafe-long-timeouts");
+  EXPECT_EQ(construction_error(timeouts(30, 301, false)),
+            "drive_sim.max_feedback_lag (--max-feedback-lag) = 301 is out of range: allowed "
+            "[1, 300] periods (0.1 s at 3000 Hz); a bench that needs more gives "
+            "--unsafe-long-timeouts");
+  EXPECT_EQ(construction_error(timeouts(0, 30, false)).substr(0, 67),
+            "drive_sim.watchdog_periods (--watchdog-periods) = 0 is out of range");
+  EXPECT_EQ(construction_error(timeouts(300, 300, false)), "(accepted)");
+  EXPECT_EQ(construction_error(timeouts(1'000'001, 30, true)),
+            "drive_sim.watchdog_periods (--watchdog-periods) = 1000001 is out of range: allowed "
+            "[1, 1000000] periods with --unsafe-long-timeouts");
+}
+
+TEST(DriveSimulator, TheUnsafeOverrideAllowsLongTimeoutsAndSaysSo) {
+  const DriveSimulator safe(testing::rig_scenario(), timeouts(300, 300, true));
+  EXPECT_TRUE(safe.warnings().empty()) << "within the bound the override changes nothing";
+  const DriveSimulator unsafe(testing::rig_scenario(), timeouts(1'000'000, 600, true));
+  ASSERT_EQ(unsafe.warnings().size(), 2u);
+  EXPECT_EQ(unsafe.warnings()[0],
+            "UNSAFE: drive_sim.watchdog_periods = 1000000 periods holds a command for up to "
+            "333.333 s at 3000 Hz (safe limit 300 periods, 0.1 s), allowed by "
+            "--unsafe-long-timeouts");
+  EXPECT_NE(unsafe.warnings()[1].find("max_feedback_lag = 600 periods"), std::string::npos);
+  EXPECT_NEAR(unsafe.worst_case_command_hold(), (1'000'000 + 1.5) / 3000.0, 1e-6);
+}
+
+TEST(DriveSimulator, AtTheLargestSafeWatchdogTheDriveHoldsADeadControllersCommandAtMostATenth) {
+  // The controller dies after an enabled 0.5 Nm command. On the drive's own clock, the command
+  // is held for watchdog_periods self-clocked periods, then the stage is off: the worst case
+  // docs/realtime.md states, (watchdog_periods + 1.5) periods = 100.5 ms at 3 kHz.
+  const int largest = max_safe_timeout_periods(testing::rig_scenario().sim.control_period());
+  HandClockedLink link(largest);
+  link.controller().enable();
+  link.period(0.5);
+  const std::int64_t last_command = link.now();
+  int held_periods = 0;
+  std::int64_t off_at = 0;
+  for (int i = 0; i < 4 * largest && off_at == 0; ++i) {
+    // Half-period steps (rounded up, so never early): the stage-off time to within T/2.
+    if (!link.idle(HandClockedLink::kPeriodNs / 2 + 1)) continue;
+    if (link.drive().drive().enabled()) {
+      ++held_periods;
+      EXPECT_NEAR(link.drive().drive().sea().delivered_motor_torque(), 0.5, 1e-6);
+    } else {
+      off_at = link.now();
+    }
+  }
+  const double hold = static_cast<double>(off_at - last_command) * 1e-9;
+  EXPECT_EQ(held_periods, largest);
+  EXPECT_NEAR(hold, link.drive().worst_case_command_hold(),
+              0.5 * HandClockedLink::kPeriodNs * 1e-9);
+  EXPECT_LE(hold, kMaxSafeHoldTime + 1.5 / 3000.0 + 1e-6);
+  EXPECT_EQ(link.drive().drive().sea().delivered_motor_torque(), 0.0);
+  EXPECT_TRUE(link.drive().watchdog_tripped());
 }
 
 TEST(DriveSimulator, AuthenticatedPeriodsAllocateNothingOnEitherSide) {

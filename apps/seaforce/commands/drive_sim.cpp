@@ -98,6 +98,7 @@ void run(DriveSimOptions o) {
   d.key = read_key_file(o.key_file, "--key-file");
   d.watchdog_periods = settings.drive_sim.watchdog_periods;
   d.max_feedback_lag = settings.drive_sim.max_feedback_lag;
+  d.unsafe_long_timeouts = settings.drive_sim.unsafe_long_timeouts;
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.sim.seed;
   o.feedback.seed = seed;
   o.command.seed = seed ^ 0x5EAF0C3Eull;  // an independent stream for the other direction
@@ -113,6 +114,8 @@ void run(DriveSimOptions o) {
                       " is out of range: allowed [0, inf) s");
   }
   DriveSimulator drive(scenario, d);
+  // Loud whatever --quiet says: a safety timeout beyond its bound is the operator's decision.
+  for (const std::string& w : drive.warnings()) std::cerr << "warning: " << w << std::endl;
 
   RealtimeStatus status;
   RealtimeOptions realtime;
@@ -158,6 +161,11 @@ void run(DriveSimOptions o) {
     nlohmann::json j = to_json(c);
     j["elapsed_s"] = elapsed;
     j["port"] = drive.port();
+    j["safety_timeouts"] = {{"watchdog_periods", d.watchdog_periods},
+                            {"max_feedback_lag", d.max_feedback_lag},
+                            {"unsafe_long_timeouts", d.unsafe_long_timeouts},
+                            {"worst_case_command_hold_s", drive.worst_case_command_hold()},
+                            {"warnings", drive.warnings()}};
     j["build"] = build_info_json();
     replace_file(o.json, j.dump(2) + "\n");
   }

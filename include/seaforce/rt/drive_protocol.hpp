@@ -1,23 +1,13 @@
 #pragma once
 /// The seaforce drive protocol, version 2: fixed-size binary datagrams between a controller and a
 /// drive (the `udp` backend and `seaforce drive-sim`), in authenticated sessions. Every field is
-/// little-endian; floats are IEEE 754 binary32. docs/realtime.md tabulates the layout and the
-/// handshake; this header is its single source in code.
-///
-///   header (16 bytes), every type
-///     0  u16 magic     0x4653, the bytes 'S' 'F'
-///     2  u8  version   kProtocolVersion
-///     3  u8  type      1 command, 2 feedback, 3 hello, 4 accept
-///     4  u16 size      the whole datagram [bytes]: kCommandPacketSize, ...
-///     6  u16 flags     command: kCommand* bits; feedback: kFeedback* bits; hello, accept: 0
-///     8  u32 session   the session number; 0 in a hello
-///    12  u32 sequence  1, 2, 3, ... per datagram sent in the session by that side; 0 in a hello
-///                      and an accept
-///   trailer (20 bytes), every type
-///   n-20 u8[16] tag    keyed BLAKE2b-128 of bytes [0, n-20): the session key for commands and
-///                      feedback, the long-term key for hello and accept (packet_authenticator.hpp)
-///   n-4  u32 crc32     CRC-32 of bytes [0, n-4) (crc32.hpp): tells corruption in transit apart
-///                      from forgery
+/// little-endian; floats are IEEE 754 binary32. The byte layout of every type is declared once,
+/// in drive_protocol_layout.hpp: the encoder and decoder take their offsets from it, and
+/// docs/drive_protocol.md is generated from it. Every datagram is a 16-byte header, a body, and
+/// a 20-byte trailer: a tag, keyed BLAKE2b-128 of every byte before it (the session key for
+/// commands and feedback, the long-term key for hello and accept; packet_authenticator.hpp),
+/// then a CRC-32 of every byte before it (crc32.hpp), which tells corruption in transit apart
+/// from forgery. docs/realtime.md describes the handshake.
 ///
 /// Decoding checks, in order: length, magic, version, type, size, checksum, session, tag, then
 /// fields. Any failure drops the datagram with a ParseStatus that the receiver counts; decoding
@@ -32,6 +22,7 @@
 #include <span>
 #include <string_view>
 
+#include "seaforce/rt/drive_protocol_layout.hpp"
 #include "seaforce/rt/packet_authenticator.hpp"
 #include "seaforce/rt/session_key.hpp"
 
@@ -39,14 +30,16 @@ namespace seaforce::rt {
 
 inline constexpr std::uint16_t kProtocolMagic = 0x4653;  // 'S' 'F' in little-endian order
 inline constexpr std::uint8_t kProtocolVersion = 2;
-inline constexpr std::size_t kHeaderSize = 16;
-inline constexpr std::size_t kTrailerSize = kTagSize + 4;
-inline constexpr std::size_t kCommandPacketSize = kHeaderSize + 24 + kTrailerSize;   // 60
-inline constexpr std::size_t kFeedbackPacketSize = kHeaderSize + 40 + kTrailerSize;  // 76
-inline constexpr std::size_t kHelloPacketSize = kHeaderSize + kNonceSize + kTrailerSize;
-inline constexpr std::size_t kAcceptPacketSize = kHeaderSize + 2 * kNonceSize + kTrailerSize;
+inline constexpr std::size_t kCommandPacketSize = kCommandLayout.size;
+inline constexpr std::size_t kFeedbackPacketSize = kFeedbackLayout.size;
+inline constexpr std::size_t kHelloPacketSize = kHelloLayout.size;
+inline constexpr std::size_t kAcceptPacketSize = kAcceptLayout.size;
+static_assert(kHeaderSize == 16 && kCommandPacketSize == 60 && kFeedbackPacketSize == 76 &&
+                  kHelloPacketSize == 52 && kAcceptPacketSize == 68,
+              "the sizes of protocol version 2");
 /// The largest datagram either side accepts; anything longer is dropped as kWrongSize.
 inline constexpr std::size_t kMaxPacketSize = kFeedbackPacketSize;
+static_assert(kMaxPacketSize >= kCommandPacketSize && kMaxPacketSize >= kAcceptPacketSize);
 
 enum class PacketType : std::uint8_t { kCommand = 1, kFeedback = 2, kHello = 3, kAccept = 4 };
 

@@ -26,12 +26,20 @@
 /// Either trip holds until the controller sends a disabled command (with an acknowledgement
 /// within the bound, for the second): its acknowledgement of the fault.
 ///
+/// Both bounds are safety timeouts, so they are capped: at most kMaxSafeHoldTime (0.1 s) worth
+/// of periods at the scenario's rate (300 at 3 kHz). Worst case after the controller dies: the
+/// last command held for watchdog_periods self-clocked periods, (watchdog_periods + 1.5)
+/// periods after it arrived, on the drive's clock. A bench that truly needs longer sets
+/// unsafe_long_timeouts (up to 10^6 periods, 333 s at 3 kHz): warnings() then says so.
+///
 /// Faults for tests: packet faults on both directions (link_fault_injector.hpp), sensor faults
 /// on the samples (sample_fault_injector.hpp).
 
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "seaforce/rt/actuator_interface.hpp"
 #include "seaforce/rt/drive_session.hpp"
@@ -43,6 +51,14 @@
 
 namespace seaforce::rt {
 
+/// The longest a safety timeout of the drive may hold a command without unsafe_long_timeouts [s].
+inline constexpr double kMaxSafeHoldTime = 0.1;
+/// The largest watchdog_periods and max_feedback_lag allowed with unsafe_long_timeouts [periods].
+inline constexpr int kMaxUnsafeTimeoutPeriods = 1'000'000;
+
+/// kMaxSafeHoldTime in whole periods of this length [s] (at least 1).
+[[nodiscard]] int max_safe_timeout_periods(double control_period) noexcept;
+
 struct DriveSimulatorOptions {
   UdpEndpoint bind{"127.0.0.1", kDefaultDrivePort};  ///< where the drive listens
   bool allow_non_loopback = false;
@@ -50,6 +66,8 @@ struct DriveSimulatorOptions {
   int watchdog_periods = 30;       ///< periods without a valid command before torque off [periods]
   /// Largest accepted lag of a command's feedback acknowledgement [feedback datagrams].
   int max_feedback_lag = 30;
+  /// Allows watchdog_periods and max_feedback_lag beyond kMaxSafeHoldTime (benches only).
+  bool unsafe_long_timeouts = false;
   LinkFaultOptions feedback_faults;  ///< on drive -> controller packets
   LinkFaultOptions command_faults;   ///< on controller -> drive packets
   SimulatedDriveOptions drive;
@@ -94,6 +112,11 @@ class DriveSimulator {
   [[nodiscard]] bool watchdog_tripped() const noexcept { return watchdog_tripped_; }
   [[nodiscard]] bool ack_lag_tripped() const noexcept { return ack_lag_tripped_; }
   [[nodiscard]] UdpSocket& socket() noexcept { return socket_; }
+  /// The longest the drive holds the last command after commands stop, before the watchdog
+  /// turns the stage off: (watchdog_periods + 1.5) periods [s], on the drive's clock.
+  [[nodiscard]] double worst_case_command_hold() const noexcept;
+  /// One line per safety timeout beyond kMaxSafeHoldTime (only with unsafe_long_timeouts).
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
 
  private:
   /// Receives, filters and parses; true when a new valid command arrived.
@@ -104,6 +127,7 @@ class DriveSimulator {
   void send_feedback(bool answer) noexcept;
   [[nodiscard]] std::int64_t next_self_step_ns() const noexcept;
 
+  std::vector<std::string> warnings_;  // first: validation fills it before options_ is set
   DriveSimulatorOptions options_;
   SimulatedDrive drive_;
   UdpSocket socket_;

@@ -93,6 +93,7 @@ struct DriveSimSettings {
   std::uint32_t sequence_offset = 0;
   int watchdog_periods = 30;
   int max_feedback_lag = 30;
+  bool unsafe_long_timeouts = false;
   int priority = 79;
   int cpu = -2;
 
@@ -105,13 +106,19 @@ struct DriveSimSettings {
     v.field("watchdog_periods", watchdog_periods,
             {.unit = "periods",
              .range = closed(1, 1e6),
-             .doc = "periods without a command before torque off",
+             .doc = "periods without a command before torque off; at most 0.1 s of periods "
+                    "(300 at 3 kHz) unless unsafe_long_timeouts",
              .flag = "watchdog-periods"});
     v.field("max_feedback_lag", max_feedback_lag,
             {.unit = "datagrams",
              .range = closed(1, 1e6),
-             .doc = "largest lag of a command's feedback acknowledgement before torque off",
+             .doc = "largest lag of a command's feedback acknowledgement before torque off; at "
+                    "most 0.1 s of periods unless unsafe_long_timeouts",
              .flag = "max-feedback-lag"});
+    v.field("unsafe_long_timeouts", unsafe_long_timeouts,
+            {.doc = "allow the two timeouts above up to 1000000 periods (a bench only: the drive "
+                    "may then hold a command that long; printed as a warning and in --json)",
+             .flag = "unsafe-long-timeouts"});
     visit_scheduling(v, priority, cpu);
   }
 };
