@@ -52,7 +52,7 @@ void require_same(const Bytes& again, std::span<const std::uint8_t> bytes) {
   }
 }
 
-// How many of the four types decode; each that does must round-trip.
+// How many of the five types decode; each that does must round-trip.
 int decode_all(std::span<const std::uint8_t> bytes, const PacketAuthenticator& auth) {
   int ok = 0;
   const std::uint32_t session = header_session(bytes);
@@ -70,6 +70,10 @@ int decode_all(std::span<const std::uint8_t> bytes, const PacketAuthenticator& a
   }
   if (AcceptPacket a; decode(bytes, auth, a) == ParseStatus::kOk) {
     require_same(encode(a, auth), bytes);
+    ++ok;
+  }
+  if (ChallengePacket c; decode(bytes, auth, c) == ParseStatus::kOk) {
+    require_same(encode(c, auth), bytes);
     ++ok;
   }
   if (ok > 1) std::abort();  // the type byte decides: one type at most

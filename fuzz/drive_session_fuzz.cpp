@@ -56,12 +56,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::uint32_t last_applied = 0;
   std::uint32_t applied_session = 0;
 
-  const auto deliver = [&](std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
+  std::int64_t now = 1'000'000'000;  // the drive's clock; the script moves it
+  const auto deliver = [&](auto& self, std::span<const std::uint8_t> bytes,
+                           const sockaddr_in& from) -> void {
     CommandPacket command;
-    AcceptBytes reply{};
-    const DriveDatagram result = drive.handle(bytes, from, command, reply);
+    HandshakeReply reply{};
+    const DriveDatagram result = drive.handle(bytes, from, now, command, reply);
     if (result == DriveDatagram::kReply && same_endpoint(from, controller_address)) {
-      if (controller.accept(reply) == ParseStatus::kOk) genuine_session = controller.session();
+      // The genuine controller answers a challenge to its hello at once (recorded on the wire).
+      HelloBytes again{};
+      if (controller.challenge(reply, again) == ParseStatus::kOk) {
+        wire.emplace_back(again.begin(), again.end());
+        self(self, again, from);
+      } else if (controller.accept(reply) == ParseStatus::kOk) {
+        genuine_session = controller.session();
+      }
     }
     if (result == DriveDatagram::kCommand || result == DriveDatagram::kFirstCommand) {
       if (command.session != genuine_session || drive.session() != genuine_session) std::abort();
@@ -89,7 +98,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         genuine.clear();
         genuine_session = 0;
         wire.emplace_back(hello.begin(), hello.end());
-        deliver(hello, controller_address);
+        deliver(deliver, hello, controller_address);
         break;
       }
       case 1: {  // the genuine controller sends a command
@@ -101,23 +110,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!controller.seal(p, bytes)) break;
         genuine.push_back(bytes);
         wire.emplace_back(bytes.begin(), bytes.end());
-        deliver(bytes, controller_address);
+        deliver(deliver, bytes, controller_address);
         break;
       }
       case 2:  // replay a captured datagram from the controller's address
       case 3:  // ... or from another
-        if (auto* d = pick()) deliver(*d, op % 10 == 2 ? controller_address : intruder_address);
+        if (auto* d = pick())
+          deliver(deliver, *d, op % 10 == 2 ? controller_address : intruder_address);
         break;
       case 4:  // flip one bit of a captured datagram
         if (auto* d = pick()) {
           std::vector<std::uint8_t> copy = *d;
           copy[c % copy.size()] ^= static_cast<std::uint8_t>(1u << (b % 8));
-          deliver(copy, controller_address);
+          deliver(deliver, copy, controller_address);
         }
         break;
       case 5:  // truncate a captured datagram
         if (auto* d = pick()) {
-          deliver(std::span<const std::uint8_t>(d->data(), c % d->size()), controller_address);
+          deliver(deliver, std::span<const std::uint8_t>(d->data(), c % d->size()),
+                  controller_address);
         }
         break;
       case 6:  // reseal a tampered captured datagram with the wrong key
@@ -126,22 +137,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           copy[kHeaderSize + c % (copy.size() - kHeaderSize)] ^= b;
           const PacketAuthenticator wrong(other.bytes());
           reseal(copy, wrong);
-          deliver(copy, controller_address);
+          deliver(deliver, copy, controller_address);
         }
         break;
       case 7: {  // an intruder with another key tries a handshake of its own
         const HelloBytes hello = intruder.hello();
-        deliver(hello, (a & 1) ? controller_address : intruder_address);
+        deliver(deliver, hello, (a & 1) ? controller_address : intruder_address);
         break;
       }
-      case 8:  // the drive runs a period without a command
+      case 8:  // the drive runs a period without a command; its clock moves on (up to 0.26 s)
         drive.note_idle_period();
+        now += 333'333 + static_cast<std::int64_t>(c) * 1'000'000;
         break;
       case 9: {  // garbage
         std::vector<std::uint8_t> noise(1 + c % kMaxPacketSize);
         for (std::size_t i = 0; i < noise.size(); ++i)
           noise[i] = static_cast<std::uint8_t>(a + b * i);
-        deliver(noise, controller_address);
+        deliver(deliver, noise, controller_address);
         break;
       }
     }

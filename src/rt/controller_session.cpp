@@ -22,7 +22,20 @@ HelloBytes ControllerSession::hello() noexcept {
   session_auth_ = PacketAuthenticator();
   sequence_ = 0;
   window_.reset();
-  return encode(HelloPacket{nonce_}, handshake_auth_);
+  return encode(HelloPacket{nonce_, Nonce{}}, handshake_auth_);
+}
+
+ParseStatus ControllerSession::challenge(std::span<const std::uint8_t> bytes,
+                                         HelloBytes& out) noexcept {
+  ChallengePacket packet;
+  const ParseStatus status = decode(bytes, handshake_auth_, packet);
+  if (status != ParseStatus::kOk) return status;
+  if (!hello_sent_ || established_ ||
+      sodium_memcmp(packet.client_nonce.data(), nonce_.data(), nonce_.size()) != 0) {
+    return ParseStatus::kWrongSession;
+  }
+  out = encode(HelloPacket{nonce_, packet.challenge}, handshake_auth_);
+  return ParseStatus::kOk;
 }
 
 ParseStatus ControllerSession::accept(std::span<const std::uint8_t> bytes) noexcept {

@@ -98,6 +98,11 @@ constexpr std::size_t kCommandAck = offset_of(kFeedbackLayout, "command_ack", Wi
 }  // namespace feedback
 
 constexpr std::size_t kHelloClientNonce = offset_of(kHelloLayout, "client_nonce", WireType::kBytes);
+constexpr std::size_t kHelloChallenge = offset_of(kHelloLayout, "challenge", WireType::kBytes);
+constexpr std::size_t kChallengeClientNonce =
+    offset_of(kChallengeLayout, "client_nonce", WireType::kBytes);
+constexpr std::size_t kChallengeChallenge =
+    offset_of(kChallengeLayout, "challenge", WireType::kBytes);
 constexpr std::size_t kAcceptClientNonce =
     offset_of(kAcceptLayout, "client_nonce", WireType::kBytes);
 constexpr std::size_t kAcceptDriveNonce = offset_of(kAcceptLayout, "drive_nonce", WireType::kBytes);
@@ -111,7 +116,8 @@ constexpr bool trailer_declared(const WireLayout<N>& layout) {
          tag->size == kTagSize && crc->offset == layout.size - 4 && crc->type == WireType::kU32;
 }
 static_assert(trailer_declared(kCommandLayout) && trailer_declared(kFeedbackLayout) &&
-              trailer_declared(kHelloLayout) && trailer_declared(kAcceptLayout));
+              trailer_declared(kHelloLayout) && trailer_declared(kAcceptLayout) &&
+              trailer_declared(kChallengeLayout));
 
 // Every byte a layout declares reserved is zero.
 template <std::size_t N>
@@ -215,6 +221,17 @@ HelloBytes encode(const HelloPacket& packet, const PacketAuthenticator& auth) no
   std::uint8_t* p = b.data();
   put_header(p, PacketType::kHello, b.size(), 0, 0, 0);
   put_nonce(p + kHelloClientNonce, packet.client_nonce);
+  put_nonce(p + kHelloChallenge, packet.challenge);
+  put_trailer(p, b.size(), auth);
+  return b;
+}
+
+ChallengeBytes encode(const ChallengePacket& packet, const PacketAuthenticator& auth) noexcept {
+  ChallengeBytes b{};
+  std::uint8_t* p = b.data();
+  put_header(p, PacketType::kChallenge, b.size(), 0, 0, 0);
+  put_nonce(p + kChallengeClientNonce, packet.client_nonce);
+  put_nonce(p + kChallengeChallenge, packet.challenge);
   put_trailer(p, b.size(), auth);
   return b;
 }
@@ -286,6 +303,21 @@ ParseStatus decode(std::span<const std::uint8_t> bytes, const PacketAuthenticato
     return ParseStatus::kInvalidField;
   }
   out.client_nonce = get_nonce(p + kHelloClientNonce);
+  out.challenge = get_nonce(p + kHelloChallenge);
+  return ParseStatus::kOk;
+}
+
+ParseStatus decode(std::span<const std::uint8_t> bytes, const PacketAuthenticator& auth,
+                   ChallengePacket& out) noexcept {
+  const ParseStatus frame = check_frame(bytes, PacketType::kChallenge, kChallengePacketSize);
+  if (frame != ParseStatus::kOk) return frame;
+  if (!tag_matches(bytes, auth)) return ParseStatus::kBadTag;
+  const std::uint8_t* p = bytes.data();
+  if (get_u16(p + kFlagsAt) != 0 || get_u32(p + kSessionAt) != 0 || get_u32(p + kSequenceAt) != 0) {
+    return ParseStatus::kInvalidField;
+  }
+  out.client_nonce = get_nonce(p + kChallengeClientNonce);
+  out.challenge = get_nonce(p + kChallengeChallenge);
   return ParseStatus::kOk;
 }
 

@@ -52,7 +52,8 @@ std::vector<TypeSection> sections() {
   return {
       {"Command", "command", PacketType::kCommand, kCommandLayout.fields, kCommandLayout.size,
        "controller -> drive", "the session key",
-       bit(kCommandEnable, "enable") + ", " + bit(kCommandClose, "close")},
+       bit(kCommandEnable, "enable") + ", " + bit(kCommandClose, "close") + ", " +
+           bit(kCommandHandshake, "handshake (confirms the handshake; no period runs)")},
       {"Feedback", "feedback", PacketType::kFeedback, kFeedbackLayout.fields, kFeedbackLayout.size,
        "drive -> controller", "the session key",
        bit(kFeedbackEnabled, "enabled") + ", " + bit(kFeedbackFault, "fault") + ", " +
@@ -60,6 +61,8 @@ std::vector<TypeSection> sections() {
            bit(kFeedbackAckLag, "ack-lag")},
       {"Hello", "hello", PacketType::kHello, kHelloLayout.fields, kHelloLayout.size,
        "controller -> drive", "the long-term key", "0"},
+      {"Challenge", "challenge", PacketType::kChallenge, kChallengeLayout.fields,
+       kChallengeLayout.size, "drive -> controller", "the long-term key", "0"},
       {"Accept", "accept", PacketType::kAccept, kAcceptLayout.fields, kAcceptLayout.size,
        "drive -> controller", "the long-term key", "0"},
   };

@@ -76,11 +76,11 @@ DriveSimulator::DriveSimulator(const Scenario& scenario, const DriveSimulatorOpt
       command_faults_(options.command_faults),
       session_(*options.key, options.watchdog_periods, options.allow_non_loopback) {}
 
-void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
-                                     const sockaddr_in& from) noexcept {
+void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from,
+                                     std::int64_t now_ns) noexcept {
   CommandPacket packet;
-  AcceptBytes reply{};
-  switch (session_.handle(bytes, from, packet, reply)) {
+  HandshakeReply reply{};
+  switch (session_.handle(bytes, from, now_ns, packet, reply)) {
     case DriveDatagram::kReply:
       // Straight back to the sender: the handshake is not a period of the drive.
       // Counted as a handshake (counters().session), not among the feedback datagrams sent.
@@ -90,6 +90,14 @@ void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
       socket_.set_peer(from);
       [[fallthrough]];
     case DriveDatagram::kCommand:
+      if ((packet.flags & kCommandHandshake) != 0) {
+        // The handshake's confirmation: the newest sample, no period, nothing applied.
+        // A restarted session waits for its first command as the first one did.
+        send_feedback(true, packet.sequence);
+        stepped_once_ = false;
+        idle_since_ns_ = now_ns;
+        break;
+      }
       command_ = packet;
       fresh_command_ = true;
       break;
@@ -102,7 +110,7 @@ double DriveSimulator::worst_case_command_hold() const noexcept {
   return (options_.watchdog_periods + 1.5) * static_cast<double>(period_ns_) * 1e-9;
 }
 
-bool DriveSimulator::drain() noexcept {
+bool DriveSimulator::drain(std::int64_t now_ns) noexcept {
   std::array<std::uint8_t, kMaxPacketSize + 1> buffer{};
   fresh_command_ = false;
   for (int i = 0; i < options_.max_datagrams_per_service; ++i) {
@@ -112,13 +120,14 @@ bool DriveSimulator::drain() noexcept {
     const std::size_t length =
         static_cast<std::size_t>(n) > buffer.size() ? buffer.size() : static_cast<std::size_t>(n);
     // Command-direction faults act as the wire would, before the drive parses anything.
-    command_faults_.submit(std::span<const std::uint8_t>(buffer.data(), length),
-                           [&](std::span<const std::uint8_t> b) { handle_datagram(b, from); });
+    command_faults_.submit(
+        std::span<const std::uint8_t>(buffer.data(), length),
+        [&](std::span<const std::uint8_t> b) { handle_datagram(b, from, now_ns); });
   }
   // A delayed datagram is taken as coming from the session's controller (the injector keeps bytes
   // only); a delayed hello is lost, and sent again by its controller.
   command_faults_.tick([&](std::span<const std::uint8_t> b) {
-    if (socket_.has_peer()) handle_datagram(b, socket_.peer());
+    if (socket_.has_peer()) handle_datagram(b, socket_.peer(), now_ns);
   });
   const LinkCounters received = session_.link_counters();
   const std::uint64_t sent = counters_.link.sent;
@@ -160,7 +169,7 @@ void DriveSimulator::step(bool on_command, std::int64_t now_ns) noexcept {
   stepped_once_ = true;
   // Feedback answers commands only, as process data answers the master's frame on a fieldbus: a
   // controller that stalls finds one answer waiting, not a backlog of self-clocked periods.
-  send_feedback(on_command);
+  send_feedback(on_command, command_.sequence);
   if (on_command && command_.closes()) session_.close();
 }
 
@@ -178,7 +187,7 @@ void DriveSimulator::check_feedback_ack() noexcept {
   }
 }
 
-void DriveSimulator::send_feedback(bool answer) noexcept {
+void DriveSimulator::send_feedback(bool answer, std::uint32_t command_ack) noexcept {
   SensorSample s;
   if (!answer) {
     // Nothing to send; delayed packets still leave on time.
@@ -194,7 +203,7 @@ void DriveSimulator::send_feedback(bool answer) noexcept {
     packet.motor_velocity = static_cast<float>(s.motor_velocity);
     packet.link_velocity = static_cast<float>(s.link_velocity);
     packet.applied_torque = static_cast<float>(s.applied_torque);
-    packet.command_ack = command_.sequence;
+    packet.command_ack = command_ack;
     const FeedbackBytes bytes = session_.seal(packet);
     ++counters_.feedback_sent;
     feedback_faults_.submit(bytes, [&](std::span<const std::uint8_t> b) {
@@ -214,9 +223,15 @@ void DriveSimulator::send_feedback(bool answer) noexcept {
 }
 
 bool DriveSimulator::service(std::int64_t now_ns) noexcept {
-  if (drain()) {
+  if (drain(now_ns)) {
     step(true, now_ns);
     return true;
+  }
+  if (session_.active() && !stepped_once_ && now_ns >= idle_since_ns_ + period_ns_) {
+    // Confirmed, never commanded: no period runs, but the silence counts towards letting
+    // another handshake replace the session (a controller that died right after its handshake).
+    session_.note_idle_period();
+    idle_since_ns_ = now_ns;
   }
   // No new command: the plant goes on in real time. Without a session there is nobody to answer
   // and nothing to simulate.
@@ -235,7 +250,7 @@ std::int64_t DriveSimulator::next_self_step_ns() const noexcept {
 }
 
 void DriveSimulator::step_now(std::int64_t now_ns) noexcept {
-  const bool fresh = drain();
+  const bool fresh = drain(now_ns);
   step(fresh, now_ns);
 }
 

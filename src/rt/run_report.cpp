@@ -44,7 +44,8 @@ void print_report(std::ostream& out, const RunReport& r) {
       out << (i > 1 ? ", " : "") << to_string(reason) << " " << r.link.dropped_by(reason);
     }
     out << "), foreign " << r.link.foreign << ", lost " << r.link.lost << ", duplicates "
-        << r.link.duplicates << ", old " << r.link.old << ", sessions " << r.link.sessions << "\n";
+        << r.link.duplicates << ", old " << r.link.old << ", sessions " << r.link.sessions
+        << " (handshakes tried " << r.link.handshake_attempts << ")\n";
   }
   if (r.fault_periods > 0) {
     out << "  safe reaction: " << r.fault_periods << " periods in fault, " << r.fault_torque_periods

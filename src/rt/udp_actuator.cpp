@@ -36,16 +36,49 @@ UdpActuator::UdpActuator(const UdpActuatorOptions& options)
 
 void UdpActuator::send_hello() noexcept {
   // Not counted in `sent`, which counts commands; a lost hello is simply sent again.
+  ++counters_.handshake_attempts;
+  confirmed_ = false;
+  first_sample_ready_ = false;
   (void)socket_.send(session_.hello());
+}
+
+void UdpActuator::take_handshake_datagram(std::span<const std::uint8_t> bytes) noexcept {
+  ParseStatus status = ParseStatus::kWrongType;
+  const std::uint8_t type = peek_type(bytes);
+  if (type == static_cast<std::uint8_t>(PacketType::kChallenge)) {
+    HelloBytes again{};
+    status = session_.challenge(bytes, again);
+    if (status == ParseStatus::kOk) (void)socket_.send(again);
+  } else if (type == static_cast<std::uint8_t>(PacketType::kAccept)) {
+    status = session_.accept(bytes);
+    if (status == ParseStatus::kOk) {
+      ++counters_.sessions;
+      send_command(0.0, kCommandHandshake);  // disabled; the drive answers without a period
+    }
+  } else if (type == static_cast<std::uint8_t>(PacketType::kFeedback) && session_.established()) {
+    ++counters_.datagrams;  // feedback, counted as the loop's are
+    FeedbackPacket packet;
+    ReplayVerdict verdict = ReplayVerdict::kTooOld;
+    status = session_.open(bytes, packet, verdict);
+    if (status == ParseStatus::kOk && verdict == ReplayVerdict::kFresh) {
+      first_sample_ = packet;
+      first_sample_ready_ = true;
+      confirmed_ = true;
+    }
+  }
+  // The handshake's own datagrams are counted as a session, not among the feedback datagrams.
+  if (status != ParseStatus::kOk) {
+    if (type != static_cast<std::uint8_t>(PacketType::kFeedback)) ++counters_.datagrams;
+    ++counters_.dropped[static_cast<std::size_t>(status)];
+  }
 }
 
 bool UdpActuator::poll_handshake() noexcept {
   std::array<std::uint8_t, kMaxPacketSize + 1> buffer{};
-  for (int i = 0; i < options_.max_datagrams_per_read && !session_.established(); ++i) {
+  for (int i = 0; i < options_.max_datagrams_per_read && !confirmed_; ++i) {
     sockaddr_in from{};
     const long n = socket_.receive(buffer, from);
     if (n < 0) break;
-    // The drive's accept is counted as a session, not among the feedback datagrams.
     if (!same_endpoint(from, drive_address_)) {
       ++counters_.datagrams;
       ++counters_.foreign;
@@ -53,38 +86,31 @@ bool UdpActuator::poll_handshake() noexcept {
     }
     const std::size_t length =
         static_cast<std::size_t>(n) > buffer.size() ? buffer.size() : static_cast<std::size_t>(n);
-    const ParseStatus status =
-        session_.accept(std::span<const std::uint8_t>(buffer.data(), length));
-    if (status == ParseStatus::kOk) {
-      ++counters_.sessions;
-    } else {
-      ++counters_.datagrams;
-      ++counters_.dropped[static_cast<std::size_t>(status)];
-    }
+    take_handshake_datagram(std::span<const std::uint8_t>(buffer.data(), length));
   }
-  return session_.established();
+  return confirmed_;
 }
 
 void UdpActuator::start() {
-  if (!session_.established()) {
-    constexpr std::int64_t kRetryNs = 20'000'000;  // a hello or its accept may be lost
-    const std::int64_t deadline =
-        monotonic_now_ns() + static_cast<std::int64_t>(options_.handshake_timeout * 1e9);
-    while (!session_.established() && monotonic_now_ns() < deadline) {
-      send_hello();
-      const std::int64_t retry = monotonic_now_ns() + kRetryNs;
-      while (!poll_handshake() && monotonic_now_ns() < retry) {
-        socket_.wait_readable(retry - monotonic_now_ns());
-      }
+  if (confirmed_) return;
+  const std::int64_t deadline =
+      monotonic_now_ns() + static_cast<std::int64_t>(options_.handshake_timeout * 1e9);
+  while (!confirmed_ && monotonic_now_ns() < deadline) {
+    send_hello();
+    const std::int64_t retry = monotonic_now_ns() + kHandshakeRetryNs;
+    while (!poll_handshake() && monotonic_now_ns() < retry) {
+      socket_.wait_readable(retry - monotonic_now_ns());
     }
-    if (!session_.established()) {
-      char timeout[32];
-      std::snprintf(timeout, sizeof(timeout), "%g", options_.handshake_timeout);
-      throw std::runtime_error(
-          "udp: no authenticated answer from the drive at " + options_.drive.host + ":" +
-          std::to_string(options_.drive.port) + " within " + timeout +
-          " s: is it running, with the same key file, and not held by another live session?");
-    }
+  }
+  if (!confirmed_) {
+    char timeout[32];
+    std::snprintf(timeout, sizeof(timeout), "%g", options_.handshake_timeout);
+    throw std::runtime_error(
+        "udp: no authenticated session with the drive at " + options_.drive.host + ":" +
+        std::to_string(options_.drive.port) + " within " + timeout + " s (" +
+        std::to_string(counters_.handshake_attempts) +
+        " handshakes tried): is it running, with the same key file, and not held by another "
+        "live session?");
   }
 }
 
@@ -120,9 +146,11 @@ void UdpActuator::write(const ActuatorCommand& command) noexcept {
 ReadStatus UdpActuator::read(SensorSample& out) noexcept {
   // One byte more than the largest packet: with MSG_TRUNC the true length is reported anyway.
   std::array<std::uint8_t, kMaxPacketSize + 1> buffer{};
-  bool have_new = false;
-  bool have_any = false;
-  FeedbackPacket chosen;
+  // The handshake's confirming feedback is the first sample; anything newer replaces it.
+  bool have_new = first_sample_ready_;
+  bool have_any = have_new;
+  FeedbackPacket chosen = first_sample_;
+  first_sample_ready_ = false;
   for (int i = 0; i < options_.max_datagrams_per_read; ++i) {
     sockaddr_in from{};
     const long n = socket_.receive(buffer, from);

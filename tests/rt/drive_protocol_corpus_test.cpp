@@ -184,7 +184,7 @@ TEST(DriveProtocolCorpus, UdpBackendCountsEveryDroppedDatagramAndSurvives) {
   EXPECT_EQ(c.datagrams - before.datagrams, sent);
   EXPECT_EQ(c.dropped_total() - before.dropped_total(), expected_dropped);
   EXPECT_EQ(c.foreign, 0u);
-  EXPECT_EQ(c.accepted + c.duplicates + c.old, expected_valid);
+  EXPECT_EQ(c.accepted - before.accepted + c.duplicates + c.old, expected_valid);
   EXPECT_EQ(c.duplicates, 400u) << "each replay is counted as a second copy";
   EXPECT_GT(c.dropped_by(ParseStatus::kBadTag), 0u);
 }

@@ -180,9 +180,21 @@ TEST_F(DriveProtocolDoc, FeedbackBytesAreWhereTheDocSays) {
 TEST_F(DriveProtocolDoc, HelloBytesAreWhereTheDocSays) {
   HelloPacket h;
   h.client_nonce = nonce(1);
+  h.challenge = nonce(3);
   auto expected = header(PacketType::kHello, kHelloPacketSize, 0, 0, 0);
   expected["client_nonce"] = {0, {h.client_nonce.begin(), h.client_nonce.end()}};
+  expected["challenge"] = {0, {h.challenge.begin(), h.challenge.end()}};
   check_against_doc("Hello", encode(h, auth_), expected, auth_);
+}
+
+TEST_F(DriveProtocolDoc, ChallengeBytesAreWhereTheDocSays) {
+  ChallengePacket c;
+  c.client_nonce = nonce(11);
+  c.challenge = nonce(13);
+  auto expected = header(PacketType::kChallenge, kChallengePacketSize, 0, 0, 0);
+  expected["client_nonce"] = {0, {c.client_nonce.begin(), c.client_nonce.end()}};
+  expected["challenge"] = {0, {c.challenge.begin(), c.challenge.end()}};
+  check_against_doc("Challenge", encode(c, auth_), expected, auth_);
 }
 
 TEST_F(DriveProtocolDoc, AcceptBytesAreWhereTheDocSays) {

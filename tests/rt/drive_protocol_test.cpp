@@ -102,7 +102,7 @@ TEST_F(DriveProtocol, ByteLayoutIsTheDocumentedLittleEndianOne) {
   ASSERT_EQ(b.size(), 76u);
   EXPECT_EQ(b[0], 'S');
   EXPECT_EQ(b[1], 'F');
-  EXPECT_EQ(b[2], 2);  // version
+  EXPECT_EQ(b[2], 3);  // version
   EXPECT_EQ(b[3], 2);  // feedback
   EXPECT_EQ(b[4] | (b[5] << 8), 76);
   EXPECT_EQ(b[6], kFeedbackEnabled | kFeedbackSaturated);
@@ -127,12 +127,13 @@ TEST_F(DriveProtocol, ByteLayoutIsTheDocumentedLittleEndianOne) {
   EXPECT_EQ(le32(&c[32]), 99u);  // feedback_ack
   EXPECT_EQ(le32(&c[56]), crc32(std::span<const std::uint8_t>(c.data(), 56)));
 
-  const HelloPacket hello{random_nonce()};
+  const HelloPacket hello{random_nonce(), random_nonce()};
   const HelloBytes h = encode(hello, auth_);
-  ASSERT_EQ(h.size(), 52u);
+  ASSERT_EQ(h.size(), 68u);
   EXPECT_EQ(h[3], 3);
   EXPECT_EQ(le32(&h[8]) | le32(&h[12]), 0u);
   EXPECT_TRUE(std::equal(hello.client_nonce.begin(), hello.client_nonce.end(), h.begin() + 16));
+  EXPECT_TRUE(std::equal(hello.challenge.begin(), hello.challenge.end(), h.begin() + 32));
   const AcceptPacket accept{0x01020304u, random_nonce(), random_nonce()};
   const AcceptBytes a = encode(accept, auth_);
   ASSERT_EQ(a.size(), 68u);

@@ -1,6 +1,7 @@
 // The session handshake and the authentication of commands at the drive, as pure logic (no
 // sockets): handshake, replays, reordering, forged and foreign datagrams, a second client trying
-// to take over, a replayed hello, and a restart as a new handshake.
+// to take over, replayed hellos (refused or answered with a challenge, never disturbing a
+// pending handshake), and a restart as a new handshake.
 
 #include "seaforce/rt/drive_session.hpp"
 
@@ -30,15 +31,23 @@ struct Pair {
   DriveDatagram deliver(std::span<const std::uint8_t> bytes, const sockaddr_in& from,
                         CommandPacket* applied = nullptr) {
     CommandPacket command;
-    AcceptBytes reply{};
-    const DriveDatagram result = drive.handle(bytes, from, command, reply);
+    HandshakeReply reply{};
+    const DriveDatagram result = drive.handle(bytes, from, now, command, reply);
     last_reply = reply;
     if (applied) *applied = command;
     return result;
   }
-  /// hello -> accept -> first command; returns the first command's bytes.
+  /// hello -> challenge: the hello to send again, with the drive's challenge.
+  HelloBytes challenged_hello(ControllerSession& c, const sockaddr_in& from) {
+    EXPECT_EQ(deliver(c.hello(), from), DriveDatagram::kReply);
+    HelloBytes again{};
+    EXPECT_EQ(c.challenge(last_reply, again), ParseStatus::kOk);
+    return again;
+  }
+  /// hello -> challenge -> hello -> accept -> first command; returns the first command's bytes.
   CommandBytes open() {
-    EXPECT_EQ(deliver(controller.hello(), controller_address), DriveDatagram::kReply);
+    EXPECT_EQ(deliver(challenged_hello(controller, controller_address), controller_address),
+              DriveDatagram::kReply);
     EXPECT_EQ(controller.accept(last_reply), ParseStatus::kOk);
     const CommandBytes first = command(0.0f);
     EXPECT_EQ(deliver(first, controller_address), DriveDatagram::kFirstCommand);
@@ -52,7 +61,8 @@ struct Pair {
     EXPECT_TRUE(controller.seal(p, b));
     return b;
   }
-  AcceptBytes last_reply{};
+  HandshakeReply last_reply{};
+  std::int64_t now = 5'000'000'000;  // the drive's clock [ns]
 };
 
 bool applied(DriveDatagram d) {
@@ -199,9 +209,12 @@ TEST(DriveSession, ASecondClientCannotTakeOverALiveSession) {
   EXPECT_EQ(p.drive.link_counters().sessions, 1u);
 }
 
-TEST(DriveSession, AReplayedHelloIsAnsweredButCanNeverBeCompleted) {
+TEST(DriveSession, AReplayedHelloIsAtMostChallengedAndCanNeverBeCompleted) {
   Pair p;
-  const HelloBytes hello = p.controller.hello();
+  const HelloBytes first = p.controller.hello();
+  ASSERT_EQ(p.deliver(first, p.controller_address), DriveDatagram::kReply);
+  HelloBytes hello{};
+  ASSERT_EQ(p.controller.challenge(p.last_reply, hello), ParseStatus::kOk);
   ASSERT_EQ(p.deliver(hello, p.controller_address), DriveDatagram::kReply);
   ASSERT_EQ(p.controller.accept(p.last_reply), ParseStatus::kOk);
   std::vector<CommandBytes> captured;
@@ -211,15 +224,58 @@ TEST(DriveSession, AReplayedHelloIsAnsweredButCanNeverBeCompleted) {
   }
   p.drive.close();  // the controller closed with its last command
   EXPECT_FALSE(p.drive.active());
-  // The attacker replays the hello (answered: a new pending session) and every command it saw:
-  // none belongs to the new session, so none applies and no session starts.
+  // The attacker replays both hellos and every command it saw. The challenged hello is a replay
+  // (refused, in its challenge's lifetime) or stale (challenged again, later); the first gets a
+  // challenge nobody without the key can answer. No pending session, nothing applied.
+  EXPECT_EQ(p.deliver(hello, p.controller_address), DriveDatagram::kDropped);
+  EXPECT_EQ(p.drive.counters().replayed_hellos, 1u);
+  EXPECT_EQ(p.deliver(first, p.controller_address), DriveDatagram::kReply);
+  p.now += 2 * kChallengeEpochNs;
   EXPECT_EQ(p.deliver(hello, p.controller_address), DriveDatagram::kReply);
+  EXPECT_EQ(p.drive.counters().stale_challenges, 1u);
   for (const CommandBytes& c : captured) {
     EXPECT_EQ(p.deliver(c, p.controller_address), DriveDatagram::kDropped);
   }
   EXPECT_FALSE(p.drive.active());
-  EXPECT_EQ(p.drive.link_counters().dropped_by(ParseStatus::kWrongSession), captured.size());
+  EXPECT_EQ(p.drive.link_counters().dropped_by(ParseStatus::kWrongSession), captured.size())
+      << "the closed session's, and no pending handshake to match";
   EXPECT_EQ(p.drive.link_counters().sessions, 1u);
+}
+
+TEST(DriveSession, AFloodOfRecordedHellosNeverTakesOverAPendingHandshake) {
+  // Before (version 2), every authentic hello replaced the pending handshake: a recorded hello
+  // replayed faster than the runner's first command left the runner with an accept that led
+  // nowhere. Now the recorded hellos, from another run or from this one, from another address
+  // or the runner's own, are challenged or refused, and the genuine handshake completes.
+  Pair p;
+  const sockaddr_in attacker = loopback(41009);
+  Pair earlier;  // another drive process, earlier: its challenge is not this drive's
+  ControllerSession recorded(p.key);
+  const HelloBytes old_first = recorded.hello();
+  HelloBytes old_challenged{};
+  ASSERT_EQ(earlier.deliver(old_first, earlier.controller_address), DriveDatagram::kReply);
+  ASSERT_EQ(recorded.challenge(earlier.last_reply, old_challenged), ParseStatus::kOk);
+  ControllerSession live(p.key);  // a hello of this drive's, recorded in flight
+  const HelloBytes live_challenged = p.challenged_hello(live, attacker);
+  ASSERT_EQ(p.deliver(live_challenged, attacker), DriveDatagram::kReply);
+
+  const HelloBytes genuine = p.challenged_hello(p.controller, p.controller_address);
+  ASSERT_EQ(p.deliver(genuine, p.controller_address), DriveDatagram::kReply);
+  ASSERT_EQ(p.controller.accept(p.last_reply), ParseStatus::kOk);
+  constexpr int kCopies = 2000;
+  for (int i = 0; i < kCopies; ++i) {
+    const sockaddr_in& from = i % 2 ? attacker : p.controller_address;
+    (void)p.deliver(old_first, from);
+    (void)p.deliver(old_challenged, from);
+    (void)p.deliver(live_challenged, from);
+    (void)p.deliver(genuine, from);
+  }
+  EXPECT_EQ(p.deliver(p.command(0.0f), p.controller_address), DriveDatagram::kFirstCommand);
+  EXPECT_EQ(p.drive.session(), p.controller.session());
+  const DriveSessionCounters& c = p.drive.counters();
+  EXPECT_EQ(c.stale_challenges, static_cast<std::uint64_t>(kCopies + kCopies / 2 + kCopies / 2))
+      << "the earlier run's hello everywhere; this run's from the other address";
+  EXPECT_EQ(c.replayed_hellos, static_cast<std::uint64_t>(kCopies / 2 + kCopies / 2));
 }
 
 TEST(DriveSession, ARestartIsANewHandshakeOnceTheOldSessionIsSilent) {
@@ -237,7 +293,7 @@ TEST(DriveSession, ARestartIsANewHandshakeOnceTheOldSessionIsSilent) {
   for (int i = 0; i < kIdleLimit; ++i) p.drive.note_idle_period();
   EXPECT_EQ(p.deliver(fresh.hello(), new_address), DriveDatagram::kDropped);
   p.drive.note_idle_period();
-  ASSERT_EQ(p.deliver(fresh.hello(), new_address), DriveDatagram::kReply);
+  ASSERT_EQ(p.deliver(p.challenged_hello(fresh, new_address), new_address), DriveDatagram::kReply);
   // Until its first command, the old session still holds the drive.
   EXPECT_EQ(p.drive.session(), old_session);
   ASSERT_EQ(fresh.accept(p.last_reply), ParseStatus::kOk);
@@ -254,23 +310,26 @@ TEST(DriveSession, ARestartIsANewHandshakeOnceTheOldSessionIsSilent) {
   EXPECT_EQ(p.drive.link_counters().sessions, 2u);
 }
 
-TEST(ControllerSession, TakesOnlyTheAcceptOfItsNewestHello) {
-  const ProtocolKey key = fixed_key(7);
-  DriveSession drive(key, kIdleLimit, false);
-  ControllerSession controller(key);
-  const sockaddr_in from = loopback(41003);
-  CommandPacket unused;
-  AcceptBytes first{};
-  AcceptBytes second{};
-  ASSERT_EQ(drive.handle(controller.hello(), from, unused, first), DriveDatagram::kReply);
-  ASSERT_EQ(drive.handle(controller.hello(), from, unused, second), DriveDatagram::kReply);
-  EXPECT_EQ(controller.accept(first), ParseStatus::kWrongSession) << "answers an older hello";
-  EXPECT_FALSE(controller.established());
-  EXPECT_EQ(controller.accept(second), ParseStatus::kOk);
-  EXPECT_EQ(controller.accept(second), ParseStatus::kWrongSession) << "a replayed accept";
+TEST(ControllerSession, TakesOnlyTheChallengeAndTheAcceptOfItsNewestHello) {
+  Pair p;
+  ControllerSession& controller = p.controller;
+  const sockaddr_in from = p.controller_address;
+  ASSERT_EQ(p.deliver(controller.hello(), from), DriveDatagram::kReply);
+  const HandshakeReply old_challenge = p.last_reply;
+  ASSERT_EQ(p.deliver(controller.hello(), from), DriveDatagram::kReply);
+  const HandshakeReply new_challenge = p.last_reply;
+  HelloBytes again{};
+  EXPECT_EQ(controller.challenge(old_challenge, again), ParseStatus::kWrongSession);
+  ASSERT_EQ(controller.challenge(new_challenge, again), ParseStatus::kOk);
+  ASSERT_EQ(p.deliver(again, from), DriveDatagram::kReply);
+  const HandshakeReply accept = p.last_reply;
+  EXPECT_EQ(controller.accept(new_challenge), ParseStatus::kWrongType) << "a challenge";
+  EXPECT_EQ(controller.accept(accept), ParseStatus::kOk);
+  EXPECT_EQ(controller.accept(accept), ParseStatus::kWrongSession) << "a replayed accept";
+  EXPECT_EQ(controller.challenge(new_challenge, again), ParseStatus::kWrongSession);
   ControllerSession stranger(fixed_key(9));
   (void)stranger.hello();
-  EXPECT_EQ(stranger.accept(second), ParseStatus::kBadTag);
+  EXPECT_EQ(stranger.accept(accept), ParseStatus::kBadTag);
 }
 
 }  // namespace

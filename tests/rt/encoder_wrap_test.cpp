@@ -70,7 +70,7 @@ TEST_P(CounterWrap, SequenceNumbersWrappingAreNeitherLostNorRepeated) {
   EXPECT_EQ(rig.supervisor().state(), SupervisorState::kActive);
   EXPECT_EQ(c.lost, 0u);
   EXPECT_EQ(c.repeated, 0u);
-  EXPECT_EQ(c.accepted, backend == Backend::kSim ? 1000u : 999u);
+  EXPECT_EQ(c.accepted, 1000u) << "udp: period 0 reads the handshake's confirming feedback";
   if (backend == Backend::kUdp) {
     EXPECT_EQ(rig.hardware().link_counters().sessions, 1u);
     EXPECT_EQ(rig.hardware().link_counters().lost, 0u);

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "seaforce/rt/drive_session.hpp"
+#include "seaforce/rt/periodic_timer.hpp"
 #include "seaforce/rt/udp_actuator.hpp"
 #include "seaforce/rt/udp_socket.hpp"
 
@@ -43,24 +44,33 @@ class LoopbackDrive {
     if (n < 0) return DriveDatagram::kDropped;
     const std::size_t length =
         static_cast<std::size_t>(n) > buffer.size() ? buffer.size() : static_cast<std::size_t>(n);
-    AcceptBytes reply{};
+    HandshakeReply reply{};
     const DriveDatagram result =
-        session_.handle(std::span<const std::uint8_t>(buffer.data(), length), from, command, reply);
+        session_.handle(std::span<const std::uint8_t>(buffer.data(), length), from,
+                        monotonic_now_ns(), command, reply);
     if (result == DriveDatagram::kReply) (void)socket_.send_to(reply, from);
     if (result == DriveDatagram::kFirstCommand) socket_.set_peer(from);
     return result;
   }
 
-  /// Completes the handshake with `actuator`: hello, accept, a first (disabled) command.
+  /// Completes the handshake with `actuator`: hello, challenge, hello, accept, then the
+  /// confirming command, answered with one feedback datagram as a drive would.
   void open_session(UdpActuator& actuator) {
     CommandPacket command;
     actuator.send_hello();
-    ASSERT_EQ(receive_one(command), DriveDatagram::kReply);
+    for (int round = 0; round < 2; ++round) {
+      ASSERT_EQ(receive_one(command), DriveDatagram::kReply);
+      ASSERT_TRUE(actuator.socket().wait_readable(50'000'000));
+      ASSERT_FALSE(actuator.poll_handshake());
+    }
+    ASSERT_EQ(receive_one(command), DriveDatagram::kFirstCommand);
+    ASSERT_TRUE(command.flags & kCommandHandshake);
+    FeedbackPacket answer;
+    answer.command_ack = command.sequence;
+    ASSERT_TRUE(socket_.send(session_.seal(answer)));
     ASSERT_TRUE(actuator.socket().wait_readable(50'000'000));
     ASSERT_TRUE(actuator.poll_handshake());
     actuator.start();  // established already: returns at once
-    actuator.write({});
-    ASSERT_EQ(receive_one(command), DriveDatagram::kFirstCommand);
   }
 
   UdpSocket& socket() { return socket_; }

@@ -80,8 +80,8 @@ class Rig {
         ControllerSlot<C>{scenario.controller, factory(scenario.controller), 0});
     cycle_ = std::make_unique<ControlCycle<C>>(*hardware_, supervisor_, *controllers_, scenario,
                                                options.mode);
-    // udp: the session is open; the drive answers the first period's command, so period k reads
-    // sample k in both backends (udp misses only period 0's).
+    // udp: the session is open and its confirming feedback carries sample 0; the drive answers
+    // each period's command, so period k reads sample k in both backends.
     hardware_->start();
   }
 
@@ -130,14 +130,18 @@ class Rig {
   Backend backend() const { return backend_; }
 
  private:
-  // The handshake that UdpActuator::start() would block on, with the drive serviced in between.
+  // The handshake that UdpActuator::start() would block on (hello, challenge, hello, accept,
+  // confirming command, feedback), with the drive serviced in between.
+  // A handshake that a packet fault broke starts again, as start() would.
   void handshake() {
     for (int attempt = 0; attempt < 10 && !udp_->established(); ++attempt) {
       udp_->send_hello();
-      drive_->socket().wait_readable(kWaitNs);
-      (void)drive_->service(monotonic_now_ns());
-      udp_->socket().wait_readable(kWaitNs);
-      (void)udp_->poll_handshake();
+      for (int round = 0; round < 3 && !udp_->established(); ++round) {
+        drive_->socket().wait_readable(kWaitNs);
+        (void)drive_->service(monotonic_now_ns());
+        udp_->socket().wait_readable(kWaitNs);
+        (void)udp_->poll_handshake();
+      }
     }
     ASSERT_TRUE(udp_->established()) << "no session with the drive";
   }

@@ -232,7 +232,8 @@ TEST(Runner, DrivesTheUdpBackendAgainstADriveSimulatorThread) {
   DriveSimulatorOptions d;
   d.bind = {"127.0.0.1", 0};
   d.key = key;
-  d.watchdog_periods = 3000;  // a stalled VM must not trip the drive here (tested elsewhere)
+  d.watchdog_periods = 3000;      // a stalled VM must not trip the drive here (tested elsewhere)
+  d.unsafe_long_timeouts = true;  // 1 s: beyond the safe bound, as a bench on a loaded VM
   DriveSimulator drive(s, d);
   std::atomic<bool> stop{false};
   std::thread drive_thread([&] {
@@ -261,7 +262,9 @@ TEST(Runner, DrivesTheUdpBackendAgainstADriveSimulatorThread) {
   print_report(std::cout, r);
 
   EXPECT_EQ(r.cycles + r.skipped_periods, 3000u);
-  EXPECT_EQ(r.link.sent, r.cycles + 1 + 3) << "one per period, finish, three at stop";
+  EXPECT_EQ(r.link.sent, 1 + r.cycles + 1 + 3)
+      << "the handshake's confirmation, one per period, finish, three at stop";
+  EXPECT_EQ(r.link.handshake_attempts, 1u);
   EXPECT_GT(r.link.accepted, r.cycles / 2);
   EXPECT_EQ(r.link.dropped_total(), 0u);
   EXPECT_GT(r.active_cycles, 0u);

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "protocol_test_support.hpp"
 #include "rt_rig.hpp"
@@ -66,9 +68,9 @@ TEST(UdpLink, LostPacketsAreCountedAsSequenceGaps) {
   EXPECT_LE(link.lost, injected);
   EXPECT_GE(link.lost + 20, injected);
   EXPECT_EQ(link.accepted + injected, rig.drive()->counters().feedback_sent);
-  // Each lost packet is a period without a sample (plus period 0, before the first answer),
-  // and the supervisor sees the same gaps in the sequence numbers.
-  EXPECT_EQ(missing, supervisor_lost + 1);
+  // Each lost packet is a period without a sample (period 0 reads the handshake's confirming
+  // feedback), and the supervisor sees the same gaps in the sequence numbers.
+  EXPECT_EQ(missing, supervisor_lost);
   EXPECT_GE(supervisor_lost + 20, injected);
 }
 
@@ -82,7 +84,8 @@ TEST(UdpLink, DuplicatedPacketsAreCountedAndNotUsedTwice) {
   EXPECT_EQ(rig.hardware().link_counters().duplicates, injected);
   EXPECT_EQ(rig.supervisor().counters().repeated, 0u)
       << "a duplicate beside its original is ignored";
-  EXPECT_EQ(rig.supervisor().counters().accepted, static_cast<std::uint64_t>(kPeriods) - 1);
+  EXPECT_EQ(rig.supervisor().counters().accepted, static_cast<std::uint64_t>(kPeriods))
+      << "period 0 reads the handshake's confirming feedback";
 }
 
 TEST(UdpLink, DelayedPacketsArriveOldAndAreDropped) {
@@ -204,7 +207,8 @@ TEST(UdpLink, ReproducesTheSimBackendPeriodForPeriod) {
   EXPECT_TRUE(both_active);
   // The wire carries velocities and the setpoint as float32: a few counts of difference at most.
   EXPECT_LT(max_difference, 2e-3);
-  EXPECT_EQ(udp.hardware().link_counters().accepted, 2999u) << "all but period 0";
+  EXPECT_EQ(udp.hardware().link_counters().accepted, 3000u)
+      << "period 0 too: the handshake's confirming feedback";
 }
 
 TEST(UdpLink, CurrentModeDrivesThePlantLikeTorqueMode) {
@@ -247,9 +251,12 @@ class HandClockedLink {
     u.encoders = drive_->encoders();
     controller_ = std::make_unique<UdpActuator>(u);
     controller_->send_hello();
-    EXPECT_FALSE(service());  // answers the hello; no period runs
-    EXPECT_TRUE(controller_->socket().wait_readable(50'000'000));
-    EXPECT_TRUE(controller_->poll_handshake());
+    for (int round = 0; round < 3; ++round) {  // challenge, accept, confirmation
+      EXPECT_FALSE(service(0.0)) << "the handshake runs no period";
+      EXPECT_TRUE(controller_->socket().wait_readable(50'000'000));
+      (void)controller_->poll_handshake();
+    }
+    EXPECT_TRUE(controller_->established());
     controller_->start();    // established already: returns at once
     controller_->write({});  // the first, disabled command completes the handshake
     EXPECT_TRUE(service());
@@ -411,7 +418,8 @@ TEST(DriveSimulator, TheUnsafeOverrideAllowsLongTimeoutsAndSaysSo) {
             "333.333 s at 3000 Hz (safe limit 300 periods, 0.1 s), allowed by "
             "--unsafe-long-timeouts");
   EXPECT_NE(unsafe.warnings()[1].find("max_feedback_lag = 600 periods"), std::string::npos);
-  EXPECT_NEAR(unsafe.worst_case_command_hold(), (1'000'000 + 1.5) / 3000.0, 1e-6);
+  // On the drive's clock: whole nanoseconds per period (333333 ns at 3 kHz).
+  EXPECT_NEAR(unsafe.worst_case_command_hold(), (1'000'000 + 1.5) * 333'333e-9, 1e-6);
 }
 
 TEST(DriveSimulator, AtTheLargestSafeWatchdogTheDriveHoldsADeadControllersCommandAtMostATenth) {
@@ -440,8 +448,9 @@ TEST(DriveSimulator, AtTheLargestSafeWatchdogTheDriveHoldsADeadControllersComman
   EXPECT_NEAR(hold, link.drive().worst_case_command_hold(),
               0.5 * HandClockedLink::kPeriodNs * 1e-9);
   EXPECT_LE(hold, kMaxSafeHoldTime + 1.5 / 3000.0 + 1e-6);
-  EXPECT_EQ(link.drive().drive().sea().delivered_motor_torque(), 0.0);
   EXPECT_TRUE(link.drive().watchdog_tripped());
+  for (int i = 0; i < 10; ++i) (void)link.idle(HandClockedLink::kPeriodNs);  // actuation delay
+  EXPECT_EQ(link.drive().drive().sea().delivered_motor_torque(), 0.0);
 }
 
 TEST(DriveSimulator, AuthenticatedPeriodsAllocateNothingOnEitherSide) {
@@ -451,7 +460,90 @@ TEST(DriveSimulator, AuthenticatedPeriodsAllocateNothingOnEitherSide) {
   seaforce::testing::AllocationCounter counter;
   for (int i = 0; i < 500; ++i) link.period(0.1);
   EXPECT_EQ(counter.allocations(), 0u) << "seal, verify, replay window, acknowledgement check";
-  EXPECT_EQ(link.drive().counters().link.accepted, 511u);
+  EXPECT_EQ(link.drive().counters().link.accepted, 511u + 1u) << "and the confirming command";
+}
+
+TEST(DriveSimulator, AReplayFloodOfARecordedHelloNoLongerDeniesTheRunnerItsSession) {
+  // Before (protocol version 2): every authentic hello took over the drive's pending handshake.
+  // A hello recorded from an earlier run, replayed at a few thousand per second from another
+  // local socket, left the runner with an accept that led nowhere: every command dropped as
+  // foreign, no retry, and the loop ended in sample_missing. Now the recorded hello only earns
+  // challenges, and the runner's session works. Loopback only, at most 20000 datagrams, 3 s.
+  const ProtocolKey key = ProtocolKey::generate();
+  DriveSimulatorOptions o;
+  o.bind = {"127.0.0.1", 0};
+  o.key = key;
+  DriveSimulator drive(testing::rig_scenario(), o);
+  const HelloBytes recorded = ControllerSession(key).hello();  // its controller is long gone
+  const std::uint16_t port = drive.port();
+  std::atomic<bool> stop{false};
+  std::atomic<int> flooded{0};
+  std::thread drive_thread([&] { drive.run(3.0, stop); });
+  std::int64_t flood_ns = 0;
+  std::thread flood([&] {
+    // 5000 a second on average whatever the sleep's granularity: each wake-up catches up.
+    UdpSocket attacker({"127.0.0.1", 0});
+    attacker.set_peer(UdpEndpoint{"127.0.0.1", port});
+    const std::int64_t start = monotonic_now_ns();
+    const std::int64_t end = start + 3'000'000'000;
+    while (!stop.load() && flooded.load() < 20000 && monotonic_now_ns() < end) {
+      const std::int64_t due = (monotonic_now_ns() - start) / 200'000 + 1;
+      while (flooded.load() < due && flooded.load() < 20000) {
+        (void)attacker.send(recorded);
+        flooded.fetch_add(1);
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    flood_ns = monotonic_now_ns() - start;
+  });
+  while (flooded.load() < 200) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+
+  UdpActuatorOptions u;
+  u.drive = {"127.0.0.1", port};
+  u.key = key;
+  u.encoders = drive.encoders();
+  UdpActuator runner(u);
+  bool started = true;
+  try {
+    runner.start();
+  } catch (const std::exception& e) {
+    started = false;
+    ADD_FAILURE() << e.what();
+  }
+  // As `seaforce run` does between start() and its loop's first period (the real-time thread is
+  // made, its memory locked): on version 2 the flood took the pending handshake meanwhile.
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // 300 periods, each waiting up to 0.2 s for the drive's answer (a loaded machine).
+  constexpr int kPeriods = 300;
+  const int flood_before_periods = flooded.load();
+  int samples = 0;
+  SensorSample s;
+  if (started && runner.read(s) == ReadStatus::kSample) ++samples;  // the confirmation's
+  for (int i = 1; i < kPeriods && started; ++i) {
+    runner.write({});
+    const std::int64_t give_up = monotonic_now_ns() + 200'000'000;
+    bool answered = false;
+    while (!(answered = runner.read(s) == ReadStatus::kSample) && monotonic_now_ns() < give_up) {
+      (void)runner.socket().wait_readable(give_up - monotonic_now_ns());
+    }
+    if (answered) ++samples;
+  }
+  const int flood_during = flooded.load() - flood_before_periods;
+  stop = true;
+  flood.join();
+  drive_thread.join();
+  std::printf(
+      "flood: %d recorded hellos in %.3f s (%.0f/s), %d during the runner's periods; drive: "
+      "%llu hellos challenged, %llu sessions\n",
+      flooded.load(), static_cast<double>(flood_ns) * 1e-9,
+      flooded.load() / (static_cast<double>(flood_ns) * 1e-9), flood_during,
+      static_cast<unsigned long long>(drive.counters().session.challenges),
+      static_cast<unsigned long long>(drive.counters().link.sessions));
+  EXPECT_GT(flood_during, 0) << "the flood went on while the runner commanded";
+  EXPECT_EQ(samples, kPeriods) << "every period got its feedback";
+  EXPECT_EQ(drive.counters().link.sessions, 1u);
+  EXPECT_EQ(drive.counters().link.foreign, 0u) << "no command of the runner's dropped";
+  EXPECT_GE(drive.counters().session.challenges, 200u) << "the recorded hello got challenges";
 }
 
 TEST(DriveSimulator, ASecondProcessCanNeitherCommandNorTakeOverTheDrive) {

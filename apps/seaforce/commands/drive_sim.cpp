@@ -71,6 +71,9 @@ nlohmann::json to_json(const DriveCounters& c) {
           {"ack_lag_trips", c.ack_lag_trips},
           {"handshakes",
            {{"hellos", c.session.hellos},
+            {"challenges", c.session.challenges},
+            {"stale_challenges", c.session.stale_challenges},
+            {"replayed_hellos", c.session.replayed_hellos},
             {"refused", c.session.handshakes_refused},
             {"sessions", c.link.sessions},
             {"closes", c.session.closes}}},
@@ -152,10 +155,11 @@ void run(DriveSimOptions o) {
               << c.feedback_sent << " (lost " << c.feedback_faults.lost << ", duplicated "
               << c.feedback_faults.duplicated << ", corrupted " << c.feedback_faults.corrupted
               << ", delayed " << c.feedback_faults.delayed << "); sessions " << c.link.sessions
-              << ", handshakes refused " << c.session.handshakes_refused << ", foreign "
-              << c.link.foreign << ", forged " << c.link.dropped_by(ParseStatus::kBadTag)
-              << "; watchdog trips " << c.watchdog_trips << ", feedback-ack trips "
-              << c.ack_lag_trips << std::endl;
+              << ", handshakes refused " << c.session.handshakes_refused << " (hellos challenged "
+              << c.session.challenges << ", stale challenges " << c.session.stale_challenges
+              << ", replayed " << c.session.replayed_hellos << "), foreign " << c.link.foreign
+              << ", forged " << c.link.dropped_by(ParseStatus::kBadTag) << "; watchdog trips "
+              << c.watchdog_trips << ", feedback-ack trips " << c.ack_lag_trips << std::endl;
   }
   if (!o.json.empty()) {
     nlohmann::json j = to_json(c);

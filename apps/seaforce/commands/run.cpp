@@ -95,7 +95,8 @@ nlohmann::json to_json(const LinkCounters& c) {
           {"lost", c.lost},
           {"duplicates", c.duplicates},
           {"old", c.old},
-          {"sessions", c.sessions}};
+          {"sessions", c.sessions},
+          {"handshake_attempts", c.handshake_attempts}};
 }
 
 nlohmann::json to_json(const RunReport& r, const SupervisorConfig& supervisor) {

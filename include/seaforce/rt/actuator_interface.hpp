@@ -60,6 +60,8 @@ struct LinkCounters {
   std::uint64_t duplicates = 0;
   std::uint64_t old = 0;       ///< arrived after a newer packet
   std::uint64_t sessions = 0;  ///< protocol sessions started (handshakes completed)
+  /// Handshakes begun (hellos with a new nonce): 1 when the first succeeds.
+  std::uint64_t handshake_attempts = 0;
 
   /// Takes accepted, lost, duplicates and old from the replay window that judged the sequence
   /// numbers.

@@ -1,10 +1,12 @@
 #pragma once
 /// The controller's side of a protocol session (drive_session.hpp has the drive's): it opens the
-/// session with a hello, checks the drive's accept, then numbers and seals each command and
-/// authenticates each feedback datagram through the session's replay window.
+/// session with a hello, answers the drive's challenge with the hello again, checks the drive's
+/// accept, then numbers and seals each command and authenticates each feedback datagram through
+/// the session's replay window.
 ///
-/// Every hello carries a new nonce and only the accept that echoes the newest one is taken, so a
-/// replayed or late accept cannot steer the controller into another session. A session carries at
+/// Every handshake starts with a new nonce, and only the challenge and the accept that echo the
+/// newest one are taken, so a replayed or late answer cannot steer the controller into another
+/// session. A session carries at
 /// most 2^32 - 1 commands (16.6 days at 3 kHz); after that seal() refuses and the drive's
 /// watchdog stops the actuator. Real-time safe after construction, except hello() (a getrandom()
 /// call), which belongs to start-up.
@@ -23,8 +25,11 @@ class ControllerSession {
   /// Calls initialize_crypto().
   explicit ControllerSession(const ProtocolKey& key);
 
-  /// A new hello; forgets any session or handshake before it.
+  /// A new hello, with a new nonce and no challenge; forgets any session or handshake before it.
   [[nodiscard]] HelloBytes hello() noexcept;
+  /// Takes the drive's challenge to the newest hello: kOk, and `out` is that hello again with
+  /// the challenge; kWrongSession for an authentic challenge to another hello.
+  ParseStatus challenge(std::span<const std::uint8_t> bytes, HelloBytes& out) noexcept;
   /// Takes the drive's answer to the newest hello: kOk when the session is now established;
   /// kWrongSession for an authentic accept of another hello (replayed or late).
   ParseStatus accept(std::span<const std::uint8_t> bytes) noexcept;

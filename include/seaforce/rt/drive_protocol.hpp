@@ -1,5 +1,5 @@
 #pragma once
-/// The seaforce drive protocol, version 2: fixed-size binary datagrams between a controller and a
+/// The seaforce drive protocol, version 3: fixed-size binary datagrams between a controller and a
 /// drive (the `udp` backend and `seaforce drive-sim`), in authenticated sessions. Every field is
 /// little-endian; floats are IEEE 754 binary32. The byte layout of every type is declared once,
 /// in drive_protocol_layout.hpp: the encoder and decoder take their offsets from it, and
@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <type_traits>
 
 #include "seaforce/rt/drive_protocol_layout.hpp"
 #include "seaforce/rt/packet_authenticator.hpp"
@@ -29,19 +30,28 @@
 namespace seaforce::rt {
 
 inline constexpr std::uint16_t kProtocolMagic = 0x4653;  // 'S' 'F' in little-endian order
-inline constexpr std::uint8_t kProtocolVersion = 2;
+/// 3: hellos carry the drive's challenge (a stateless cookie), so that a recorded hello can no
+/// longer take over a pending handshake; the handshake ends with a confirming command.
+inline constexpr std::uint8_t kProtocolVersion = 3;
 inline constexpr std::size_t kCommandPacketSize = kCommandLayout.size;
 inline constexpr std::size_t kFeedbackPacketSize = kFeedbackLayout.size;
 inline constexpr std::size_t kHelloPacketSize = kHelloLayout.size;
 inline constexpr std::size_t kAcceptPacketSize = kAcceptLayout.size;
+inline constexpr std::size_t kChallengePacketSize = kChallengeLayout.size;
 static_assert(kHeaderSize == 16 && kCommandPacketSize == 60 && kFeedbackPacketSize == 76 &&
-                  kHelloPacketSize == 52 && kAcceptPacketSize == 68,
-              "the sizes of protocol version 2");
+                  kHelloPacketSize == 68 && kAcceptPacketSize == 68 && kChallengePacketSize == 68,
+              "the sizes of protocol version 3");
 /// The largest datagram either side accepts; anything longer is dropped as kWrongSize.
 inline constexpr std::size_t kMaxPacketSize = kFeedbackPacketSize;
 static_assert(kMaxPacketSize >= kCommandPacketSize && kMaxPacketSize >= kAcceptPacketSize);
 
-enum class PacketType : std::uint8_t { kCommand = 1, kFeedback = 2, kHello = 3, kAccept = 4 };
+enum class PacketType : std::uint8_t {
+  kCommand = 1,
+  kFeedback = 2,
+  kHello = 3,
+  kAccept = 4,
+  kChallenge = 5,
+};
 
 enum class CommandMode : std::uint8_t {
   kTorque = 1,   ///< setpoint is a motor torque [Nm]
@@ -51,7 +61,11 @@ enum class CommandMode : std::uint8_t {
 /// Command flag bits.
 inline constexpr std::uint16_t kCommandEnable = 1u << 0;  ///< power stage on; off = torque off
 inline constexpr std::uint16_t kCommandClose = 1u << 1;   ///< ends the session after this command
-inline constexpr std::uint16_t kCommandFlagsMask = kCommandEnable | kCommandClose;
+/// Confirms the handshake: the drive answers with its newest sample, runs no period and applies
+/// nothing (the controller's start()-time command; the loop never sets it).
+inline constexpr std::uint16_t kCommandHandshake = 1u << 2;
+inline constexpr std::uint16_t kCommandFlagsMask =
+    kCommandEnable | kCommandClose | kCommandHandshake;
 
 /// Feedback status bits.
 inline constexpr std::uint16_t kFeedbackEnabled = 1u << 0;    ///< power stage on
@@ -89,9 +103,18 @@ struct FeedbackPacket {
   std::uint32_t command_ack = 0;      ///< sequence of the command being applied
 };
 
-/// Controller -> drive: opens a session.
+/// Controller -> drive: opens a session. The first hello of a handshake carries no challenge;
+/// the drive answers it with one, and the controller sends the hello again with it.
 struct HelloPacket {
   Nonce client_nonce{};
+  Nonce challenge{};  ///< zero, or the drive's challenge to client_nonce
+};
+
+/// Drive -> controller: the answer to a hello without a valid challenge. The drive keeps no state
+/// for it: the challenge is a MAC of the nonce, the sender and the time (drive_session.hpp).
+struct ChallengePacket {
+  Nonce client_nonce{};  ///< echoed from the hello
+  Nonce challenge{};
 };
 
 /// Drive -> controller: the answer to a hello.
@@ -121,6 +144,10 @@ using CommandBytes = std::array<std::uint8_t, kCommandPacketSize>;
 using FeedbackBytes = std::array<std::uint8_t, kFeedbackPacketSize>;
 using HelloBytes = std::array<std::uint8_t, kHelloPacketSize>;
 using AcceptBytes = std::array<std::uint8_t, kAcceptPacketSize>;
+using ChallengeBytes = std::array<std::uint8_t, kChallengePacketSize>;
+/// What the drive sends back to a hello: an accept or a challenge (of the same size).
+using HandshakeReply = AcceptBytes;
+static_assert(std::is_same_v<ChallengeBytes, HandshakeReply>);
 
 /// The type byte of a datagram that has a seaforce header of this version, else 0.
 [[nodiscard]] std::uint8_t peek_type(std::span<const std::uint8_t> bytes) noexcept;
@@ -135,6 +162,8 @@ using AcceptBytes = std::array<std::uint8_t, kAcceptPacketSize>;
                                 const PacketAuthenticator& auth) noexcept;
 [[nodiscard]] AcceptBytes encode(const AcceptPacket& packet,
                                  const PacketAuthenticator& auth) noexcept;
+[[nodiscard]] ChallengeBytes encode(const ChallengePacket& packet,
+                                    const PacketAuthenticator& auth) noexcept;
 
 /// Parses and authenticates a datagram of the given session; `out` is written only for kOk.
 [[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes,
@@ -147,6 +176,8 @@ using AcceptBytes = std::array<std::uint8_t, kAcceptPacketSize>;
                                  const PacketAuthenticator& auth, HelloPacket& out) noexcept;
 [[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes,
                                  const PacketAuthenticator& auth, AcceptPacket& out) noexcept;
+[[nodiscard]] ParseStatus decode(std::span<const std::uint8_t> bytes,
+                                 const PacketAuthenticator& auth, ChallengePacket& out) noexcept;
 
 /// Recomputes tag and checksum of a datagram in place (no checks): how tests and fuzz targets
 /// reach the field checks behind the tag. Does nothing to a datagram shorter than a trailer.

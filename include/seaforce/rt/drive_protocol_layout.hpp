@@ -18,7 +18,7 @@ namespace seaforce::rt {
 inline constexpr WireField kHeaderFields[] = {
     u16("magic", "0x4653, the bytes 'S' 'F'"),
     u8("version", "the protocol version"),
-    u8("type", "1 command, 2 feedback, 3 hello, 4 accept"),
+    u8("type", "1 command, 2 feedback, 3 hello, 4 accept, 5 challenge"),
     u16("size", "the whole datagram [bytes]; see each type"),
     u16("flags", "per type, below; 0 where a type has none"),
     u32("session", "the session number (never 0); 0 in a hello"),
@@ -65,6 +65,14 @@ inline constexpr WireField kFeedbackBody[] = {
 };
 inline constexpr WireField kHelloBody[] = {
     bytes("client_nonce", kNonceSize, "the controller's fresh random nonce"),
+    bytes("challenge", kNonceSize,
+          "zero in the first hello; then the drive's challenge to this nonce, echoed"),
+};
+inline constexpr WireField kChallengeBody[] = {
+    bytes("client_nonce", kNonceSize, "echoed from the hello"),
+    bytes("challenge", kNonceSize,
+          "keyed BLAKE2b-128, under a secret of the drive process, of the client nonce, the "
+          "hello's source address and port, and the drive's current 100 ms epoch"),
 };
 inline constexpr WireField kAcceptBody[] = {
     bytes("client_nonce", kNonceSize, "echoed from the hello"),
@@ -75,6 +83,7 @@ inline constexpr auto kCommandLayout = packet_layout(kCommandBody);
 inline constexpr auto kFeedbackLayout = packet_layout(kFeedbackBody);
 inline constexpr auto kHelloLayout = packet_layout(kHelloBody);
 inline constexpr auto kAcceptLayout = packet_layout(kAcceptBody);
+inline constexpr auto kChallengeLayout = packet_layout(kChallengeBody);
 
 /// The Markdown reference of the wire format (docs/drive_protocol.md), from the layouts above.
 [[nodiscard]] std::string protocol_layout_markdown();

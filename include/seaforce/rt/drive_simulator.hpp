@@ -3,8 +3,10 @@
 /// of `seaforce drive-sim`, and of the udp tests (in process, over real loopback sockets).
 ///
 /// Sessions: only an authenticated session commands the drive (drive_session.hpp): hellos are
-/// answered, commands of the session are applied once each, everything else is counted and
-/// dropped. Feedback goes to the session's controller only, sealed with the session's key.
+/// answered (a challenge, or for a fresh one an accept), commands of the session are applied
+/// once each, everything else is counted and dropped. The confirming command of a handshake
+/// (kCommandHandshake) is answered with the newest sample; no period runs and nothing is
+/// applied. Feedback goes to the session's controller only, sealed with the session's key.
 ///
 /// Clocking: like an EtherCAT slave clocked by the master's cyclic frame, the drive runs one
 /// period when a new valid command arrives: it applies the command, steps the plant, latches the
@@ -120,11 +122,12 @@ class DriveSimulator {
 
  private:
   /// Receives, filters and parses; true when a new valid command arrived.
-  bool drain() noexcept;
-  void handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from) noexcept;
+  bool drain(std::int64_t now_ns) noexcept;
+  void handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from,
+                       std::int64_t now_ns) noexcept;
   void step(bool on_command, std::int64_t now_ns) noexcept;
   void check_feedback_ack() noexcept;
-  void send_feedback(bool answer) noexcept;
+  void send_feedback(bool answer, std::uint32_t command_ack) noexcept;
   [[nodiscard]] std::int64_t next_self_step_ns() const noexcept;
 
   std::vector<std::string> warnings_;  // first: validation fills it before options_ is set
@@ -145,6 +148,8 @@ class DriveSimulator {
   std::int64_t last_step_ns_ = 0;
   bool last_step_on_command_ = false;
   bool stepped_once_ = false;
+  // A session confirmed but not yet commanded runs no period: its silence is counted from here.
+  std::int64_t idle_since_ns_ = 0;
 };
 
 }  // namespace seaforce::rt

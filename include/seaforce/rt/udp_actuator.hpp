@@ -2,9 +2,13 @@
 /// The `udp` backend: the controller's side of the drive protocol (drive_protocol.hpp) over a
 /// loopback UDP socket, talking to `seaforce drive-sim` or to any drive that speaks it.
 ///
-/// start() opens an authenticated session (controller_session.hpp): a hello, resent until the
-/// drive's accept arrives or handshake_timeout passes. The first command, written by the loop,
-/// completes the handshake on the drive's side, so the drive runs no period before the loop does.
+/// start() opens an authenticated session (controller_session.hpp, drive_session.hpp): a hello,
+/// the drive's challenge, the hello again with it, the drive's accept, then a confirming command
+/// (kCommandHandshake: the drive answers it with its newest sample and runs no period, so the
+/// drive still runs no period before the loop does). The session is established when that
+/// feedback arrives; a handshake that has not got there within kHandshakeRetryNs (20 ms; a lost
+/// datagram, an accept whose pending session another key holder replaced) starts again with a
+/// new nonce, until handshake_timeout. The confirming feedback is the loop's first sample.
 /// write() sends one command per period (sequence
 /// +1, enable bit, setpoint, and as acknowledgement the sequence of the newest feedback accepted,
 /// i.e. the one the command was computed from). read() drains every queued datagram (bounded per
@@ -26,6 +30,8 @@ namespace seaforce::rt {
 
 /// The port `seaforce drive-sim` listens on unless told otherwise.
 inline constexpr std::uint16_t kDefaultDrivePort = 47300;
+/// A handshake that has not been confirmed this long after its hello starts again [ns].
+inline constexpr std::int64_t kHandshakeRetryNs = 20'000'000;
 
 struct UdpActuatorOptions {
   UdpEndpoint local{"127.0.0.1", 0};                  ///< where the controller listens
@@ -53,11 +59,13 @@ class UdpActuator final : public ActuatorInterface {
   /// Sends three disabled zero-torque commands; the last closes the session.
   void stop() noexcept override;
 
-  /// The two halves of the handshake that start() runs, for a caller that services the drive in
-  /// the same thread (lock-step tests): send a hello, then take a queued accept.
+  /// The steps of the handshake that start() runs, for a caller that services the drive in the
+  /// same thread (lock-step tests): send_hello() starts a handshake with a new nonce;
+  /// poll_handshake() takes what has arrived and sends the next step (the hello with the
+  /// challenge, the confirming command); true once the drive has confirmed the session.
   void send_hello() noexcept;
   bool poll_handshake() noexcept;
-  [[nodiscard]] bool established() const noexcept { return session_.established(); }
+  [[nodiscard]] bool established() const noexcept { return confirmed_; }
 
   ReadStatus read(SensorSample& out) noexcept override;
   void write(const ActuatorCommand& command) noexcept override;
@@ -71,6 +79,7 @@ class UdpActuator final : public ActuatorInterface {
 
  private:
   void send_command(double setpoint, std::uint16_t extra_flags = 0) noexcept;
+  void take_handshake_datagram(std::span<const std::uint8_t> bytes) noexcept;
 
   UdpActuatorOptions options_;
   UdpSocket socket_;
@@ -78,6 +87,9 @@ class UdpActuator final : public ActuatorInterface {
   ControllerSession session_;
   LinkCounters counters_;
   bool enabled_ = false;
+  bool confirmed_ = false;           // the drive answered the confirming command
+  bool first_sample_ready_ = false;  // that answer, not yet read by the loop
+  FeedbackPacket first_sample_;
 };
 
 }  // namespace seaforce::rt
