@@ -444,6 +444,8 @@ TEST(DriveSimulator, AtTheLargestSafeWatchdogTheDriveHoldsADeadControllersComman
     }
   }
   const double hold = static_cast<double>(off_at - last_command) * 1e-9;
+  std::printf("watchdog_periods %d: %d periods held, stage off %.4f s after the last command\n",
+              largest, held_periods, hold);
   EXPECT_EQ(held_periods, largest);
   EXPECT_NEAR(hold, link.drive().worst_case_command_hold(),
               0.5 * HandClockedLink::kPeriodNs * 1e-9);
