@@ -1,6 +1,8 @@
 #include "seaforce/rt/drive_simulator.hpp"
 
 #include <array>
+#include <cmath>
+#include <cstdio>
 
 #include "seaforce/core/config_error.hpp"
 #include "seaforce/core/validation.hpp"
@@ -8,8 +10,45 @@
 
 namespace seaforce::rt {
 
+int max_safe_timeout_periods(double control_period) noexcept {
+  // The small epsilon keeps 0.1 s / (1/3000 s) at 300 despite rounding.
+  const double periods = std::floor(kMaxSafeHoldTime / control_period + 1e-9);
+  if (!(periods >= 1.0)) return 1;  // NaN too
+  return periods > kMaxUnsafeTimeoutPeriods ? kMaxUnsafeTimeoutPeriods : static_cast<int>(periods);
+}
+
 namespace {
-const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
+std::string format_seconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", seconds);
+  return text;
+}
+
+// A safety timeout beyond kMaxSafeHoldTime needs unsafe_long_timeouts; the message names the
+// setting, its flag, the value, the allowed range and what it means at this rate.
+void check_timeout(std::string_view field, std::string_view flag, int value, double period,
+                   bool unsafe, std::vector<std::string>& warnings) {
+  const int safe_max = max_safe_timeout_periods(period);
+  const int max = unsafe ? kMaxUnsafeTimeoutPeriods : safe_max;
+  const std::string rate = format_seconds(1.0 / period) + " Hz";
+  if (value < 1 || value > max) {
+    throw ConfigError("drive_sim." + std::string(field) + " (--" + std::string(flag) +
+                      ") = " + std::to_string(value) + " is out of range: allowed [1, " +
+                      std::to_string(max) + "] periods" +
+                      (unsafe ? " with --unsafe-long-timeouts"
+                              : " (" + format_seconds(kMaxSafeHoldTime) + " s at " + rate +
+                                    "); a bench that needs more gives --unsafe-long-timeouts"));
+  }
+  if (value > safe_max) {
+    warnings.push_back("UNSAFE: drive_sim." + std::string(field) + " = " + std::to_string(value) +
+                       " periods holds a command for up to " + format_seconds(value * period) +
+                       " s at " + rate + " (safe limit " + std::to_string(safe_max) + " periods, " +
+                       format_seconds(kMaxSafeHoldTime) + " s), allowed by --unsafe-long-timeouts");
+  }
+}
+
+const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options, double period,
+                                       std::vector<std::string>& warnings) {
   if (!options.key) {
     throw ConfigError(
         "drive.key: the drive needs the shared key of its controllers: give --key-file PATH "
@@ -17,9 +56,11 @@ const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
   }
   if (auto e = options.feedback_faults.validate("drive.feedback_faults")) throw ConfigError(*e);
   if (auto e = options.command_faults.validate("drive.command_faults")) throw ConfigError(*e);
+  check_timeout("watchdog_periods", "watchdog-periods", options.watchdog_periods, period,
+                options.unsafe_long_timeouts, warnings);
+  check_timeout("max_feedback_lag", "max-feedback-lag", options.max_feedback_lag, period,
+                options.unsafe_long_timeouts, warnings);
   Validator("drive")
-      .in_range_int("watchdog_periods", options.watchdog_periods, 1, 1'000'000)
-      .in_range_int("max_feedback_lag", options.max_feedback_lag, 1, 1'000'000)
       .in_range_int("max_datagrams_per_service", options.max_datagrams_per_service, 1, 1'000'000)
       .throw_if_invalid();
   return options;
@@ -27,7 +68,7 @@ const DriveSimulatorOptions& validated(const DriveSimulatorOptions& options) {
 }  // namespace
 
 DriveSimulator::DriveSimulator(const Scenario& scenario, const DriveSimulatorOptions& options)
-    : options_(validated(options)),
+    : options_(validated(options, scenario.sim.control_period(), warnings_)),
       drive_(scenario, options.drive),
       socket_(options.bind, options.allow_non_loopback),
       period_ns_(static_cast<std::int64_t>(std::llround(scenario.sim.control_period() * 1e9))),
@@ -35,11 +76,11 @@ DriveSimulator::DriveSimulator(const Scenario& scenario, const DriveSimulatorOpt
       command_faults_(options.command_faults),
       session_(*options.key, options.watchdog_periods, options.allow_non_loopback) {}
 
-void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
-                                     const sockaddr_in& from) noexcept {
+void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from,
+                                     std::int64_t now_ns) noexcept {
   CommandPacket packet;
-  AcceptBytes reply{};
-  switch (session_.handle(bytes, from, packet, reply)) {
+  HandshakeReply reply{};
+  switch (session_.handle(bytes, from, now_ns, packet, reply)) {
     case DriveDatagram::kReply:
       // Straight back to the sender: the handshake is not a period of the drive.
       // Counted as a handshake (counters().session), not among the feedback datagrams sent.
@@ -49,6 +90,14 @@ void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
       socket_.set_peer(from);
       [[fallthrough]];
     case DriveDatagram::kCommand:
+      if ((packet.flags & kCommandHandshake) != 0) {
+        // The handshake's confirmation: the newest sample, no period, nothing applied.
+        // A restarted session waits for its first command as the first one did.
+        send_feedback(true, packet.sequence);
+        stepped_once_ = false;
+        idle_since_ns_ = now_ns;
+        break;
+      }
       command_ = packet;
       fresh_command_ = true;
       break;
@@ -57,7 +106,11 @@ void DriveSimulator::handle_datagram(std::span<const std::uint8_t> bytes,
   }
 }
 
-bool DriveSimulator::drain() noexcept {
+double DriveSimulator::worst_case_command_hold() const noexcept {
+  return (options_.watchdog_periods + 1.5) * static_cast<double>(period_ns_) * 1e-9;
+}
+
+bool DriveSimulator::drain(std::int64_t now_ns) noexcept {
   std::array<std::uint8_t, kMaxPacketSize + 1> buffer{};
   fresh_command_ = false;
   for (int i = 0; i < options_.max_datagrams_per_service; ++i) {
@@ -67,13 +120,14 @@ bool DriveSimulator::drain() noexcept {
     const std::size_t length =
         static_cast<std::size_t>(n) > buffer.size() ? buffer.size() : static_cast<std::size_t>(n);
     // Command-direction faults act as the wire would, before the drive parses anything.
-    command_faults_.submit(std::span<const std::uint8_t>(buffer.data(), length),
-                           [&](std::span<const std::uint8_t> b) { handle_datagram(b, from); });
+    command_faults_.submit(
+        std::span<const std::uint8_t>(buffer.data(), length),
+        [&](std::span<const std::uint8_t> b) { handle_datagram(b, from, now_ns); });
   }
   // A delayed datagram is taken as coming from the session's controller (the injector keeps bytes
   // only); a delayed hello is lost, and sent again by its controller.
   command_faults_.tick([&](std::span<const std::uint8_t> b) {
-    if (socket_.has_peer()) handle_datagram(b, socket_.peer());
+    if (socket_.has_peer()) handle_datagram(b, socket_.peer(), now_ns);
   });
   const LinkCounters received = session_.link_counters();
   const std::uint64_t sent = counters_.link.sent;
@@ -115,7 +169,7 @@ void DriveSimulator::step(bool on_command, std::int64_t now_ns) noexcept {
   stepped_once_ = true;
   // Feedback answers commands only, as process data answers the master's frame on a fieldbus: a
   // controller that stalls finds one answer waiting, not a backlog of self-clocked periods.
-  send_feedback(on_command);
+  send_feedback(on_command, command_.sequence);
   if (on_command && command_.closes()) session_.close();
 }
 
@@ -133,7 +187,7 @@ void DriveSimulator::check_feedback_ack() noexcept {
   }
 }
 
-void DriveSimulator::send_feedback(bool answer) noexcept {
+void DriveSimulator::send_feedback(bool answer, std::uint32_t command_ack) noexcept {
   SensorSample s;
   if (!answer) {
     // Nothing to send; delayed packets still leave on time.
@@ -150,7 +204,7 @@ void DriveSimulator::send_feedback(bool answer) noexcept {
     packet.link_velocity = static_cast<float>(s.link_velocity);
     packet.applied_torque = static_cast<float>(s.applied_torque);
     // A sample that a scheduled feedback_delay holds back answers the command of its time.
-    packet.command_ack = s.command_age < command_.sequence ? command_.sequence - s.command_age : 0;
+    packet.command_ack = s.command_age < command_ack ? command_ack - s.command_age : 0;
     const FeedbackBytes bytes = session_.seal(packet);
     ++counters_.feedback_sent;
     feedback_faults_.submit(bytes, [&](std::span<const std::uint8_t> b) {
@@ -170,9 +224,15 @@ void DriveSimulator::send_feedback(bool answer) noexcept {
 }
 
 bool DriveSimulator::service(std::int64_t now_ns) noexcept {
-  if (drain()) {
+  if (drain(now_ns)) {
     step(true, now_ns);
     return true;
+  }
+  if (session_.active() && !stepped_once_ && now_ns >= idle_since_ns_ + period_ns_) {
+    // Confirmed, never commanded: no period runs, but the silence counts towards letting
+    // another handshake replace the session (a controller that died right after its handshake).
+    session_.note_idle_period();
+    idle_since_ns_ = now_ns;
   }
   // No new command: the plant goes on in real time. Without a session there is nobody to answer
   // and nothing to simulate.
@@ -191,7 +251,7 @@ std::int64_t DriveSimulator::next_self_step_ns() const noexcept {
 }
 
 void DriveSimulator::step_now(std::int64_t now_ns) noexcept {
-  const bool fresh = drain();
+  const bool fresh = drain(now_ns);
   step(fresh, now_ns);
 }
 

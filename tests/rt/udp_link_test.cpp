@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "protocol_test_support.hpp"
 #include "rt_rig.hpp"
@@ -66,9 +68,9 @@ TEST(UdpLink, LostPacketsAreCountedAsSequenceGaps) {
   EXPECT_LE(link.lost, injected);
   EXPECT_GE(link.lost + 20, injected);
   EXPECT_EQ(link.accepted + injected, rig.drive()->counters().feedback_sent);
-  // Each lost packet is a period without a sample (plus period 0, before the first answer),
-  // and the supervisor sees the same gaps in the sequence numbers.
-  EXPECT_EQ(missing, supervisor_lost + 1);
+  // Each lost packet is a period without a sample (period 0 reads the handshake's confirming
+  // feedback), and the supervisor sees the same gaps in the sequence numbers.
+  EXPECT_EQ(missing, supervisor_lost);
   EXPECT_GE(supervisor_lost + 20, injected);
 }
 
@@ -82,7 +84,8 @@ TEST(UdpLink, DuplicatedPacketsAreCountedAndNotUsedTwice) {
   EXPECT_EQ(rig.hardware().link_counters().duplicates, injected);
   EXPECT_EQ(rig.supervisor().counters().repeated, 0u)
       << "a duplicate beside its original is ignored";
-  EXPECT_EQ(rig.supervisor().counters().accepted, static_cast<std::uint64_t>(kPeriods) - 1);
+  EXPECT_EQ(rig.supervisor().counters().accepted, static_cast<std::uint64_t>(kPeriods))
+      << "period 0 reads the handshake's confirming feedback";
 }
 
 TEST(UdpLink, DelayedPacketsArriveOldAndAreDropped) {
@@ -204,7 +207,8 @@ TEST(UdpLink, ReproducesTheSimBackendPeriodForPeriod) {
   EXPECT_TRUE(both_active);
   // The wire carries velocities and the setpoint as float32: a few counts of difference at most.
   EXPECT_LT(max_difference, 2e-3);
-  EXPECT_EQ(udp.hardware().link_counters().accepted, 2999u) << "all but period 0";
+  EXPECT_EQ(udp.hardware().link_counters().accepted, 3000u)
+      << "period 0 too: the handshake's confirming feedback";
 }
 
 TEST(UdpLink, CurrentModeDrivesThePlantLikeTorqueMode) {
@@ -231,13 +235,15 @@ class HandClockedLink {
  public:
   static constexpr std::int64_t kPeriodNs = 333'333;
 
-  explicit HandClockedLink(int watchdog_periods = 10, int max_feedback_lag = 30) {
+  explicit HandClockedLink(int watchdog_periods = 10, int max_feedback_lag = 30,
+                           bool unsafe_long_timeouts = false) {
     const ProtocolKey key = ProtocolKey::generate();
     DriveSimulatorOptions o;
     o.bind = {"127.0.0.1", 0};
     o.key = key;
     o.watchdog_periods = watchdog_periods;
     o.max_feedback_lag = max_feedback_lag;
+    o.unsafe_long_timeouts = unsafe_long_timeouts;
     drive_ = std::make_unique<DriveSimulator>(testing::rig_scenario(), o);
     UdpActuatorOptions u;
     u.drive = {"127.0.0.1", drive_->port()};
@@ -245,9 +251,12 @@ class HandClockedLink {
     u.encoders = drive_->encoders();
     controller_ = std::make_unique<UdpActuator>(u);
     controller_->send_hello();
-    EXPECT_FALSE(service());  // answers the hello; no period runs
-    EXPECT_TRUE(controller_->socket().wait_readable(50'000'000));
-    EXPECT_TRUE(controller_->poll_handshake());
+    for (int round = 0; round < 3; ++round) {  // challenge, accept, confirmation
+      EXPECT_FALSE(service(0.0)) << "the handshake runs no period";
+      EXPECT_TRUE(controller_->socket().wait_readable(50'000'000));
+      (void)controller_->poll_handshake();
+    }
+    EXPECT_TRUE(controller_->established());
     controller_->start();    // established already: returns at once
     controller_->write({});  // the first, disabled command completes the handshake
     EXPECT_TRUE(service());
@@ -259,6 +268,13 @@ class HandClockedLink {
     now_ += static_cast<std::int64_t>(periods * kPeriodNs);
     return drive_->service(now_);
   }
+  /// Services the drive once, `ns` later, without waiting for a datagram: the controller is
+  /// gone.
+  bool idle(std::int64_t ns) {
+    now_ += ns;
+    return drive_->service(now_);
+  }
+  [[nodiscard]] std::int64_t now() const { return now_; }
   /// One controller period: read (unless the feedback direction is cut), write, drive period.
   void period(double torque, bool feedback_reaches_controller = true) {
     if (feedback_reaches_controller) {
@@ -353,6 +369,92 @@ TEST(DriveSimulator, AOneWayFeedbackFailureEndsInZeroTorqueWithinTheStatedBound)
   EXPECT_LE(periods_to_clear, 3000 / 64 + 2);
 }
 
+DriveSimulatorOptions timeouts(int watchdog_periods, int max_feedback_lag, bool unsafe) {
+  DriveSimulatorOptions o;
+  o.bind = {"127.0.0.1", 0};
+  o.key = ProtocolKey::generate();
+  o.watchdog_periods = watchdog_periods;
+  o.max_feedback_lag = max_feedback_lag;
+  o.unsafe_long_timeouts = unsafe;
+  return o;
+}
+
+std::string construction_error(const DriveSimulatorOptions& o) {
+  try {
+    const DriveSimulator drive(testing::rig_scenario(), o);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(DriveSimulator, SafetyTimeoutsBeyondATenthOfASecondAreRefused) {
+  // Before, --watchdog-periods 1000000 was accepted: 333 s of the last command, stage on, after
+  // the controller died. At 3 kHz the bound is 300 periods.
+  ASSERT_EQ(max_safe_timeout_periods(testing::rig_scenario().sim.control_period()), 300);
+  EXPECT_EQ(construction_error(timeouts(1'000'000, 30, false)),
+            "drive_sim.watchdog_periods (--watchdog-periods) = 1000000 is out of range: allowed "
+            "[1, 300] periods (0.1 s at 3000 Hz); a bench that needs more gives "
+            "--unsafe-long-timeouts");
+  EXPECT_EQ(construction_error(timeouts(30, 301, false)),
+            "drive_sim.max_feedback_lag (--max-feedback-lag) = 301 is out of range: allowed "
+            "[1, 300] periods (0.1 s at 3000 Hz); a bench that needs more gives "
+            "--unsafe-long-timeouts");
+  EXPECT_EQ(construction_error(timeouts(0, 30, false)).substr(0, 67),
+            "drive_sim.watchdog_periods (--watchdog-periods) = 0 is out of range");
+  EXPECT_EQ(construction_error(timeouts(300, 300, false)), "(accepted)");
+  EXPECT_EQ(construction_error(timeouts(1'000'001, 30, true)),
+            "drive_sim.watchdog_periods (--watchdog-periods) = 1000001 is out of range: allowed "
+            "[1, 1000000] periods with --unsafe-long-timeouts");
+}
+
+TEST(DriveSimulator, TheUnsafeOverrideAllowsLongTimeoutsAndSaysSo) {
+  const DriveSimulator safe(testing::rig_scenario(), timeouts(300, 300, true));
+  EXPECT_TRUE(safe.warnings().empty()) << "within the bound the override changes nothing";
+  const DriveSimulator unsafe(testing::rig_scenario(), timeouts(1'000'000, 600, true));
+  ASSERT_EQ(unsafe.warnings().size(), 2u);
+  EXPECT_EQ(unsafe.warnings()[0],
+            "UNSAFE: drive_sim.watchdog_periods = 1000000 periods holds a command for up to "
+            "333.333 s at 3000 Hz (safe limit 300 periods, 0.1 s), allowed by "
+            "--unsafe-long-timeouts");
+  EXPECT_NE(unsafe.warnings()[1].find("max_feedback_lag = 600 periods"), std::string::npos);
+  // On the drive's clock: whole nanoseconds per period (333333 ns at 3 kHz).
+  EXPECT_NEAR(unsafe.worst_case_command_hold(), (1'000'000 + 1.5) * 333'333e-9, 1e-6);
+}
+
+TEST(DriveSimulator, AtTheLargestSafeWatchdogTheDriveHoldsADeadControllersCommandAtMostATenth) {
+  // The controller dies after an enabled 0.5 Nm command. On the drive's own clock, the command
+  // is held for watchdog_periods self-clocked periods, then the stage is off: the worst case
+  // docs/realtime.md states, (watchdog_periods + 1.5) periods = 100.5 ms at 3 kHz.
+  const int largest = max_safe_timeout_periods(testing::rig_scenario().sim.control_period());
+  HandClockedLink link(largest);
+  link.controller().enable();
+  link.period(0.5);
+  const std::int64_t last_command = link.now();
+  int held_periods = 0;
+  std::int64_t off_at = 0;
+  for (int i = 0; i < 4 * largest && off_at == 0; ++i) {
+    // Half-period steps (rounded up, so never early): the stage-off time to within T/2.
+    if (!link.idle(HandClockedLink::kPeriodNs / 2 + 1)) continue;
+    if (link.drive().drive().enabled()) {
+      ++held_periods;
+      EXPECT_NEAR(link.drive().drive().sea().delivered_motor_torque(), 0.5, 1e-6);
+    } else {
+      off_at = link.now();
+    }
+  }
+  const double hold = static_cast<double>(off_at - last_command) * 1e-9;
+  std::printf("watchdog_periods %d: %d periods held, stage off %.4f s after the last command\n",
+              largest, held_periods, hold);
+  EXPECT_EQ(held_periods, largest);
+  EXPECT_NEAR(hold, link.drive().worst_case_command_hold(),
+              0.5 * HandClockedLink::kPeriodNs * 1e-9);
+  EXPECT_LE(hold, kMaxSafeHoldTime + 1.5 / 3000.0 + 1e-6);
+  EXPECT_TRUE(link.drive().watchdog_tripped());
+  for (int i = 0; i < 10; ++i) (void)link.idle(HandClockedLink::kPeriodNs);  // actuation delay
+  EXPECT_EQ(link.drive().drive().sea().delivered_motor_torque(), 0.0);
+}
+
 TEST(DriveSimulator, AuthenticatedPeriodsAllocateNothingOnEitherSide) {
   HandClockedLink link;
   link.controller().enable();
@@ -360,7 +462,90 @@ TEST(DriveSimulator, AuthenticatedPeriodsAllocateNothingOnEitherSide) {
   seaforce::testing::AllocationCounter counter;
   for (int i = 0; i < 500; ++i) link.period(0.1);
   EXPECT_EQ(counter.allocations(), 0u) << "seal, verify, replay window, acknowledgement check";
-  EXPECT_EQ(link.drive().counters().link.accepted, 511u);
+  EXPECT_EQ(link.drive().counters().link.accepted, 511u + 1u) << "and the confirming command";
+}
+
+TEST(DriveSimulator, AReplayFloodOfARecordedHelloNoLongerDeniesTheRunnerItsSession) {
+  // Before (protocol version 2): every authentic hello took over the drive's pending handshake.
+  // A hello recorded from an earlier run, replayed at a few thousand per second from another
+  // local socket, left the runner with an accept that led nowhere: every command dropped as
+  // foreign, no retry, and the loop ended in sample_missing. Now the recorded hello only earns
+  // challenges, and the runner's session works. Loopback only, at most 20000 datagrams, 3 s.
+  const ProtocolKey key = ProtocolKey::generate();
+  DriveSimulatorOptions o;
+  o.bind = {"127.0.0.1", 0};
+  o.key = key;
+  DriveSimulator drive(testing::rig_scenario(), o);
+  const HelloBytes recorded = ControllerSession(key).hello();  // its controller is long gone
+  const std::uint16_t port = drive.port();
+  std::atomic<bool> stop{false};
+  std::atomic<int> flooded{0};
+  std::thread drive_thread([&] { drive.run(3.0, stop); });
+  std::int64_t flood_ns = 0;
+  std::thread flood([&] {
+    // 5000 a second on average whatever the sleep's granularity: each wake-up catches up.
+    UdpSocket attacker({"127.0.0.1", 0});
+    attacker.set_peer(UdpEndpoint{"127.0.0.1", port});
+    const std::int64_t start = monotonic_now_ns();
+    const std::int64_t end = start + 3'000'000'000;
+    while (!stop.load() && flooded.load() < 20000 && monotonic_now_ns() < end) {
+      const std::int64_t due = (monotonic_now_ns() - start) / 200'000 + 1;
+      while (flooded.load() < due && flooded.load() < 20000) {
+        (void)attacker.send(recorded);
+        flooded.fetch_add(1);
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    flood_ns = monotonic_now_ns() - start;
+  });
+  while (flooded.load() < 200) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+
+  UdpActuatorOptions u;
+  u.drive = {"127.0.0.1", port};
+  u.key = key;
+  u.encoders = drive.encoders();
+  UdpActuator runner(u);
+  bool started = true;
+  try {
+    runner.start();
+  } catch (const std::exception& e) {
+    started = false;
+    ADD_FAILURE() << e.what();
+  }
+  // As `seaforce run` does between start() and its loop's first period (the real-time thread is
+  // made, its memory locked): on version 2 the flood took the pending handshake meanwhile.
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // 300 periods, each waiting up to 0.2 s for the drive's answer (a loaded machine).
+  constexpr int kPeriods = 300;
+  const int flood_before_periods = flooded.load();
+  int samples = 0;
+  SensorSample s;
+  if (started && runner.read(s) == ReadStatus::kSample) ++samples;  // the confirmation's
+  for (int i = 1; i < kPeriods && started; ++i) {
+    runner.write({});
+    const std::int64_t give_up = monotonic_now_ns() + 200'000'000;
+    bool answered = false;
+    while (!(answered = runner.read(s) == ReadStatus::kSample) && monotonic_now_ns() < give_up) {
+      (void)runner.socket().wait_readable(give_up - monotonic_now_ns());
+    }
+    if (answered) ++samples;
+  }
+  const int flood_during = flooded.load() - flood_before_periods;
+  stop = true;
+  flood.join();
+  drive_thread.join();
+  std::printf(
+      "flood: %d recorded hellos in %.3f s (%.0f/s), %d during the runner's periods; drive: "
+      "%llu hellos challenged, %llu sessions\n",
+      flooded.load(), static_cast<double>(flood_ns) * 1e-9,
+      flooded.load() / (static_cast<double>(flood_ns) * 1e-9), flood_during,
+      static_cast<unsigned long long>(drive.counters().session.challenges),
+      static_cast<unsigned long long>(drive.counters().link.sessions));
+  EXPECT_GT(flood_during, 0) << "the flood went on while the runner commanded";
+  EXPECT_EQ(samples, kPeriods) << "every period got its feedback";
+  EXPECT_EQ(drive.counters().link.sessions, 1u);
+  EXPECT_EQ(drive.counters().link.foreign, 0u) << "no command of the runner's dropped";
+  EXPECT_GE(drive.counters().session.challenges, 200u) << "the recorded hello got challenges";
 }
 
 TEST(DriveSimulator, ASecondProcessCanNeitherCommandNorTakeOverTheDrive) {

@@ -72,6 +72,9 @@ nlohmann::json to_json(const DriveCounters& c) {
           {"ack_lag_trips", c.ack_lag_trips},
           {"handshakes",
            {{"hellos", c.session.hellos},
+            {"challenges", c.session.challenges},
+            {"stale_challenges", c.session.stale_challenges},
+            {"replayed_hellos", c.session.replayed_hellos},
             {"refused", c.session.handshakes_refused},
             {"sessions", c.link.sessions},
             {"closes", c.session.closes}}},
@@ -99,6 +102,7 @@ void run(DriveSimOptions o) {
   d.key = read_key_file(o.key_file, "--key-file");
   d.watchdog_periods = settings.drive_sim.watchdog_periods;
   d.max_feedback_lag = settings.drive_sim.max_feedback_lag;
+  d.unsafe_long_timeouts = settings.drive_sim.unsafe_long_timeouts;
   const std::uint64_t seed = o.seed_given ? o.seed : scenario.sim.seed;
   o.feedback.seed = seed;
   o.command.seed = seed ^ 0x5EAF0C3Eull;  // an independent stream for the other direction
@@ -112,6 +116,8 @@ void run(DriveSimOptions o) {
   // The runner's range: a NaN or a huge value would otherwise run for ever.
   Validator("drive-sim").in_range("--duration", o.duration, 0.0, 1e7, "s").throw_if_invalid();
   DriveSimulator drive(scenario, d);
+  // Loud whatever --quiet says: a safety timeout beyond its bound is the operator's decision.
+  for (const std::string& w : drive.warnings()) std::cerr << "warning: " << w << std::endl;
 
   RealtimeStatus status;
   RealtimeOptions realtime;
@@ -148,15 +154,21 @@ void run(DriveSimOptions o) {
               << c.feedback_sent << " (lost " << c.feedback_faults.lost << ", duplicated "
               << c.feedback_faults.duplicated << ", corrupted " << c.feedback_faults.corrupted
               << ", delayed " << c.feedback_faults.delayed << "); sessions " << c.link.sessions
-              << ", handshakes refused " << c.session.handshakes_refused << ", foreign "
-              << c.link.foreign << ", forged " << c.link.dropped_by(ParseStatus::kBadTag)
-              << "; watchdog trips " << c.watchdog_trips << ", feedback-ack trips "
-              << c.ack_lag_trips << std::endl;
+              << ", handshakes refused " << c.session.handshakes_refused << " (hellos challenged "
+              << c.session.challenges << ", stale challenges " << c.session.stale_challenges
+              << ", replayed " << c.session.replayed_hellos << "), foreign " << c.link.foreign
+              << ", forged " << c.link.dropped_by(ParseStatus::kBadTag) << "; watchdog trips "
+              << c.watchdog_trips << ", feedback-ack trips " << c.ack_lag_trips << std::endl;
   }
   if (!o.json.empty()) {
     nlohmann::json j = to_json(c);
     j["elapsed_s"] = elapsed;
     j["port"] = drive.port();
+    j["safety_timeouts"] = {{"watchdog_periods", d.watchdog_periods},
+                            {"max_feedback_lag", d.max_feedback_lag},
+                            {"unsafe_long_timeouts", d.unsafe_long_timeouts},
+                            {"worst_case_command_hold_s", drive.worst_case_command_hold()},
+                            {"warnings", drive.warnings()}};
     j["build"] = build_info_json();
     replace_file(o.json, j.dump(2) + "\n");
   }

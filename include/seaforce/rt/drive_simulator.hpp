@@ -3,8 +3,10 @@
 /// of `seaforce drive-sim`, and of the udp tests (in process, over real loopback sockets).
 ///
 /// Sessions: only an authenticated session commands the drive (drive_session.hpp): hellos are
-/// answered, commands of the session are applied once each, everything else is counted and
-/// dropped. Feedback goes to the session's controller only, sealed with the session's key.
+/// answered (a challenge, or for a fresh one an accept), commands of the session are applied
+/// once each, everything else is counted and dropped. The confirming command of a handshake
+/// (kCommandHandshake) is answered with the newest sample; no period runs and nothing is
+/// applied. Feedback goes to the session's controller only, sealed with the session's key.
 ///
 /// Clocking: like an EtherCAT slave clocked by the master's cyclic frame, the drive runs one
 /// period when a new valid command arrives: it applies the command, steps the plant, latches the
@@ -26,12 +28,20 @@
 /// Either trip holds until the controller sends a disabled command (with an acknowledgement
 /// within the bound, for the second): its acknowledgement of the fault.
 ///
+/// Both bounds are safety timeouts, so they are capped: at most kMaxSafeHoldTime (0.1 s) worth
+/// of periods at the scenario's rate (300 at 3 kHz). Worst case after the controller dies: the
+/// last command held for watchdog_periods self-clocked periods, (watchdog_periods + 1.5)
+/// periods after it arrived, on the drive's clock. A bench that truly needs longer sets
+/// unsafe_long_timeouts (up to 10^6 periods, 333 s at 3 kHz): warnings() then says so.
+///
 /// Faults for tests: packet faults on both directions (link_fault_injector.hpp), sensor faults
 /// on the samples (sample_fault_injector.hpp).
 
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "seaforce/rt/actuator_interface.hpp"
 #include "seaforce/rt/drive_session.hpp"
@@ -43,6 +53,14 @@
 
 namespace seaforce::rt {
 
+/// The longest a safety timeout of the drive may hold a command without unsafe_long_timeouts [s].
+inline constexpr double kMaxSafeHoldTime = 0.1;
+/// The largest watchdog_periods and max_feedback_lag allowed with unsafe_long_timeouts [periods].
+inline constexpr int kMaxUnsafeTimeoutPeriods = 1'000'000;
+
+/// kMaxSafeHoldTime in whole periods of this length [s] (at least 1).
+[[nodiscard]] int max_safe_timeout_periods(double control_period) noexcept;
+
 struct DriveSimulatorOptions {
   UdpEndpoint bind{"127.0.0.1", kDefaultDrivePort};  ///< where the drive listens
   bool allow_non_loopback = false;
@@ -50,6 +68,8 @@ struct DriveSimulatorOptions {
   int watchdog_periods = 30;       ///< periods without a valid command before torque off [periods]
   /// Largest accepted lag of a command's feedback acknowledgement [feedback datagrams].
   int max_feedback_lag = 30;
+  /// Allows watchdog_periods and max_feedback_lag beyond kMaxSafeHoldTime (benches only).
+  bool unsafe_long_timeouts = false;
   LinkFaultOptions feedback_faults;  ///< on drive -> controller packets
   LinkFaultOptions command_faults;   ///< on controller -> drive packets
   SimulatedDriveOptions drive;
@@ -94,16 +114,23 @@ class DriveSimulator {
   [[nodiscard]] bool watchdog_tripped() const noexcept { return watchdog_tripped_; }
   [[nodiscard]] bool ack_lag_tripped() const noexcept { return ack_lag_tripped_; }
   [[nodiscard]] UdpSocket& socket() noexcept { return socket_; }
+  /// The longest the drive holds the last command after commands stop, before the watchdog
+  /// turns the stage off: (watchdog_periods + 1.5) periods [s], on the drive's clock.
+  [[nodiscard]] double worst_case_command_hold() const noexcept;
+  /// One line per safety timeout beyond kMaxSafeHoldTime (only with unsafe_long_timeouts).
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
 
  private:
   /// Receives, filters and parses; true when a new valid command arrived.
-  bool drain() noexcept;
-  void handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from) noexcept;
+  bool drain(std::int64_t now_ns) noexcept;
+  void handle_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from,
+                       std::int64_t now_ns) noexcept;
   void step(bool on_command, std::int64_t now_ns) noexcept;
   void check_feedback_ack() noexcept;
-  void send_feedback(bool answer) noexcept;
+  void send_feedback(bool answer, std::uint32_t command_ack) noexcept;
   [[nodiscard]] std::int64_t next_self_step_ns() const noexcept;
 
+  std::vector<std::string> warnings_;  // first: validation fills it before options_ is set
   DriveSimulatorOptions options_;
   SimulatedDrive drive_;
   UdpSocket socket_;
@@ -121,6 +148,8 @@ class DriveSimulator {
   std::int64_t last_step_ns_ = 0;
   bool last_step_on_command_ = false;
   bool stepped_once_ = false;
+  // A session confirmed but not yet commanded runs no period: its silence is counted from here.
+  std::int64_t idle_since_ns_ = 0;
 };
 
 }  // namespace seaforce::rt
