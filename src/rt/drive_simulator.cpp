@@ -233,6 +233,15 @@ bool DriveSimulator::service(std::int64_t now_ns) noexcept {
     // another handshake replace the session (a controller that died right after its handshake).
     session_.note_idle_period();
     idle_since_ns_ = now_ns;
+    // The drive's periods go on while it waits for its first command: a feedback that an
+    // injected delay holds back (the session's confirmation) leaves after its periods, as over
+    // a slow link, not never.
+    feedback_faults_.tick([&](std::span<const std::uint8_t> b) {
+      if (socket_.send(b))
+        ++counters_.link.sent;
+      else
+        ++counters_.link.send_errors;
+    });
   }
   // No new command: the plant goes on in real time. Without a session there is nobody to answer
   // and nothing to simulate.

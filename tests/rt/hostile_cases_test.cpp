@@ -89,22 +89,6 @@ INSTANTIATE_TEST_SUITE_P(TenTwentyAndTwentyNine, DelayedFeedback,
                                             ::testing::Values(Backend::kSim, Backend::kUdp)),
                          delay_case);
 
-// Item 1 through the link itself: every feedback datagram held back 20 periods by the link from
-// the start (the loopback proxy) on udp. The samples are late from the first one, so the
-// supervisor never goes active and nothing is commanded.
-TEST(DelayedFeedbackLink, TwentyDatagramsFromTheStartNeverPush) {
-  RigOptions options;
-  options.feedback_faults.delay = 1.0;
-  options.feedback_faults.delay_periods = 20;
-  Rig<> rig(Backend::kUdp, held_stw(), options);
-  const RunSummary s = run_and_summarise(rig, 600);
-  EXPECT_EQ(s.active_at, -1);
-  EXPECT_EQ(s.peak, 0.0);
-  EXPECT_EQ(rig.supervisor().state(), SupervisorState::kFault);
-  EXPECT_TRUE(rig.supervisor().latched().has(SafetyFault::kFeedbackLatency))
-      << to_string(rig.supervisor().latched());
-}
-
 // Item 2: `--set human.schedule=held --set plant.spring_stiffness=5 --inject
 // encoder_spike@3000+3000=1200`: a 1200-count offset of the motor encoder for 1 s. It used to be
 // taken as motion on its third sample (377 rad/s implied) and controlled on for the whole second

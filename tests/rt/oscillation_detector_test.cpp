@@ -209,8 +209,11 @@ struct InjectedFault {
   int max_delay;  ///< periods from the injection to the trip
 };
 
+// The supervisor's defaults state the delays: missing_limit periods without a sample (30, see
+// bench/missing_limit_availability.sh), three repeated, stale or rejected samples in a row.
+constexpr int kMissingLimit = SupervisorConfig{}.missing_limit;
 constexpr InjectedFault kInjectedFaults[] = {
-    {SafetyFault::kSampleMissing, SampleFaultKind::kDrop, 20, 0.0, 3},
+    {SafetyFault::kSampleMissing, SampleFaultKind::kDrop, kMissingLimit + 10, 0.0, kMissingLimit},
     {SafetyFault::kSampleRepeated, SampleFaultKind::kRepeat, 20, 0.0, 3},
     {SafetyFault::kSampleStale, SampleFaultKind::kFreezeTimestamp, 20, 0.0, 3},
     {SafetyFault::kSequenceJump, SampleFaultKind::kSequenceJump, 1, 1000.0, 0},
