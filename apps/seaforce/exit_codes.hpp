@@ -14,7 +14,6 @@
 ///      `seaforce tune` found no feasible candidate (or its choice diverged on the held-out
 ///      samples), or `seaforce calibrate` found no finite fit (or a target has no value with
 ///      it); the JSON says why, and no identified.yaml / tuned.yaml / calibrated.yaml is written
-///      (also `seaforce pil`: the target's torque differs from the host's; pil.json says where)
 
 #include <stdexcept>
 #include <string>
