@@ -110,10 +110,11 @@ constexpr std::size_t kAcceptDriveNonce = offset_of(kAcceptLayout, "drive_nonce"
 // The trailer the code writes at size - kTrailerSize is where the layouts declare it.
 template <std::size_t N>
 constexpr bool trailer_declared(const WireLayout<N>& layout) {
-  const WireField* tag = layout.find("tag");
-  const WireField* crc = layout.find("crc32");
-  return tag != nullptr && crc != nullptr && tag->offset == layout.size - kTrailerSize &&
-         tag->size == kTagSize && crc->offset == layout.size - 4 && crc->type == WireType::kU32;
+  const std::size_t tag = layout.index_of("tag");
+  const std::size_t crc = layout.index_of("crc32");
+  return tag < N && crc < N && layout.fields[tag].offset == layout.size - kTrailerSize &&
+         layout.fields[tag].size == kTagSize && layout.fields[crc].offset == layout.size - 4 &&
+         layout.fields[crc].type == WireType::kU32;
 }
 static_assert(trailer_declared(kCommandLayout) && trailer_declared(kFeedbackLayout) &&
               trailer_declared(kHelloLayout) && trailer_declared(kAcceptLayout) &&

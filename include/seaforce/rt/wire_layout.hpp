@@ -74,11 +74,14 @@ struct WireLayout {
   std::array<WireField, N> fields{};
   std::size_t size = 0;  ///< [bytes]: the first offset after the last field
 
-  [[nodiscard]] constexpr const WireField* find(std::string_view name) const noexcept {
-    for (const WireField& f : fields) {
-      if (f.name == name) return &f;
+  /// The position of the field `name` in `fields`, N when there is none. An index rather than
+  /// a pointer: GCC's sanitizers make a pointer's comparison with nullptr non-constant, and the
+  /// offsets are looked up in constant expressions.
+  [[nodiscard]] constexpr std::size_t index_of(std::string_view name) const noexcept {
+    for (std::size_t i = 0; i < N; ++i) {
+      if (fields[i].name == name) return i;
     }
-    return nullptr;
+    return N;
   }
 };
 
@@ -102,9 +105,9 @@ template <std::size_t N>
 template <std::size_t N>
 [[nodiscard]] consteval std::size_t offset_of(const WireLayout<N>& layout, std::string_view name,
                                               WireType type) {
-  const WireField* f = layout.find(name);
-  if (f == nullptr || f->type != type) throw "no such field of that type in the layout";
-  return f->offset;
+  const std::size_t i = layout.index_of(name);
+  if (i == N || layout.fields[i].type != type) throw "no such field of that type in the layout";
+  return layout.fields[i].offset;
 }
 
 }  // namespace seaforce::rt
