@@ -171,6 +171,10 @@ TEST(CliHostileInput, AnInterpreterThatNeverAnswersMeetsTheTimeoutOfThePlotCheck
 }
 
 TEST(CliHostileInput, TheMemoryCheckHonoursTheAddressSpaceLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: a binary built with it "
+                  "cannot run under ulimit -v (the normal build runs this test)";
+#endif
   ScratchDir dir("ulimit_v");
   // 2000 s at 3 kHz: a 684 MB trace, refused under a 600 MB address space whatever the machine.
   const CommandResult r = run_shell(

@@ -25,7 +25,8 @@ set_target_properties(seaforce_c_abi_test PROPERTIES C_STANDARD 99 C_STANDARD_RE
                                                      C_EXTENSIONS OFF)
 target_compile_options(seaforce_c_abi_test PRIVATE -Wall -Wextra -Werror -pedantic)
 target_include_directories(seaforce_c_abi_test PRIVATE ${export_dir} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seaforce_c_abi_test PRIVATE seaforce_control)
+# seaforce_sanitize: a sanitized libseaforce_control needs the sanitizer runtime in the program.
+target_link_libraries(seaforce_c_abi_test PRIVATE seaforce_control seaforce_sanitize)
 
 add_executable(seaforce_c_abi_reference cpp_reference.cpp ${export_dir}/seaforce_law.hpp)
 target_include_directories(seaforce_c_abi_reference PRIVATE ${export_dir}

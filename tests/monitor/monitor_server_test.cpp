@@ -216,7 +216,13 @@ TEST(MonitorServer, ViewersThatStopReadingHoldUpNeitherTheStreamNorStop) {
 TEST(MonitorServer, StreamsTheMetaAndTheFrames) {
   Rig rig;
   offer_records(rig.telemetry, 0, 300);  // 100 ms of records: frames at 10 kHz of stream
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // The hub takes them on its own thread: wait until it has (a fixed sleep was too short under
+  // the sanitizers).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (rig.server.frames() < rig.telemetry.frames() - rig.telemetry.dropped() &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   rig.server.finish("test over");
   auto c = rig.client();
   std::string text;
