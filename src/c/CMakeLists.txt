@@ -10,6 +10,8 @@ string(REGEX REPLACE "^#define SF_ABI_VERSION ([0-9]+).*" "\\1" SEAFORCE_C_ABI_V
                      "${abi_line}")
 set(SEAFORCE_C_ABI_VERSION ${SEAFORCE_C_ABI_VERSION} PARENT_SCOPE)  # for seaforce_control.pc
 add_library(seaforce_control SHARED seaforce_control.cpp seaforce_control_configure.cpp)
+# A sanitized library is only usable with the sanitizer runtime linked into its user, as the core's.
+target_link_options(seaforce_control INTERFACE $<INSTALL_INTERFACE:${SEAFORCE_SANITIZE_LINK_FLAGS}>)
 add_library(seaforce::control ALIAS seaforce_control)
 # The soname follows the ABI version: libseaforce_control.so.1 for SF_ABI_VERSION 1.
 set_target_properties(seaforce_control PROPERTIES EXPORT_NAME control VERSION ${SEAFORCE_C_ABI_VERSION}

@@ -50,6 +50,9 @@ def test_a_binary_file_is_refused_with_the_offset_of_the_first_bad_byte(tmp_path
         loader(latin1)
 
 
+@pytest.mark.skipif("asan" in os.environ.get("LD_PRELOAD", ""),
+                    reason="AddressSanitizer reserves terabytes of address space: it cannot run "
+                    "under RLIMIT_AS (the normal build runs this test)")
 def test_simulate_refuses_a_trace_larger_than_the_address_space_limit():
     # 2000 s at 3 kHz: a 652 MiB trace, refused under a 600 MB address space whatever the machine.
     child = _run_child("""
