@@ -50,9 +50,13 @@ def test_a_binary_file_is_refused_with_the_offset_of_the_first_bad_byte(tmp_path
         loader(latin1)
 
 
-@pytest.mark.skipif("asan" in os.environ.get("LD_PRELOAD", ""),
-                    reason="AddressSanitizer reserves terabytes of address space: it cannot run "
-                    "under RLIMIT_AS (the normal build runs this test)")
+# AddressSanitizer reserves terabytes of address space: a sanitized module cannot run under
+# RLIMIT_AS. The normal build runs these tests.
+_under_asan = pytest.mark.skipif("asan" in os.environ.get("LD_PRELOAD", ""),
+                                 reason="AddressSanitizer cannot run under RLIMIT_AS")
+
+
+@_under_asan
 def test_simulate_refuses_a_trace_larger_than_the_address_space_limit():
     # 2000 s at 3 kHz: a 652 MiB trace, refused under a 600 MB address space whatever the machine.
     child = _run_child("""
@@ -71,6 +75,7 @@ def test_simulate_refuses_a_trace_larger_than_the_address_space_limit():
     assert "of memory available" in child.stdout
 
 
+@_under_asan
 def test_load_trace_refuses_a_file_larger_than_the_address_space_limit(tmp_path):
     big = tmp_path / "big.csv"
     with open(big, "wb") as f:
