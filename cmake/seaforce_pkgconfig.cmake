@@ -25,6 +25,8 @@ install(FILES ${PROJECT_BINARY_DIR}/seaforce.pc DESTINATION ${CMAKE_INSTALL_LIBD
 # seaforce_control.pc: the C ABI's shared library (`pkg-config --cflags --libs seaforce_control`).
 # It links the control core and the YAML loader into itself, so a C program needs nothing else.
 if(TARGET seaforce_control)
+  # A sanitized build's library needs the sanitizer runtime in its user, as seaforce.pc says.
+  set(SEAFORCE_CONTROL_PC_SANITIZE "${SEAFORCE_SANITIZE_LINK_FLAGS}")
   configure_file(${PROJECT_SOURCE_DIR}/cmake/seaforce_control.pc.in
                  ${PROJECT_BINARY_DIR}/seaforce_control.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/seaforce_control.pc
