@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "seaforce/c/image_of.hpp"
 #include "seaforce/c/seaforce_control.h"
 #include "seaforce/config/controller_yaml.hpp"
 #include "seaforce/control/any_controller.hpp"
@@ -30,18 +31,6 @@ void write_message(char* error, std::size_t error_size, std::string_view message
   error[n] = '\0';
 }
 
-sf_image to_c_image(const AnyController& controller) noexcept {
-  const LawImage law = controller.image();
-  sf_image image;
-  image.kind = static_cast<std::uint32_t>(controller.kind());
-  image.count = law.count;
-  image.layout = law.layout;
-  image.checksum = law.checksum;
-  static_assert(sizeof image.values == sizeof law.values);
-  std::memcpy(image.values, law.values, sizeof image.values);
-  return image;
-}
-
 /// Throws ConfigError naming the field, or anything the loader throws.
 sf_image image_from_yaml(const char* controller_yaml, double control_period) {
   Validator("")
@@ -49,7 +38,7 @@ sf_image image_from_yaml(const char* controller_yaml, double control_period) {
       .throw_if_invalid();
   const ControllerConfig config = load_controller_yaml(controller_yaml, kYamlSource);
   try {
-    return to_c_image(make_controller(config, control_period));
+    return image_of(make_controller(config, control_period));
   } catch (const ConfigError& e) {
     // Configuring at this period found what the section alone could not (the loader checked
     // it at the default rate): say where the section came from, as the loader does.

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "seaforce/c/image_of.hpp"
 #include "seaforce/c/seaforce_pil_frame.h"
 #include "seaforce/control/law_image.hpp"
 #include "seaforce/pil/target_controller.hpp"
@@ -50,18 +51,6 @@ void compare(const Trace& host, const Trace& target, PilReport& report) {
 }
 
 }  // namespace
-
-sf_image image_of(const AnyController& controller) noexcept {
-  const LawImage law = controller.image();
-  sf_image image{};
-  image.kind = static_cast<std::uint32_t>(controller.kind());
-  image.count = law.count;
-  image.layout = law.layout;
-  image.checksum = law.checksum;
-  static_assert(sizeof image.values == sizeof law.values);
-  std::memcpy(image.values, law.values, sizeof image.values);
-  return image;
-}
 
 PilResult run_pil(const Scenario& scenario, const PilSettings& settings) {
   PilResult result{simulate(scenario), SimulationResult{scenario, Trace{}}, PilReport{}};

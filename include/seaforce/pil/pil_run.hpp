@@ -64,9 +64,6 @@ struct PilResult {
   PilReport report;
 };
 
-/// The image of a configured controller, with its kind, as the C ABI and the firmware take it.
-[[nodiscard]] sf_image image_of(const AnyController& controller) noexcept;
-
 /// Runs both closed loops. Throws ConfigError for a bad scenario, PilError when QEMU or the
 /// firmware cannot be started; a target that stops answering mid-run is reported
 /// (target_failed) with the run up to there and zero torque after.
